@@ -1,0 +1,74 @@
+# Vision Workbench: top-level build. Modules are a ladder (Core -> Math -> Image -> ...);
+# each lives in src/vw/<Module>/ and is one library target, vw<Module>.
+cmake_minimum_required(VERSION 3.22)
+project(VisionWorkbench VERSION 3.0.0 LANGUAGES C CXX
+        DESCRIPTION "A template-based image processing and machine-vision library")
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+include(GNUInstallDirs)
+list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
+
+# ---- Options ----------------------------------------------------------------
+option(BUILD_SHARED_LIBS    "Build shared libraries" ON)
+option(VW_BUILD_TESTS       "Build the GoogleTest suites" ON)
+option(VW_BUILD_BENCHMARKS  "Build the Google Benchmark programs in bench/" ON)
+option(VW_BUILD_EXAMPLES    "Build the programs in examples/" ON)
+option(VW_BUILD_TOOLS       "Build the command-line tools in src/vw/tools/" ON)
+option(VW_BUILD_FUZZERS     "Build libFuzzer targets (needs clang); otherwise the fuzz targets run as corpus tests" OFF)
+option(VW_ENABLE_EXCEPTIONS "vw_throw throws C++ exceptions (otherwise it prints and aborts)" ON)
+option(VW_NATIVE_ARCH       "Compile with -march=native" OFF)
+set(VW_SANITIZE "" CACHE STRING "Sanitizers: empty, 'address,undefined' or 'thread'")
+set(VW_DEBUG_LEVEL "" CACHE STRING "VW_DEBUG_LEVEL; empty means 0 with NDEBUG, else 1")
+
+# Module switches (chapter 2.4's --enable-module-foo), bottom-up.
+set(VW_ALL_MODULES Core Math)
+foreach(module IN LISTS VW_ALL_MODULES)
+  string(TOUPPER "${module}" upper)
+  option(VW_ENABLE_MODULE_${upper} "Build the ${module} module" ON)
+endforeach()
+
+include(VwCompilerFlags)
+include(VwDependencies)
+include(VwHelpers)
+
+# ---- Generated configuration header ---------------------------------------------
+set(VW_GENERATED_INCLUDE_DIR "${CMAKE_CURRENT_BINARY_DIR}/include")
+configure_file(cmake/config.h.in "${VW_GENERATED_INCLUDE_DIR}/vw/config.h" @ONLY)
+install(FILES "${VW_GENERATED_INCLUDE_DIR}/vw/config.h" DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/vw)
+
+if(VW_BUILD_TESTS)
+  enable_testing()
+  include(GoogleTest)
+endif()
+
+# ---- Modules -----------------------------------------------------------------------
+add_subdirectory(src/vw)
+
+# ---- Umbrella target, package files -----------------------------------------------
+include(VwPackage)
+
+if(VW_BUILD_TOOLS)
+  if(EXISTS "${PROJECT_SOURCE_DIR}/src/vw/tools/CMakeLists.txt")
+    add_subdirectory(src/vw/tools)
+  endif()
+endif()
+if(VW_BUILD_EXAMPLES)
+  add_subdirectory(examples)
+endif()
+if(VW_BUILD_BENCHMARKS)
+  add_subdirectory(bench)
+endif()
+add_subdirectory(fuzz)
+if(VW_BUILD_TESTS)
+  add_subdirectory(tests)
+endif()
+
+include(VwSummary)

@@ -1,0 +1,23 @@
+# Warnings, sanitizers and architecture flags shared by every target of this project.
+add_compile_options(-Wall -Wextra -Wpedantic -Wno-unused-parameter)
+
+if(VW_NATIVE_ARCH)
+  add_compile_options(-march=native)
+endif()
+
+if(VW_SANITIZE)
+  set(_vw_san_flags -fsanitize=${VW_SANITIZE} -fno-omit-frame-pointer)
+  if(VW_SANITIZE MATCHES "undefined")
+    list(APPEND _vw_san_flags -fno-sanitize-recover=undefined)
+  endif()
+  add_compile_options(${_vw_san_flags})
+  add_link_options(${_vw_san_flags})
+  # The install test hands the same flags to the outside program it builds.
+  string(REPLACE ";" " " VW_SANITIZE_FLAGS "${_vw_san_flags}")
+endif()
+
+if(VW_DEBUG_LEVEL STREQUAL "")
+  set(VW_DEBUG_LEVEL_DEFINE "")
+else()
+  set(VW_DEBUG_LEVEL_DEFINE "#ifndef VW_DEBUG_LEVEL\n#define VW_DEBUG_LEVEL ${VW_DEBUG_LEVEL}\n#endif")
+endif()

@@ -1,0 +1,93 @@
+# Helpers that give every module, test suite, benchmark and fuzz target the same shape.
+
+# vw_add_module(<Name> [DEPENDS <vw modules>...] [LIBRARIES <other targets>...])
+# Builds library vw<Name> from src/vw/<Name>/*.cc, installs its headers, and adds the
+# GoogleTest suite in src/vw/<Name>/tests/ when tests are on.
+function(vw_add_module name)
+  cmake_parse_arguments(ARG "" "" "DEPENDS;LIBRARIES;PRIVATE_LIBRARIES" ${ARGN})
+  set(target vw${name})
+  file(GLOB sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/*.cc")
+  file(GLOB headers CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/*.h")
+  add_library(${target} ${sources} ${headers})
+  add_library(VisionWorkbench::${name} ALIAS ${target})
+  set_target_properties(${target} PROPERTIES
+    EXPORT_NAME ${name}
+    VERSION ${PROJECT_VERSION}
+    SOVERSION ${PROJECT_VERSION_MAJOR})
+  target_include_directories(${target} PUBLIC
+    "$<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/src>"
+    "$<BUILD_INTERFACE:${VW_GENERATED_INCLUDE_DIR}>"
+    "$<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>")
+  target_compile_features(${target} PUBLIC cxx_std_20)
+  foreach(dep IN LISTS ARG_DEPENDS)
+    target_link_libraries(${target} PUBLIC vw${dep})
+  endforeach()
+  target_link_libraries(${target} PUBLIC ${ARG_LIBRARIES} PRIVATE ${ARG_PRIVATE_LIBRARIES})
+  install(TARGETS ${target} EXPORT VisionWorkbenchTargets
+    LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
+    ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+    RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+  install(FILES ${headers} DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/vw/${name})
+  set_property(GLOBAL APPEND PROPERTY VW_BUILT_MODULES ${name})
+  set_property(GLOBAL APPEND PROPERTY VW_PUBLIC_HEADERS ${headers})
+  if(VW_BUILD_TESTS AND EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/tests")
+    vw_add_test_suite(${name})
+  endif()
+endfunction()
+
+# vw_add_test_suite(<Module>): one GoogleTest executable, vw<Module>Tests, from tests/*.cc,
+# with a precompiled header, registered test by test with CTest. Tests whose suite name
+# ends in "Concurrency" get the CTest label "concurrency" (run again under ThreadSanitizer).
+function(vw_add_test_suite module)
+  set(target vw${module}Tests)
+  file(GLOB test_sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/tests/*.cc")
+  add_executable(${target} ${test_sources})
+  target_link_libraries(${target} PRIVATE vw${module} GTest::gtest GTest::gtest_main GTest::gmock)
+  target_compile_definitions(${target} PRIVATE
+    VW_TEST_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/tests"
+    VW_TEST_BINARY_DIR="${CMAKE_CURRENT_BINARY_DIR}")
+  target_precompile_headers(${target} PRIVATE <gtest/gtest.h> <string> <vector> <sstream>)
+  gtest_discover_tests(${target}
+    WORKING_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}"
+    DISCOVERY_TIMEOUT 60
+    PROPERTIES LABELS "${module}")
+endfunction()
+
+# vw_add_compile_fail_test(<name> <source> <library target>): the source must compile with
+# -DVW_COMPILE_FAIL_CONTROL and must NOT compile without it, so the test cannot pass merely
+# because the file is broken.
+function(vw_add_compile_fail_test name source lib)
+  set(cmd ${CMAKE_CXX_COMPILER} -std=c++20 -fsyntax-only
+      -I${PROJECT_SOURCE_DIR}/src -I${VW_GENERATED_INCLUDE_DIR} ${source})
+  add_test(NAME ${name}.control COMMAND ${cmd} -DVW_COMPILE_FAIL_CONTROL)
+  add_test(NAME ${name}.rejected COMMAND ${cmd})
+  set_tests_properties(${name}.rejected PROPERTIES WILL_FAIL TRUE LABELS "compile-fail")
+  set_tests_properties(${name}.control PROPERTIES LABELS "compile-fail")
+endfunction()
+
+# vw_add_benchmark(<name> <sources>... LIBRARIES <targets>...)
+function(vw_add_benchmark name)
+  cmake_parse_arguments(ARG "" "" "LIBRARIES" ${ARGN})
+  add_executable(${name} ${ARG_UNPARSED_ARGUMENTS})
+  target_link_libraries(${name} PRIVATE benchmark::benchmark ${ARG_LIBRARIES})
+  target_compile_options(${name} PRIVATE -O3)
+endfunction()
+
+# vw_add_fuzzer(<name> <source> CORPUS <dir> LIBRARIES <targets>...)
+# With VW_BUILD_FUZZERS (clang) it is a libFuzzer binary; otherwise it is built with a small
+# driver and registered as a CTest test that replays the committed corpus.
+function(vw_add_fuzzer name source)
+  cmake_parse_arguments(ARG "" "CORPUS" "LIBRARIES" ${ARGN})
+  if(VW_BUILD_FUZZERS)
+    add_executable(${name} ${source})
+    target_compile_options(${name} PRIVATE -fsanitize=fuzzer)
+    target_link_options(${name} PRIVATE -fsanitize=fuzzer)
+  else()
+    add_executable(${name} ${source} "${PROJECT_SOURCE_DIR}/fuzz/ReplayCorpusMain.cc")
+    if(VW_BUILD_TESTS)
+      add_test(NAME fuzz.${name}.corpus COMMAND ${name} "${ARG_CORPUS}")
+      set_tests_properties(fuzz.${name}.corpus PROPERTIES LABELS "fuzz")
+    endif()
+  endif()
+  target_link_libraries(${name} PRIVATE ${ARG_LIBRARIES})
+endfunction()

@@ -1,0 +1,11 @@
+# Example programs; every one is built, and the tests run them, so they never rot.
+file(GLOB _vw_examples CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/*.cc")
+foreach(source IN LISTS _vw_examples)
+  get_filename_component(name "${source}" NAME_WE)
+  add_executable(${name} ${source})
+  target_link_libraries(${name} PRIVATE VisionWorkbench::vw)
+  if(VW_BUILD_TESTS)
+    add_test(NAME example.${name} COMMAND ${name})
+    set_tests_properties(example.${name} PROPERTIES LABELS "example")
+  endif()
+endforeach()

@@ -1,0 +1,1 @@
+vw_add_module(Core LIBRARIES Threads::Threads)

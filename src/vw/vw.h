@@ -1,0 +1,8 @@
+// Umbrella header of the whole Vision Workbench: every module this install was built with.
+#ifndef VW_VW_H
+#define VW_VW_H
+
+#include <vw/Core.h>
+#include <vw/Math.h>
+
+#endif

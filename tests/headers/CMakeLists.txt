@@ -1,0 +1,18 @@
+# Self-contained-header test: every public header compiles on its own, as the first include
+# of a translation unit.
+get_property(_vw_headers GLOBAL PROPERTY VW_PUBLIC_HEADERS)
+file(GLOB _vw_top "${PROJECT_SOURCE_DIR}/src/vw/*.h")
+list(APPEND _vw_headers ${_vw_top})
+set(_vw_header_sources "")
+foreach(header IN LISTS _vw_headers)
+  file(RELATIVE_PATH rel "${PROJECT_SOURCE_DIR}/src" "${header}")
+  string(MAKE_C_IDENTIFIER "${rel}" id)
+  set(out "${CMAKE_CURRENT_BINARY_DIR}/${id}.cc")
+  file(CONFIGURE OUTPUT "${out}" CONTENT "#include <${rel}>\n#include <${rel}>  // and twice\n")
+  list(APPEND _vw_header_sources "${out}")
+endforeach()
+add_library(vwHeaderSelfContained OBJECT ${_vw_header_sources})
+get_property(_vw_modules GLOBAL PROPERTY VW_BUILT_MODULES)
+foreach(module IN LISTS _vw_modules)
+  target_link_libraries(vwHeaderSelfContained PRIVATE vw${module})
+endforeach()
