@@ -36,8 +36,9 @@ function(vw_add_module name)
 endfunction()
 
 # vw_add_test_suite(<Module>): one GoogleTest executable, vw<Module>Tests, from tests/*.cc,
-# with a precompiled header, registered test by test with CTest. Tests whose suite name
-# ends in "Concurrency" get the CTest label "concurrency" (run again under ThreadSanitizer).
+# with a precompiled header, registered test by test with CTest. The suites whose names end
+# in "Concurrency" are also registered together as <Module>.concurrency, labelled
+# "concurrency": the tsan preset runs just those.
 function(vw_add_test_suite module)
   set(target vw${module}Tests)
   file(GLOB test_sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/tests/*.cc")
@@ -51,6 +52,18 @@ function(vw_add_test_suite module)
     WORKING_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}"
     DISCOVERY_TIMEOUT 60
     PROPERTIES LABELS "${module}")
+  set(has_concurrency_suite FALSE)
+  foreach(source IN LISTS test_sources)
+    file(STRINGS "${source}" hits REGEX "TEST(_F)?\\([A-Za-z0-9_]*Concurrency,")
+    if(hits)
+      set(has_concurrency_suite TRUE)
+    endif()
+  endforeach()
+  if(has_concurrency_suite)
+    add_test(NAME ${module}.concurrency COMMAND ${target} --gtest_filter=*Concurrency.*)
+    set_tests_properties(${module}.concurrency PROPERTIES LABELS "concurrency"
+      WORKING_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}")
+  endif()
 endfunction()
 
 # vw_add_compile_fail_test(<name> <source> <library target>): the source must compile with

@@ -1,0 +1,74 @@
+#!/usr/bin/env bash
+# One command from a fresh Debian machine to a working Vision Workbench:
+#   scripts/setup.sh demo    install dependencies, build (optimized), run the demo
+#   scripts/setup.sh test    install dependencies, build with ASan+UBSan, run every test,
+#                            then rerun the concurrency tests under ThreadSanitizer
+#   scripts/setup.sh fuzz [seconds]   build the libFuzzer targets (clang) and run each one
+#   scripts/setup.sh bench   build optimized and run every benchmark in bench/
+set -euo pipefail
+cd "$(dirname "$0")/.."
+mode=${1:-demo}
+
+# Debian packages, and what each provides (see README.md).
+packages=(
+  cmake ninja-build g++ pkg-config      # build
+  libgtest-dev libgmock-dev             # GoogleTest (tests)
+  libbenchmark-dev libeigen3-dev        # Google Benchmark, Eigen (benchmark peer only)
+  liblapack-dev libopenblas-dev         # LAPACK on OpenBLAS (Math/LinearAlgebra)
+  libboost-program-options-dev          # command-line tools
+  clang libclang-rt-14-dev              # libFuzzer and sanitizer runtimes
+)
+
+install_dependencies() {
+  local missing=()
+  for p in "${packages[@]}"; do
+    dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+  done
+  [ ${#missing[@]} -eq 0 ] && return 0
+  local sudo=""
+  [ "$(id -u)" -ne 0 ] && sudo=sudo
+  echo "== installing: ${missing[*]}"
+  $sudo apt-get update -qq
+  DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq --no-install-recommends "${missing[@]}"
+}
+
+build() {  # build <preset>
+  cmake --preset "$1" > "build-$1.configure.log" 2>&1 || { cat "build-$1.configure.log"; exit 1; }
+  sed -n '/===== Vision Workbench/,/=====$/p' "build-$1.configure.log" | sed 's/^-- //'
+  rm -f "build-$1.configure.log"
+  cmake --build --preset "$1"
+}
+
+install_dependencies
+case "$mode" in
+  demo)
+    build release
+    ./build/release/examples/vw_demo
+    ;;
+  test)
+    build asan
+    ctest --preset asan
+    echo "== concurrency tests under ThreadSanitizer"
+    build tsan
+    ctest --preset tsan
+    ;;
+  fuzz)
+    seconds=${2:-60}
+    build fuzz
+    for fuzzer in build/fuzz/fuzz/fuzz_*; do
+      name=$(basename "$fuzzer"); name=${name#fuzz_}
+      work=$(mktemp -d); cp -r "fuzz/corpus/$name/." "$work/"
+      echo "== $fuzzer for ${seconds}s"
+      "$fuzzer" -max_total_time="$seconds" -print_final_stats=1 "$work"
+      rm -rf "$work"
+    done
+    ;;
+  bench)
+    build release
+    for b in build/release/bench/*/bench_*; do echo "== $b"; "$b" --benchmark_repetitions=5 --benchmark_report_aggregates_only=true; done
+    ;;
+  *)
+    echo "usage: scripts/setup.sh demo|test|fuzz [seconds]|bench" >&2
+    exit 2
+    ;;
+esac
