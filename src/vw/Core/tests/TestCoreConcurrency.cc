@@ -22,10 +22,11 @@
 #include <latch>
 #include <memory>
 #include <random>
-#include <regex>
 #include <set>
 #include <sstream>
+#include <cstdio>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace {
@@ -91,6 +92,27 @@ std::size_t largest(std::vector<PayloadGenerator> const& gens) {
   std::size_t m = 0;
   for (auto const& g : gens) m = std::max(m, g.bytes);
   return m;
+}
+
+bool all_digits(std::string_view s) {
+  return !s.empty() && std::all_of(s.begin(), s.end(), [](char c) { return c >= '0' && c <= '9'; });
+}
+
+// "thread T iter I entry E sum S", exactly as the test writes it; fills t, i, e, sum.
+bool parse_test_line(std::string const& line, int& t, int& i, int& e, unsigned long& sum) {
+  if (std::sscanf(line.c_str(), "thread %d iter %d entry %d sum %lu", &t, &i, &e, &sum) != 4)
+    return false;
+  return line == "thread " + std::to_string(t) + " iter " + std::to_string(i) + " entry " +
+                     std::to_string(e) + " sum " + std::to_string(sum);
+}
+
+// "Cache <verb> entry of size N".
+bool is_cache_line(std::string_view line) {
+  for (std::string_view verb : {"generating", "regenerating", "invalidating"}) {
+    std::string const head = "Cache " + std::string(verb) + " entry of size ";
+    if (line.substr(0, head.size()) == head && all_digits(line.substr(head.size()))) return true;
+  }
+  return false;
 }
 
 std::vector<std::string> split_lines(std::string const& text) {
@@ -159,17 +181,16 @@ TEST(CoreConcurrency, LoggingWhileSharingOneCache) {
   EXPECT_EQ(tracker.live.load(), 0);
 
   // Every line whole and well-formed; every test line present exactly once.
-  std::regex const test_line(R"(thread (\d) iter (\d+) entry (\d+) sum (\d+))");
-  std::regex const cache_line(R"(Cache (generating|regenerating|invalidating) entry of size \d+)");
   std::set<std::pair<int, int>> seen;
   std::size_t cache_lines = 0, other = 0;
   for (std::string const& line : split_lines(text.str())) {
-    std::smatch m;
-    if (std::regex_match(line, m, test_line)) {
-      int const t = std::stoi(m[1]), i = std::stoi(m[2]), e = std::stoi(m[3]);
+    int t = -1, i = -1, e = -1;
+    unsigned long sum = 0;
+    if (parse_test_line(line, t, i, e, sum)) {
+      ASSERT_TRUE(t >= 0 && t < threads && i >= 0 && i < iterations && e >= 0 && e < 100) << line;
       EXPECT_TRUE(seen.insert({t, i}).second) << line;
-      EXPECT_EQ(std::stoul(m[4]), expected_checksum(gens[e])) << line;
-    } else if (std::regex_match(line, cache_line)) {
+      EXPECT_EQ(sum, expected_checksum(gens[e])) << line;
+    } else if (is_cache_line(line)) {
       ++cache_lines;
     } else if (line.rfind("Cache invalidating all ", 0) != 0) {
       ++other;
@@ -269,7 +290,6 @@ TEST(CoreConcurrency, ProgressBarFromManyThreads) {
   std::string const text = out.str();
   ASSERT_FALSE(text.empty());
   ASSERT_EQ(text.back(), '\n');
-  std::regex const segment(R"(\[(\**)(\.*)\] (\d+)%\n?)");
   int last = -1;
   std::size_t segments = 0;
   std::size_t pos = 0;
@@ -278,12 +298,22 @@ TEST(CoreConcurrency, ProgressBarFromManyThreads) {
     std::size_t const next = text.find('\r', pos + 1);
     std::string const piece = text.substr(pos + 1, next == std::string::npos ? std::string::npos
                                                                              : next - pos - 1);
-    std::smatch m;
-    ASSERT_TRUE(std::regex_match(piece, m, segment)) << "\"" << piece << "\"";
-    int const percent = std::stoi(m[3]);
+    // "[" stars dots "] " percent "%", and "\n" after the last one only.
+    std::string_view rest = piece;
+    bool const ends_line = !rest.empty() && rest.back() == '\n';
+    EXPECT_EQ(ends_line, next == std::string::npos) << piece;
+    if (ends_line) rest.remove_suffix(1);
+    ASSERT_TRUE(rest.size() >= 45 && rest.front() == '[' && rest.substr(41, 2) == "] " &&
+                rest.back() == '%') << "\"" << piece << "\"";
+    std::string_view const body = rest.substr(1, 40);
+    std::size_t const stars = body.find_first_not_of('*') == std::string_view::npos
+                                  ? 40 : body.find_first_not_of('*');
+    EXPECT_EQ(body.find_first_not_of('.', stars), std::string_view::npos) << piece;
+    std::string_view const digits = rest.substr(43, rest.size() - 44);
+    ASSERT_TRUE(all_digits(digits)) << piece;
+    int const percent = std::stoi(std::string(digits));
     EXPECT_GT(percent, last);  // never redrawn backwards or twice
-    EXPECT_EQ(m[1].length(), percent * 40 / 100);
-    EXPECT_EQ(m[1].length() + m[2].length(), 40);
+    EXPECT_EQ(stars, static_cast<std::size_t>(percent * 40 / 100));
     last = percent;
     ++segments;
     pos = next == std::string::npos ? text.size() : next;
