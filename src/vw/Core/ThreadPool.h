@@ -87,7 +87,10 @@ namespace detail {
 /// A non-owning reference to a callable taking an index (the body of parallel_for).
 class IndexFunctionRef {
 public:
+  // Constrained so that copying an IndexFunctionRef lvalue picks the copy constructor, not
+  // this one (which would make a reference to the reference).
   template <class F>
+    requires(!std::is_same_v<std::remove_cv_t<F>, IndexFunctionRef>)
   explicit IndexFunctionRef(F& f) noexcept
       : m_object(static_cast<void*>(std::addressof(f))),
         m_call([](void* object, std::size_t i) { std::invoke(*static_cast<F*>(object), i); }) {}
