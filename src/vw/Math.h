@@ -2,4 +2,9 @@
 #ifndef VW_MATH_H
 #define VW_MATH_H
 
-#endif
+#include <vw/Math/BBox.h>
+#include <vw/Math/LinearAlgebra.h>
+#include <vw/Math/Matrix.h>
+#include <vw/Math/Vector.h>
+
+#endif // VW_MATH_H

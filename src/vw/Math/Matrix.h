@@ -216,7 +216,7 @@ namespace detail {
 
 template <class R, std::size_t Rows, std::size_t Cols>
 auto make_matrix(std::size_t rows, std::size_t cols) {
-  if constexpr (Rows != 0 && Cols != 0) return Matrix<R, Rows, Cols>(NoInit{});
+  if constexpr (Rows != 0 && Cols != 0) return Matrix<R, Rows, Cols>();  // see make_vector
   else return Matrix<R>(rows, cols);
 }
 
@@ -674,6 +674,7 @@ auto submatrix(M&& m, std::size_t row, std::size_t col, std::size_t rows, std::s
 
 namespace vw {
 using math::Matrix;
+using math::WritableMatrixLike;
 using math::Matrix2x2;
 using math::Matrix3x3;
 using math::Matrix4x4;

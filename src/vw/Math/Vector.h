@@ -214,9 +214,11 @@ template <class T> auto abs_sqr(T const& x) {
   else return x * x;
 }
 
-/// The result vector of an operation: fixed N when known, else n elements.
+/// The result vector of an operation: fixed N when known, else n elements. (Zeroing a fixed
+/// result costs nothing: the stores are dead once every element is written, and the
+/// optimizer drops them. Leaving it uninitialized only made GCC warn.)
 template <class R, std::size_t N> Vector<R, N> make_vector(std::size_t n) {
-  if constexpr (N != 0) return Vector<R, N>(NoInit{});
+  if constexpr (N != 0) return Vector<R, N>();
   else return Vector<R>(n);
 }
 

@@ -138,6 +138,8 @@ private:
 namespace vw {
 using math::VectorProxy;
 using math::VectorLike;
+using math::WritableVectorLike;
+using math::StridedVector;
 using math::StridedIterator;
 }
 
