@@ -1,0 +1,131 @@
+// The demo that `scripts/setup.sh demo` runs: a tour of what the library does so far, with
+// timings. It grows with every module (image views, file I/O and filters come next).
+#include <vw/Core.h>
+#include <vw/Math.h>
+
+#include <chrono>
+#include <cmath>
+#include <iomanip>
+#include <iostream>
+#include <memory>
+#include <random>
+#include <vector>
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double ms_since(Clock::time_point start) {
+  return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
+}
+
+// A cache generator standing for an expensive block of data (later: an image tile read
+// from disk). Generating it costs a computation; the cache keeps at most a few in memory.
+struct BlockGenerator {
+  using value_type = std::vector<double>;
+  int index;
+  std::size_t size() const { return 1 << 20; }  // bytes
+  std::shared_ptr<value_type> generate() const {
+    auto block = std::make_shared<value_type>(size() / sizeof(double));
+    for (std::size_t i = 0; i < block->size(); ++i) (*block)[i] = std::sin(index + i * 1e-3);
+    return block;
+  }
+};
+
+void demo_settings() {
+  vw::vw_out() << "Vision Workbench " << VW_VERSION_STRING << " demo\n";
+  vw::vw_out() << "  settings from " << vw::vw_settings().config_file()
+               << ": threads = " << vw::Thread::default_num_threads()
+               << ", system cache = " << vw::vw_settings().system_cache_size() / (1 << 20)
+               << " MB\n";
+}
+
+void demo_math() {
+  auto start = Clock::now();
+  // Fit a plane z = a x + b y + c to noisy samples by least squares (LAPACK underneath).
+  std::mt19937 rng(7);
+  std::normal_distribution<double> noise(0.0, 0.01);
+  int const n = 2000;
+  vw::Matrix<double> A(n, 3);
+  vw::Vector<double> z(n);
+  for (int i = 0; i < n; ++i) {
+    double x = (i % 50) * 0.1, y = (i / 50) * 0.1;
+    A(i, 0) = x; A(i, 1) = y; A(i, 2) = 1;
+    z(i) = 0.5 * x - 2.0 * y + 3.0 + noise(rng);
+  }
+  vw::Vector<double> plane = vw::math::least_squares(A, z);
+  vw::Vector<double> singular_values;
+  vw::math::svd(A, singular_values);
+
+  // Rotate a vector and check the rotation is orthonormal.
+  double const t = 0.3;
+  vw::Matrix3x3 R;
+  R(0, 0) = std::cos(t); R(0, 1) = -std::sin(t); R(1, 0) = std::sin(t); R(1, 1) = std::cos(t);
+  R(2, 2) = 1;
+  vw::Vector3 v(1, 2, 3);
+  vw::Vector3 rotated = R * v;
+  vw::Matrix3x3 identity;
+  identity.set_identity();
+  vw::vw_out() << "Math (" << std::fixed << std::setprecision(2) << ms_since(start) << " ms)\n"
+               << std::setprecision(4)
+               << "  least-squares plane through " << n << " noisy points: " << plane
+               << " (true [3](0.5,-2,3))\n"
+               << "  singular values of the design matrix: " << singular_values << "\n"
+               << "  R * " << v << " = " << rotated << ", |R v| - |v| = "
+               << vw::math::norm_2(rotated) - vw::math::norm_2(v)
+               << ", |R^T R - I| = " << vw::math::norm_frobenius(vw::math::transpose(R) * R - identity)
+               << "\n";
+}
+
+void demo_parallel() {
+  std::size_t const count = 64;
+  std::vector<double> partial(count);
+  auto start = Clock::now();
+  vw::TerminalProgressCallback progress("console", "  parallel_for: ");
+  vw::parallel_for(count, [&](std::size_t i) {
+    double s = 0;
+    for (int k = 0; k < 400000; ++k) s += std::sqrt(double(i * 400000 + k));
+    partial[i] = s;
+  }, progress);
+  double total = 0;
+  for (double p : partial) total += p;
+  vw::vw_out() << "Threads: " << count << " tasks on " << vw::Thread::default_num_threads()
+               << " threads in " << std::fixed << std::setprecision(1) << ms_since(start)
+               << " ms, sum of square roots = " << std::setprecision(6) << std::scientific
+               << total << std::defaultfloat << "\n";
+}
+
+void demo_cache() {
+  vw::Cache cache(4 << 20);  // room for four 1 MB blocks
+  std::vector<vw::Cache::Handle<BlockGenerator>> blocks;
+  for (int i = 0; i < 8; ++i) blocks.push_back(cache.insert(BlockGenerator{i}));
+  auto start = Clock::now();
+  double checksum = 0;
+  for (int pass = 0; pass < 3; ++pass)
+    for (int i : {0, 1, 2, 3, 0, 1, 2, 3, 4, 5, 0, 1}) {
+      std::shared_ptr<std::vector<double>> block = blocks[i].get();  // one access
+      checksum += block->front() + block->back();
+    }
+  vw::vw_out() << "Cache: 36 accesses to 8 blocks of 1 MB through a 4 MB cache in "
+               << std::fixed << std::setprecision(2) << ms_since(start) << " ms: "
+               << cache.hits() << " hits, " << cache.misses() << " generations, "
+               << cache.evictions() << " evictions, " << cache.size() / (1 << 20)
+               << " MB held (checksum " << std::setprecision(3) << checksum << ")\n";
+}
+
+} // namespace
+
+int main() {
+  try {
+    auto start = Clock::now();
+    demo_settings();
+    demo_math();
+    demo_parallel();
+    demo_cache();
+    vw::vw_out() << "Done in " << std::fixed << std::setprecision(1) << ms_since(start)
+                 << " ms\n";
+  } catch (vw::Exception const& e) {
+    std::cerr << "vw_demo: " << e.name() << ": " << e.what() << "\n";
+    return 1;
+  }
+  return 0;
+}
