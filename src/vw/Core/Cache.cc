@@ -5,6 +5,7 @@
 #include <vw/Core/Log.h>
 #include <vw/Core/Settings.h>
 
+#include <atomic>
 #include <vector>
 
 namespace vw {
@@ -209,6 +210,11 @@ void Cache::reset_counters() {
 
 Cache& vw_system_cache() {
   static Cache cache(vw_settings().system_cache_size());
+  // Follow later changes of the setting (program or configuration file). The setting is
+  // cheap to read; the cache's lock is taken only when it changed.
+  static std::atomic<std::size_t> applied{cache.max_size()};
+  std::size_t const wanted = vw_settings().system_cache_size();
+  if (applied.exchange(wanted, std::memory_order_relaxed) != wanted) cache.resize(wanted);
   return cache;
 }
 

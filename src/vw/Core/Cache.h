@@ -235,7 +235,8 @@ private:
   std::shared_ptr<detail::CacheCore> m_core;
 };
 
-/// The process-wide cache, sized by vw_settings().system_cache_size() when first used.
+/// The process-wide cache. Its limit is vw_settings().system_cache_size(), re-read at each
+/// call, so a changed setting takes effect at the next use.
 Cache& vw_system_cache();
 /// Another name for vw_system_cache().
 inline Cache& system_cache() { return vw_system_cache(); }

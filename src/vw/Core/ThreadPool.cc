@@ -152,11 +152,13 @@ void parallel_for(std::size_t count, IndexFunctionRef body, ProgressCallback con
   if (num_threads <= 0) num_threads = Thread::default_num_threads();
   auto state = std::make_shared<ParallelFor>(count, body, progress);
 
-  std::size_t const helpers =
+  // Helpers beyond the pool's size could only start once others finished: pointless.
+  std::size_t const wanted =
       count == 0 ? 0 : std::min<std::size_t>(static_cast<std::size_t>(num_threads), count) - 1;
-  if (helpers > 0) {
+  if (wanted > 0) {
     ThreadPool& pool = default_thread_pool();
-    for (std::size_t h = 0; h < helpers; ++h) pool.submit([state] { state->help(); });
+    std::size_t const helpers = std::min<std::size_t>(wanted, static_cast<std::size_t>(pool.size()));
+    for (std::size_t h = 0; h < helpers; ++h) (void)pool.submit([state] { state->help(); });
   }
 
   state->work();

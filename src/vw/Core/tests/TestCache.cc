@@ -356,6 +356,11 @@ TEST(Cache, SystemCacheFollowsSettings) {
   EXPECT_EQ(vw::system_cache().max_size(), vw::vw_settings().system_cache_size());
   auto h = vw::system_cache().insert(IntGenerator{4});
   EXPECT_EQ(*h.get(), 4);
+
+  vw::vw_settings().set_system_cache_size(12345);
+  EXPECT_EQ(vw::system_cache().max_size(), 12345u);
+  vw::vw_settings().set_system_cache_size(0);  // back to the file's value or the default
+  EXPECT_EQ(vw::system_cache().max_size(), vw::vw_settings().system_cache_size());
 }
 
 } // namespace

@@ -177,22 +177,28 @@ TEST(ParallelFor, SerialErrorStopsAtTheFirstThrow) {
 }
 
 TEST(ParallelFor, ParallelErrorIsRethrownAndSkipsTheRest) {
+  // Index 10 throws. Later indices wait until it has (the thread holding index 10 may be
+  // descheduled for a while on a busy machine), then take 1 ms each, so the rest of the 2000
+  // can only all run if the library kept handing out work after the error.
   std::atomic<int> ran{0};
   std::atomic<int> running{0};
-  std::atomic<bool> overlap_after_return{false};
-  EXPECT_THROW(vw::parallel_for(100000, [&](std::size_t i) {
+  std::atomic<bool> thrown{false};
+  EXPECT_THROW(vw::parallel_for(2000, [&](std::size_t i) {
     ++running;
     ++ran;
     if (i == 10) {
       --running;
+      thrown = true;
       vw::vw_throw(vw::MathErr() << "singular");
+    }
+    if (i > 10) {
+      for (int spin = 0; !thrown && spin < 5000; ++spin) vw::Thread::sleep_ms(1);
+      vw::Thread::sleep_ms(1);
     }
     --running;
   }, 4), vw::MathErr);
-  // Every body had returned before the rethrow, and most indices were never started.
-  if (running.load() != 0) overlap_after_return = true;
-  EXPECT_FALSE(overlap_after_return);
-  EXPECT_LT(ran.load(), 100000);
+  EXPECT_EQ(running.load(), 0);  // every body had returned before the rethrow
+  EXPECT_LT(ran.load(), 2000);
 }
 
 // Records what a progress callback was told.
@@ -270,11 +276,16 @@ TEST(ParallelFor, AbortRequestedBeforeStartRunsNothing) {
 TEST(ParallelFor, AbortWithManyThreadsSkipsTheRest) {
   RecordingProgress progress;
   std::atomic<int> ran{0};
-  EXPECT_THROW(vw::parallel_for(100000, [&](std::size_t i) {
+  // As with errors: later indices wait for the abort request, then take 1 ms each.
+  EXPECT_THROW(vw::parallel_for(2000, [&](std::size_t i) {
     ++ran;
     if (i == 100) progress.request_abort();
+    if (i > 100) {
+      for (int spin = 0; !progress.abort_requested() && spin < 5000; ++spin) vw::Thread::sleep_ms(1);
+      vw::Thread::sleep_ms(1);
+    }
   }, progress, 4), vw::Aborted);
-  EXPECT_LT(ran.load(), 100000);
+  EXPECT_LT(ran.load(), 2000);
   EXPECT_GE(ran.load(), 101);
 }
 
