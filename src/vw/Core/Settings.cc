@@ -3,6 +3,8 @@
 #include <vw/Core/ConfigFile.h>
 #include <vw/Core/Exception.h>
 
+#include <algorithm>
+#include <ctime>
 #include <filesystem>
 #include <system_error>
 #include <thread>
@@ -27,9 +29,11 @@ Settings::Settings(std::string config_path)
 Settings::~Settings() = default;
 
 std::int64_t Settings::now_ns() {
-  return std::chrono::duration_cast<std::chrono::nanoseconds>(
-             std::chrono::steady_clock::now().time_since_epoch())
-      .count();
+  // The coarse monotonic clock (a few ms resolution) costs ~5 ns where steady_clock costs
+  // ~40 ns on a VM; vw_out and the thread pool read it on every call.
+  timespec ts{};
+  clock_gettime(CLOCK_MONOTONIC_COARSE, &ts);
+  return std::int64_t(ts.tv_sec) * 1000000000 + ts.tv_nsec;
 }
 
 std::uint64_t Settings::poll_config() {
@@ -75,8 +79,9 @@ int Settings::default_num_threads() {
   poll_config();
   if (int n = m_explicit_threads.load(std::memory_order_relaxed); n > 0) return n;
   if (int n = m_file_threads.load(std::memory_order_relaxed); n > 0) return n;
-  unsigned cores = std::thread::hardware_concurrency();
-  return cores > 0 ? int(cores) : 1;
+  // hardware_concurrency() reads /sys on every call (~10 us): ask once.
+  static int const cores = std::max(1, int(std::thread::hardware_concurrency()));
+  return cores;
 }
 
 void Settings::set_default_num_threads(int num_threads) {
