@@ -6,6 +6,7 @@
 //   [logfile /tmp/vw.log]     a log file and its rules
 //   <level> = <namespace>     a rule; level is a number, a level name or '*'
 //
+// Lines starting with '#' or ';' are comments, as is a '#' after a value.
 // Anything the parser does not understand (malformed lines, unknown keys or sections, bad or
 // absurd numbers) is skipped silently: a typo must never stop a running program.
 #ifndef VW_CORE_CONFIGFILE_H
