@@ -343,8 +343,9 @@ auto operator*(A const& a, B const& b) {
   const std::size_t rows = R ? R : a.rows(), cols = C ? C : b.cols(), inner = K ? K : a.cols();
   for (std::size_t i = 0; i < rows; ++i)
     for (std::size_t j = 0; j < cols; ++j) {
-      Sum acc = 0;
-      for (std::size_t k = 0; k < inner; ++k) acc += a(i, k) * b(k, j);
+      // From the first term (see norm_2_sqr); an empty inner dimension gives 0.
+      Sum acc = inner ? Sum(a(i, 0) * b(0, j)) : Sum(0);
+      for (std::size_t k = 1; k < inner; ++k) acc += a(i, k) * b(k, j);
       r(i, j) = acc;
     }
   return r;
@@ -366,8 +367,8 @@ auto operator*(M const& m, V const& v) {
   auto r = detail::make_vector<Sum, R>(m.rows());
   const std::size_t rows = R ? R : m.rows(), inner = K ? K : m.cols();
   for (std::size_t i = 0; i < rows; ++i) {
-    Sum acc = 0;
-    for (std::size_t k = 0; k < inner; ++k) acc += m(i, k) * v(k);
+    Sum acc = inner ? Sum(m(i, 0) * v(0)) : Sum(0);
+    for (std::size_t k = 1; k < inner; ++k) acc += m(i, k) * v(k);
     r(i) = acc;
   }
   return r;
@@ -389,8 +390,8 @@ auto operator*(V const& v, M const& m) {
   auto r = detail::make_vector<Sum, C>(m.cols());
   const std::size_t cols = C ? C : m.cols(), inner = K ? K : m.rows();
   for (std::size_t j = 0; j < cols; ++j) {
-    Sum acc = 0;
-    for (std::size_t k = 0; k < inner; ++k) acc += v(k) * m(k, j);
+    Sum acc = inner ? Sum(v(0) * m(0, j)) : Sum(0);
+    for (std::size_t k = 1; k < inner; ++k) acc += v(k) * m(k, j);
     r(j) = acc;
   }
   return r;

@@ -391,8 +391,14 @@ template <VectorLike V> auto norm_1(V const& v) {
 }
 /// Sum of |v_i|^2.
 template <VectorLike V> auto norm_2_sqr(V const& v) {
-  decltype(detail::abs_sqr(v(0))) r = 0;
-  for (std::size_t i = 0; i < v.size(); ++i) r += detail::abs_sqr(v(i));
+  using R = decltype(detail::abs_sqr(v(0)));
+  // Sums start from the first term, not from 0: 0.0 + x is not foldable to x (signed
+  // zeros), so starting from 0 would cost an extra add in every fixed-size reduction.
+  constexpr std::size_t N = static_size_v<V>;
+  const std::size_t n = N != 0 ? N : v.size();
+  if (n == 0) return R(0);
+  R r = detail::abs_sqr(v(0));
+  for (std::size_t i = 1; i < n; ++i) r += detail::abs_sqr(v(i));
   return r;
 }
 /// Euclidean length (double for integer vectors).
@@ -433,9 +439,11 @@ template <VectorLike A, VectorLike B>
 auto dot_prod(A const& a, B const& b) {
   detail::check_sizes(a, b, "dot_prod");
   constexpr std::size_t N = detail::common_static_size<A, B>();
-  ProductType_t<vector_value_t<A>, vector_value_t<B>> r = 0;
+  using R = ProductType_t<vector_value_t<A>, vector_value_t<B>>;
   const std::size_t n = N != 0 ? N : a.size();
-  for (std::size_t i = 0; i < n; ++i) r += a(i) * b(i);
+  if (n == 0) return R(0);
+  R r = a(0) * b(0);  // from the first term: see norm_2_sqr
+  for (std::size_t i = 1; i < n; ++i) r += a(i) * b(i);
   return r;
 }
 /// u x v, for 3-vectors only: a fixed size other than 3 does not compile, a dynamic one

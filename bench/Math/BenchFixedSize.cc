@@ -1,0 +1,175 @@
+// Fixed-size vector and matrix kernels (3x3 * vector, 3x3 * 3x3, cross, dot, normalize),
+// each timed over the same 4096 random inputs with vw::Math and with Eigen in one process.
+// After the runs it prints the ratio vw / Eigen of each pair: of the median real times when
+// repeated (--benchmark_repetitions=5), and of the fastest repetitions, which is the steadier
+// figure on a loaded machine (contention only ever adds time).
+#include <vw/Math/Matrix.h>
+#include <vw/Math/Vector.h>
+
+#include <Eigen/Dense>
+#include <benchmark/benchmark.h>
+
+#include <algorithm>
+#include <cstdio>
+#include <map>
+#include <random>
+#include <string>
+#include <vector>
+
+namespace {
+
+constexpr std::size_t kCount = 4096;
+
+// The same numbers in both libraries' types.
+struct Inputs {
+  std::vector<vw::Matrix3x3> vm, vm2;
+  std::vector<vw::Vector3> vv, vv2;
+  std::vector<Eigen::Matrix3d> em, em2;
+  std::vector<Eigen::Vector3d> ev, ev2;
+  Inputs() {
+    std::mt19937 rng(42);
+    std::uniform_real_distribution<double> u(-1, 1);
+    for (std::size_t n = 0; n < kCount; ++n) {
+      vw::Matrix3x3 a, b;
+      Eigen::Matrix3d ea, eb;
+      for (int i = 0; i < 3; ++i)
+        for (int j = 0; j < 3; ++j) {
+          ea(i, j) = a(i, j) = u(rng);
+          eb(i, j) = b(i, j) = u(rng);
+        }
+      vm.push_back(a), vm2.push_back(b), em.push_back(ea), em2.push_back(eb);
+      vw::Vector3 x(u(rng), u(rng), u(rng)), y(u(rng), u(rng), u(rng));
+      vv.push_back(x), vv2.push_back(y);
+      ev.emplace_back(x(0), x(1), x(2)), ev2.emplace_back(y(0), y(1), y(2));
+    }
+  }
+};
+Inputs const& inputs() {
+  static Inputs in;
+  return in;
+}
+
+// Runs `op(i)` for every input index once per benchmark iteration.
+template <class Out, class Op> void run(benchmark::State& state, std::vector<Out>& out, Op op) {
+  out.resize(kCount);
+  for (auto _ : state) {
+    for (std::size_t i = 0; i < kCount; ++i) out[i] = op(i);
+    benchmark::DoNotOptimize(out.data());
+    benchmark::ClobberMemory();
+  }
+  state.SetItemsProcessed(state.iterations() * kCount);
+}
+
+void vw_mat_vec(benchmark::State& s) {
+  auto const& in = inputs();
+  std::vector<vw::Vector3> out;
+  run(s, out, [&](std::size_t i) { return in.vm[i] * in.vv[i]; });
+}
+void eigen_mat_vec(benchmark::State& s) {
+  auto const& in = inputs();
+  std::vector<Eigen::Vector3d> out;
+  run(s, out, [&](std::size_t i) -> Eigen::Vector3d { return in.em[i] * in.ev[i]; });
+}
+void vw_mat_mat(benchmark::State& s) {
+  auto const& in = inputs();
+  std::vector<vw::Matrix3x3> out;
+  run(s, out, [&](std::size_t i) { return in.vm[i] * in.vm2[i]; });
+}
+void eigen_mat_mat(benchmark::State& s) {
+  auto const& in = inputs();
+  std::vector<Eigen::Matrix3d> out;
+  run(s, out, [&](std::size_t i) -> Eigen::Matrix3d { return in.em[i] * in.em2[i]; });
+}
+void vw_cross(benchmark::State& s) {
+  auto const& in = inputs();
+  std::vector<vw::Vector3> out;
+  run(s, out, [&](std::size_t i) { return vw::cross_prod(in.vv[i], in.vv2[i]); });
+}
+void eigen_cross(benchmark::State& s) {
+  auto const& in = inputs();
+  std::vector<Eigen::Vector3d> out;
+  run(s, out, [&](std::size_t i) -> Eigen::Vector3d { return in.ev[i].cross(in.ev2[i]); });
+}
+void vw_dot(benchmark::State& s) {
+  auto const& in = inputs();
+  std::vector<double> out;
+  run(s, out, [&](std::size_t i) { return vw::dot_prod(in.vv[i], in.vv2[i]); });
+}
+void eigen_dot(benchmark::State& s) {
+  auto const& in = inputs();
+  std::vector<double> out;
+  run(s, out, [&](std::size_t i) { return in.ev[i].dot(in.ev2[i]); });
+}
+void vw_normalize(benchmark::State& s) {
+  auto const& in = inputs();
+  std::vector<vw::Vector3> out;
+  run(s, out, [&](std::size_t i) { return vw::normalize(in.vv[i]); });
+}
+void eigen_normalize(benchmark::State& s) {
+  auto const& in = inputs();
+  std::vector<Eigen::Vector3d> out;
+  run(s, out, [&](std::size_t i) -> Eigen::Vector3d { return in.ev[i].normalized(); });
+}
+
+// Console output as usual, and the real time per benchmark name kept for the ratio table:
+// the median aggregate when repetitions are on, else the single run.
+class RatioReporter : public benchmark::ConsoleReporter {
+public:
+  void ReportRuns(std::vector<Run> const& runs) override {
+    ConsoleReporter::ReportRuns(runs);
+    for (auto const& r : runs) {
+      const std::string name = r.run_name.function_name;
+      if (r.run_type == Run::RT_Aggregate && r.aggregate_name == "median")
+        median[name] = r.GetAdjustedRealTime();
+      else if (r.run_type == Run::RT_Aggregate && r.aggregate_name == "min")
+        fastest[name] = r.GetAdjustedRealTime();
+      else if (r.run_type == Run::RT_Iteration)
+        single[name] = r.GetAdjustedRealTime();
+    }
+  }
+  double time(std::string const& name) const { return find(median, name); }
+  double min_time(std::string const& name) const { return find(fastest, name); }
+  std::map<std::string, double> median, fastest, single;
+
+private:
+  double find(std::map<std::string, double> const& m, std::string const& name) const {
+    if (auto it = m.find(name); it != m.end()) return it->second;
+    if (auto it = single.find(name); it != single.end()) return it->second;
+    return 0;
+  }
+};
+
+} // namespace
+
+int main(int argc, char** argv) {
+  char const* ops[] = {"mat3_vec", "mat3_mat3", "cross", "dot", "normalize"};
+  void (*vw_fns[])(benchmark::State&) = {vw_mat_vec, vw_mat_mat, vw_cross, vw_dot, vw_normalize};
+  void (*eigen_fns[])(benchmark::State&) = {eigen_mat_vec, eigen_mat_mat, eigen_cross, eigen_dot,
+                                            eigen_normalize};
+  auto fastest = [](std::vector<double> const& v) {
+    return v.empty() ? 0.0 : *std::min_element(v.begin(), v.end());
+  };
+  for (int k = 0; k < 5; ++k) {
+    benchmark::RegisterBenchmark((std::string("vw/") + ops[k]).c_str(), vw_fns[k])
+        ->ComputeStatistics("min", fastest);
+    benchmark::RegisterBenchmark((std::string("eigen/") + ops[k]).c_str(), eigen_fns[k])
+        ->ComputeStatistics("min", fastest);
+  }
+  benchmark::Initialize(&argc, argv);
+  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+  RatioReporter reporter;
+  benchmark::RunSpecifiedBenchmarks(&reporter);
+  benchmark::Shutdown();
+
+  std::printf("\n%-10s %12s %12s %7s %12s %12s %9s   (ns per %zu operations)\n", "op",
+              "vw_ns", "eigen_ns", "ratio", "vw_min_ns", "eigen_min_ns", "min_ratio", kCount);
+  for (char const* op : ops) {
+    const std::string vn = std::string("vw/") + op, en = std::string("eigen/") + op;
+    const double v = reporter.time(vn), e = reporter.time(en);
+    const double vmin = reporter.min_time(vn), emin = reporter.min_time(en);
+    if (v == 0 || e == 0) continue;
+    std::printf("%-10s %12.1f %12.1f %7.3f %12.1f %12.1f %9.3f\n", op, v, e, v / e, vmin, emin,
+                vmin / emin);
+  }
+  return 0;
+}
