@@ -21,3 +21,8 @@ if(VW_DEBUG_LEVEL STREQUAL "")
 else()
   set(VW_DEBUG_LEVEL_DEFINE "#ifndef VW_DEBUG_LEVEL\n#define VW_DEBUG_LEVEL ${VW_DEBUG_LEVEL}\n#endif")
 endif()
+
+# Fuzz builds instrument every library for coverage, not only the fuzz executables.
+if(VW_BUILD_FUZZERS)
+  add_compile_options(-fsanitize=fuzzer-no-link)
+endif()

@@ -51,7 +51,8 @@ function(vw_add_test_suite module)
   gtest_discover_tests(${target}
     WORKING_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}"
     DISCOVERY_TIMEOUT 60
-    PROPERTIES LABELS "${module}")
+    PROPERTIES LABELS "${module}"
+               ENVIRONMENT "VW_CONFIG_FILE=${CMAKE_CURRENT_BINARY_DIR}/no-vwrc-in-tests")
   set(has_concurrency_suite FALSE)
   foreach(source IN LISTS test_sources)
     file(STRINGS "${source}" hits REGEX "TEST(_F)?\\([A-Za-z0-9_]*Concurrency,")
@@ -62,6 +63,7 @@ function(vw_add_test_suite module)
   if(has_concurrency_suite)
     add_test(NAME ${module}.concurrency COMMAND ${target} --gtest_filter=*Concurrency.*)
     set_tests_properties(${module}.concurrency PROPERTIES LABELS "concurrency"
+      ENVIRONMENT "VW_CONFIG_FILE=${CMAKE_CURRENT_BINARY_DIR}/no-vwrc-in-tests"
       WORKING_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}")
   endif()
 endfunction()

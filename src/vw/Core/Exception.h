@@ -14,7 +14,6 @@
 #include <concepts>
 #include <exception>
 #include <sstream>
-#include <source_location>
 #include <string>
 #include <string_view>
 #include <type_traits>
@@ -29,6 +28,28 @@
 
 namespace vw {
 
+/// Where an error was raised. std::source_location without its portability gap: clang 14 with
+/// libstdc++ 12 (Debian 12's fuzzing compiler) cannot build std::source_location::current().
+class SourceLocation {
+public:
+  static constexpr SourceLocation current(const char* file = __builtin_FILE(),
+                                          unsigned line = __builtin_LINE(),
+                                          const char* function = __builtin_FUNCTION()) noexcept {
+    return SourceLocation(file, line, function);
+  }
+  constexpr SourceLocation() noexcept = default;
+  constexpr const char* file_name() const noexcept { return m_file; }
+  constexpr unsigned line() const noexcept { return m_line; }
+  constexpr const char* function_name() const noexcept { return m_function; }
+
+private:
+  constexpr SourceLocation(const char* file, unsigned line, const char* function) noexcept
+      : m_file(file), m_line(line), m_function(function) {}
+  const char* m_file = "";
+  unsigned m_line = 0;
+  const char* m_function = "";
+};
+
 /// Base of every Vision Workbench error. Usable on its own (`vw_throw(Exception() << ...)`).
 class Exception : public std::exception {
 public:
@@ -42,8 +63,8 @@ public:
   void append(std::string_view text) { m_message.append(text); }
 
   /// Where vw_throw raised it (empty file name when thrown another way).
-  std::source_location const& where() const noexcept { return m_where; }
-  void set_where(std::source_location where) noexcept { m_where = where; }
+  SourceLocation const& where() const noexcept { return m_where; }
+  void set_where(SourceLocation where) noexcept { m_where = where; }
 
   /// The error's type name, for messages ("vw::IOErr").
   virtual const char* name() const noexcept { return "vw::Exception"; }
@@ -52,7 +73,7 @@ public:
 
 private:
   std::string m_message;
-  std::source_location m_where{};
+  SourceLocation m_where{};
 };
 
 /// Streams a value into an exception's message and returns the exception with its own type.
@@ -107,7 +128,7 @@ namespace detail {
 /// Raises `e` through the current ExceptionHandler, recording the call site.
 template <class E>
   requires std::derived_from<std::remove_cvref_t<E>, Exception>
-[[noreturn]] void vw_throw(E&& e, std::source_location where = std::source_location::current()) {
+[[noreturn]] void vw_throw(E&& e, SourceLocation where = SourceLocation::current()) {
   std::remove_cvref_t<E> copy(std::forward<E>(e));
   copy.set_where(where);
   detail::dispatch_exception(copy);
