@@ -13,6 +13,7 @@ public:
   [[noreturn]] void handle(Exception const& e) const override {
 #if VW_ENABLE_EXCEPTIONS
     e.default_throw();
+    std::abort();  // not reached: GCC does not see [[noreturn]] through a virtual call
 #else
     std::fprintf(stderr, "Fatal error (%s): %s\n", e.name(), e.what());
     std::abort();
