@@ -12,20 +12,35 @@
 #include <algorithm>
 #include <cstdio>
 #include <map>
+#include <new>
 #include <random>
 #include <string>
 #include <vector>
 
 namespace {
 
+// Every array starts on a 64-byte boundary, so neither library gets luckier cache-line
+// splits than the other from where malloc happened to put its data.
+template <class T> struct Aligned64 {
+  using value_type = T;
+  Aligned64() = default;
+  template <class U> Aligned64(Aligned64<U> const&) noexcept {}
+  T* allocate(std::size_t n) {
+    return static_cast<T*>(::operator new(n * sizeof(T), std::align_val_t(64)));
+  }
+  void deallocate(T* p, std::size_t) noexcept { ::operator delete(p, std::align_val_t(64)); }
+  friend bool operator==(Aligned64, Aligned64) { return true; }
+};
+template <class T> using Array = std::vector<T, Aligned64<T>>;
+
 constexpr std::size_t kCount = 4096;
 
 // The same numbers in both libraries' types.
 struct Inputs {
-  std::vector<vw::Matrix3x3> vm, vm2;
-  std::vector<vw::Vector3> vv, vv2;
-  std::vector<Eigen::Matrix3d> em, em2;
-  std::vector<Eigen::Vector3d> ev, ev2;
+  Array<vw::Matrix3x3> vm, vm2;
+  Array<vw::Vector3> vv, vv2;
+  Array<Eigen::Matrix3d> em, em2;
+  Array<Eigen::Vector3d> ev, ev2;
   Inputs() {
     std::mt19937 rng(42);
     std::uniform_real_distribution<double> u(-1, 1);
@@ -50,7 +65,7 @@ Inputs const& inputs() {
 }
 
 // Runs `op(i)` for every input index once per benchmark iteration.
-template <class Out, class Op> void run(benchmark::State& state, std::vector<Out>& out, Op op) {
+template <class Out, class Op> void run(benchmark::State& state, Array<Out>& out, Op op) {
   out.resize(kCount);
   for (auto _ : state) {
     for (std::size_t i = 0; i < kCount; ++i) out[i] = op(i);
@@ -62,52 +77,52 @@ template <class Out, class Op> void run(benchmark::State& state, std::vector<Out
 
 void vw_mat_vec(benchmark::State& s) {
   auto const& in = inputs();
-  std::vector<vw::Vector3> out;
+  Array<vw::Vector3> out;
   run(s, out, [&](std::size_t i) { return in.vm[i] * in.vv[i]; });
 }
 void eigen_mat_vec(benchmark::State& s) {
   auto const& in = inputs();
-  std::vector<Eigen::Vector3d> out;
+  Array<Eigen::Vector3d> out;
   run(s, out, [&](std::size_t i) -> Eigen::Vector3d { return in.em[i] * in.ev[i]; });
 }
 void vw_mat_mat(benchmark::State& s) {
   auto const& in = inputs();
-  std::vector<vw::Matrix3x3> out;
+  Array<vw::Matrix3x3> out;
   run(s, out, [&](std::size_t i) { return in.vm[i] * in.vm2[i]; });
 }
 void eigen_mat_mat(benchmark::State& s) {
   auto const& in = inputs();
-  std::vector<Eigen::Matrix3d> out;
+  Array<Eigen::Matrix3d> out;
   run(s, out, [&](std::size_t i) -> Eigen::Matrix3d { return in.em[i] * in.em2[i]; });
 }
 void vw_cross(benchmark::State& s) {
   auto const& in = inputs();
-  std::vector<vw::Vector3> out;
+  Array<vw::Vector3> out;
   run(s, out, [&](std::size_t i) { return vw::cross_prod(in.vv[i], in.vv2[i]); });
 }
 void eigen_cross(benchmark::State& s) {
   auto const& in = inputs();
-  std::vector<Eigen::Vector3d> out;
+  Array<Eigen::Vector3d> out;
   run(s, out, [&](std::size_t i) -> Eigen::Vector3d { return in.ev[i].cross(in.ev2[i]); });
 }
 void vw_dot(benchmark::State& s) {
   auto const& in = inputs();
-  std::vector<double> out;
+  Array<double> out;
   run(s, out, [&](std::size_t i) { return vw::dot_prod(in.vv[i], in.vv2[i]); });
 }
 void eigen_dot(benchmark::State& s) {
   auto const& in = inputs();
-  std::vector<double> out;
+  Array<double> out;
   run(s, out, [&](std::size_t i) { return in.ev[i].dot(in.ev2[i]); });
 }
 void vw_normalize(benchmark::State& s) {
   auto const& in = inputs();
-  std::vector<vw::Vector3> out;
+  Array<vw::Vector3> out;
   run(s, out, [&](std::size_t i) { return vw::normalize(in.vv[i]); });
 }
 void eigen_normalize(benchmark::State& s) {
   auto const& in = inputs();
-  std::vector<Eigen::Vector3d> out;
+  Array<Eigen::Vector3d> out;
   run(s, out, [&](std::size_t i) -> Eigen::Vector3d { return in.ev[i].normalized(); });
 }
 
