@@ -1,0 +1,1 @@
+vw_add_module(Image DEPENDS Math)

@@ -1,0 +1,99 @@
+// The rasterizer: evaluates a view into a writable one, row span by row span, and in tiles
+// in parallel on the Core thread pool. Every assignment of a view goes through here.
+//
+//   rasterize(src, dest, bbox)      dest(i, j, p) = src(bbox.min.x + i, bbox.min.y + j, p)
+//   rasterize(src, dest)            the whole of src into a dest of the same size
+//   rasterize_parallel(src, dest, options)
+//                                   the same in tiles: each tile asks src.prerasterize(tile)
+//                                   for what it reads (a filter materializes its padded
+//                                   input there), then runs the row loops on it
+// Results are identical for any thread count and tile size.
+#ifndef VW_IMAGE_RASTERIZE_H
+#define VW_IMAGE_RASTERIZE_H
+
+#include <vw/Core/Exception.h>
+#include <vw/Core/Progress.h>
+#include <vw/Core/Thread.h>
+#include <vw/Core/ThreadPool.h>
+#include <vw/Image/ImageViewBase.h>
+
+#include <algorithm>
+#include <cstddef>
+#include <type_traits>
+
+namespace vw {
+
+/// How rasterize_parallel splits and runs the work.
+struct RasterizeOptions {
+  int num_threads = 0;          ///< 0: Thread::default_num_threads()
+  int32 tile_rows = 0;          ///< rows per tile; 0: about 64K pixels per tile
+  ProgressCallback const* progress = nullptr;  ///< told the fraction of tiles done
+};
+
+namespace detail {
+
+/// The inner loops: dest(dx + i, dy + j, p) = src(bbox.min.x + i, bbox.min.y + j, p). Rows
+/// are fetched once per row and indexed per pixel, so memory rows become raw pointer loops.
+template <class SrcT, class DestT>
+void rasterize_rows(SrcT const& src, DestT const& dest, BBox2i const& bbox, int32 dx, int32 dy) {
+  using DestPixel = typename std::remove_cvref_t<DestT>::pixel_type;
+  int32 const x0 = bbox.min().x(), y0 = bbox.min().y();
+  int32 const width = bbox.width(), height = bbox.height();
+  int32 const planes = dest.planes();
+  for (int32 p = 0; p < planes; ++p) {
+    for (int32 j = 0; j < height; ++j) {
+      auto const in = src.row(y0 + j, p);
+      auto const out = dest.row(dy + j, p);
+      for (int32 i = 0; i < width; ++i)
+        out[dx + i] = convert_pixel_for_assignment<DestPixel>(in[x0 + i]);
+    }
+  }
+}
+
+inline void check_rasterize_sizes(int32 src_planes, BBox2i const& bbox, int32 cols, int32 rows,
+                                  int32 planes) {
+  if (bbox.width() != cols || bbox.height() != rows || src_planes != planes)
+    vw_throw(ArgumentErr() << "rasterize: a " << bbox.width() << "x" << bbox.height() << "x"
+                           << src_planes << " region into a " << cols << "x" << rows << "x"
+                           << planes << " destination");
+}
+
+} // namespace detail
+
+/// Writes the bbox region of src into dest, which must be bbox-sized. src must be readable
+/// over bbox as it is (call src.prerasterize(bbox) first for views that need it).
+template <class SrcT, class DestT> void rasterize(SrcT const& src, DestT const& dest, BBox2i const& bbox) {
+  detail::check_rasterize_sizes(src.planes(), bbox, dest.cols(), dest.rows(), dest.planes());
+  detail::rasterize_rows(src, dest, bbox, 0, 0);
+}
+
+template <class SrcT, class DestT> void rasterize(SrcT const& src, DestT const& dest) {
+  BBox2i const bbox(0, 0, src.cols(), src.rows());
+  rasterize(src.prerasterize(bbox), dest, bbox);
+}
+
+/// Rasterizes all of src into the same-sized dest, in bands of rows run in parallel.
+template <class SrcT, class DestT>
+void rasterize_parallel(SrcT const& src, DestT const& dest, RasterizeOptions const& options = {}) {
+  int32 const cols = src.cols(), rows = src.rows();
+  detail::check_rasterize_sizes(src.planes(), BBox2i(0, 0, cols, rows), dest.cols(), dest.rows(),
+                                dest.planes());
+  if (cols == 0 || rows == 0 || src.planes() == 0) {
+    if (options.progress) options.progress->report_finished();
+    return;
+  }
+  int32 tile_rows = options.tile_rows > 0 ? options.tile_rows : std::max<int32>(1, 65536 / cols);
+  tile_rows = std::min(tile_rows, rows);
+  std::size_t const tiles = std::size_t((rows + tile_rows - 1) / tile_rows);
+  auto body = [&](std::size_t t) {
+    int32 const y = int32(t) * tile_rows;
+    BBox2i const tile(0, y, cols, std::min(tile_rows, rows - y));
+    detail::rasterize_rows(src.prerasterize(tile), dest, tile, 0, y);
+  };
+  if (options.progress) parallel_for(tiles, body, *options.progress, options.num_threads);
+  else parallel_for(tiles, body, options.num_threads);
+}
+
+} // namespace vw
+
+#endif // VW_IMAGE_RASTERIZE_H

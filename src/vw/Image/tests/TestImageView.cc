@@ -1,0 +1,117 @@
+// Tests of <vw/Image/ImageView.h>, <vw/Image/PerPixelViews.h> and <vw/Image/Rasterize.h>.
+#include <vw/Image/ImageView.h>
+#include <vw/Image/PerPixelViews.h>
+#include <vw/Image/Rasterize.h>
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <numeric>
+
+namespace {
+using namespace vw;
+
+ImageView<float> ramp(int32 cols, int32 rows, int32 planes = 1) {
+  ImageView<float> im(cols, rows, planes);
+  std::iota(im.begin(), im.end(), 0.0f);
+  return im;
+}
+
+TEST(ImageView, SizeZeroInitAndIndexing) {
+  ImageView<float> empty;
+  EXPECT_EQ(empty.cols(), 0);
+  EXPECT_EQ(empty.rows(), 0);
+  ImageView<int> im(320, 240);
+  EXPECT_EQ(im.cols(), 320);
+  EXPECT_EQ(im.rows(), 240);
+  EXPECT_EQ(im.planes(), 1);
+  EXPECT_TRUE(std::all_of(im.begin(), im.end(), [](int v) { return v == 0; }));
+  im(3, 4) = 7;
+  EXPECT_EQ(im.data()[4 * 320 + 3], 7);
+  ImageView<float> planes = ramp(4, 3, 2);
+  EXPECT_EQ(planes(1, 2, 1), 12 + 2 * 4 + 1);
+  EXPECT_EQ(planes.end() - planes.begin(), 24);
+}
+
+TEST(ImageView, CopiesAreShallowSetSizeIsDestructive) {
+  ImageView<float> a = ramp(4, 4);
+  ImageView<float> b = a;
+  b(0, 0) = 42;
+  EXPECT_EQ(a(0, 0), 42);
+  EXPECT_FALSE(a.unique());
+  float* before = a.data();
+  a.set_size(4, 4);
+  EXPECT_EQ(a.data(), before) << "same size must not reallocate";
+  a.set_size(8, 2);
+  EXPECT_NE(a.data(), before);
+  EXPECT_EQ(a(7, 1), 0);
+  EXPECT_EQ(b(0, 0), 42) << "the other view keeps the old pixels";
+  EXPECT_THROW(a.set_size(-1, 2), ArgumentErr);
+  EXPECT_THROW(a.set_size(1 << 30, 1 << 30, 1 << 10), ArgumentErr);
+}
+
+TEST(ImageView, AssignmentFromAViewRasterizesAndReusesMemory) {
+  ImageView<float> a = ramp(300, 200);
+  ImageView<double> out;
+  out = per_pixel_filter(a, [](float v) { return 2.0 * v + 1; });
+  ASSERT_EQ(out.cols(), 300);
+  ASSERT_EQ(out.rows(), 200);
+  EXPECT_DOUBLE_EQ(out(5, 7), 2.0 * (7 * 300 + 5) + 1);
+  double* memory = out.data();
+  out = binary_per_pixel_filter(a, a, [](float x, float y) { return double(x) * y; });
+  EXPECT_EQ(out.data(), memory);
+  EXPECT_DOUBLE_EQ(out(299, 199), double(59999) * 59999);
+}
+
+TEST(ImageView, StridedViewWritesThroughAndRejectsWrongSizes) {
+  ImageView<float> big(10, 10);
+  ImageView<float> small = ramp(3, 2);
+  StridedView<float> window(big.buffer(), &big(4, 5), 3, 2, 1, 1, big.rstride(), big.pstride());
+  window = small;
+  EXPECT_EQ(big(4, 5), 0);
+  EXPECT_EQ(big(6, 6), 5);
+  EXPECT_EQ(big(3, 5), 0);
+  EXPECT_THROW(window = ramp(2, 2), ArgumentErr);
+  StridedView<float> whole = big;
+  EXPECT_EQ(whole(6, 6), 5);
+}
+
+TEST(ImageView, BinaryViewsCheckSizes) {
+  EXPECT_THROW(binary_per_pixel_filter(ramp(3, 3), ramp(3, 4), std::plus<>()), ArgumentErr);
+}
+
+TEST(Rasterize, RegionIntoDestination) {
+  ImageView<float> a = ramp(8, 8);
+  ImageView<float> dest(3, 2);
+  rasterize(a, dest, BBox2i(2, 5, 3, 2));
+  EXPECT_EQ(dest(0, 0), 5 * 8 + 2);
+  EXPECT_EQ(dest(2, 1), 6 * 8 + 4);
+  EXPECT_THROW(rasterize(a, dest, BBox2i(0, 0, 3, 3)), ArgumentErr);
+}
+
+TEST(Rasterize, TiledParallelEqualsSerialForAnyTilingAndThreads) {
+  ImageView<float> a = ramp(257, 131, 2);
+  auto view = per_pixel_filter(a, [](float v) { return v * 0.5f - 3; });
+  ImageView<float> reference(257, 131, 2);
+  rasterize(view, reference);
+  for (int threads : {1, 2, 3}) {
+    for (int32 tile_rows : {1, 7, 64, 1000}) {
+      ImageView<float> out(257, 131, 2);
+      rasterize_parallel(view, out, {threads, tile_rows, nullptr});
+      EXPECT_TRUE(std::equal(out.begin(), out.end(), reference.begin()))
+          << threads << " threads, " << tile_rows << " rows per tile";
+    }
+  }
+}
+
+TEST(Rasterize, ReportsProgress) {
+  struct Counting : ProgressCallback {
+    mutable double last = -1;
+    void report_progress(double f) const override { last = f; }
+  } progress;
+  ImageView<float> a = ramp(64, 64), out(64, 64);
+  rasterize_parallel(a, out, {2, 4, &progress});
+  EXPECT_DOUBLE_EQ(progress.last, 1.0);
+}
+
+} // namespace
