@@ -67,7 +67,9 @@ template <class A, class R>
 concept AssignableResult = std::is_same_v<PixelChannelCast_t<R, PixelChannelType_t<A>>, A>;
 
 template <class X, class Y> constexpr bool channel_equal(X const& x, Y const& y) {
-  if constexpr (std::is_integral_v<X> && std::is_integral_v<Y>) return std::cmp_equal(x, y);
+  if constexpr (std::is_integral_v<X> && std::is_integral_v<Y> && !std::is_same_v<X, bool> &&
+                !std::is_same_v<Y, bool> && std::is_signed_v<X> != std::is_signed_v<Y>)
+    return std::cmp_equal(x, y);
   else return x == y;
 }
 

@@ -59,10 +59,15 @@ public:
     for (std::size_t i = 0; i < N; ++i) m_ch[i] = static_cast<T>(other[i]);
   }
 
-  /// Another color family: implicit when the channel type is the same.
+  /// Another color family: implicit when the channel type is the same, else explicit.
+  /// (Two constructors rather than explicit(bool): GCC 12 loses explicit(bool) on
+  /// inherited constructors.)
   template <class Src>
-    requires ColorConvertible<Src, PixelT<T>>
-  constexpr explicit(!std::is_same_v<PixelChannelType_t<Src>, T>) ColorPixelBase(Src const& src)
+    requires ColorConvertible<Src, PixelT<T>> && std::is_same_v<PixelChannelType_t<Src>, T>
+  constexpr ColorPixelBase(Src const& src) : ColorPixelBase(convert_pixel<PixelT<T>>(src)) {}
+  template <class Src>
+    requires ColorConvertible<Src, PixelT<T>> && (!std::is_same_v<PixelChannelType_t<Src>, T>)
+  constexpr explicit ColorPixelBase(Src const& src)
       : ColorPixelBase(convert_pixel<PixelT<T>>(src)) {}
 
 protected:

@@ -8,6 +8,7 @@
 #include <vw/Image/PixelColor.h>
 #include <vw/Image/PixelConvert.h>
 #include <vw/Image/PixelMask.h>
+#include <vw/Image/PixelMath.h>
 #include <vw/Image/PixelTypeInfo.h>
 
 #endif // VW_IMAGE_PIXEL_TYPES_H
