@@ -35,37 +35,43 @@ function(vw_add_module name)
   endif()
 endfunction()
 
-# vw_add_test_suite(<Module>): one GoogleTest executable, vw<Module>Tests, from tests/*.cc,
-# with a precompiled header, registered test by test with CTest. The suites whose names end
-# in "Concurrency" are also registered together as <Module>.concurrency, labelled
-# "concurrency": the tsan preset runs just those.
+# vw_add_test_suite(<Module>): one GoogleTest executable per file of tests/ (so a test file
+# builds and links on its own), vw<Module>_<File>, all sharing one precompiled header, and
+# the umbrella target vw<Module>Tests that builds them all. Tests are registered one by one
+# with CTest. Files holding suites whose names end in "Concurrency" also register those
+# suites as one test labelled "concurrency": the tsan preset runs just those.
 function(vw_add_test_suite module)
-  set(target vw${module}Tests)
   file(GLOB test_sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/tests/*.cc")
-  add_executable(${target} ${test_sources})
-  target_link_libraries(${target} PRIVATE vw${module} GTest::gtest GTest::gtest_main GTest::gmock)
-  target_compile_definitions(${target} PRIVATE
-    VW_TEST_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/tests"
-    VW_TEST_BINARY_DIR="${CMAKE_CURRENT_BINARY_DIR}")
-  target_precompile_headers(${target} PRIVATE <gtest/gtest.h> <string> <vector> <sstream>)
-  gtest_discover_tests(${target}
-    WORKING_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}"
-    DISCOVERY_TIMEOUT 60
-    PROPERTIES LABELS "${module}"
-               ENVIRONMENT "VW_CONFIG_FILE=${CMAKE_CURRENT_BINARY_DIR}/no-vwrc-in-tests")
-  set(has_concurrency_suite FALSE)
+  add_custom_target(vw${module}Tests)
+  set(pch_owner "")
   foreach(source IN LISTS test_sources)
+    get_filename_component(stem "${source}" NAME_WE)
+    set(target vw${module}_${stem})
+    add_executable(${target} ${source})
+    add_dependencies(vw${module}Tests ${target})
+    target_link_libraries(${target} PRIVATE vw${module} GTest::gtest GTest::gtest_main GTest::gmock)
+    target_compile_definitions(${target} PRIVATE
+      VW_TEST_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/tests"
+      VW_TEST_BINARY_DIR="${CMAKE_CURRENT_BINARY_DIR}")
+    if(pch_owner)
+      target_precompile_headers(${target} REUSE_FROM ${pch_owner})
+    else()
+      target_precompile_headers(${target} PRIVATE <gtest/gtest.h> <string> <vector> <sstream>)
+      set(pch_owner ${target})
+    endif()
+    gtest_discover_tests(${target}
+      WORKING_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}"
+      DISCOVERY_TIMEOUT 60
+      PROPERTIES LABELS "${module}"
+                 ENVIRONMENT "VW_CONFIG_FILE=${CMAKE_CURRENT_BINARY_DIR}/no-vwrc-in-tests")
     file(STRINGS "${source}" hits REGEX "TEST(_F)?\\([A-Za-z0-9_]*Concurrency,")
     if(hits)
-      set(has_concurrency_suite TRUE)
+      add_test(NAME ${module}.${stem}.concurrency COMMAND ${target} --gtest_filter=*Concurrency.*)
+      set_tests_properties(${module}.${stem}.concurrency PROPERTIES LABELS "concurrency"
+        ENVIRONMENT "VW_CONFIG_FILE=${CMAKE_CURRENT_BINARY_DIR}/no-vwrc-in-tests"
+        WORKING_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}")
     endif()
   endforeach()
-  if(has_concurrency_suite)
-    add_test(NAME ${module}.concurrency COMMAND ${target} --gtest_filter=*Concurrency.*)
-    set_tests_properties(${module}.concurrency PROPERTIES LABELS "concurrency"
-      ENVIRONMENT "VW_CONFIG_FILE=${CMAKE_CURRENT_BINARY_DIR}/no-vwrc-in-tests"
-      WORKING_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}")
-  endif()
 endfunction()
 
 # vw_add_compile_fail_test(<name> <source> <library target>): the source must compile with
