@@ -18,10 +18,12 @@ packages=(
   libboost-program-options-dev          # command-line tools
   clang libclang-rt-14-dev              # libFuzzer and sanitizer runtimes
 )
+# Peers that only the benchmarks compare against (never linked into the library).
+bench_packages=(libopencv-dev)
 
-install_dependencies() {
+install_dependencies() {  # install_dependencies <package>...
   local missing=()
-  for p in "${packages[@]}"; do
+  for p in "$@"; do
     dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
   done
   [ ${#missing[@]} -eq 0 ] && return 0
@@ -39,7 +41,11 @@ build() {  # build <preset>
   cmake --build --preset "$1"
 }
 
-install_dependencies
+if [ "$mode" = bench ]; then
+  install_dependencies "${packages[@]}" "${bench_packages[@]}"
+else
+  install_dependencies "${packages[@]}"
+fi
 case "$mode" in
   demo)
     build release
