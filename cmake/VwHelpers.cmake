@@ -72,9 +72,16 @@ function(vw_add_test_suite module)
         WORKING_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}")
     endif()
   endforeach()
+  # Must-not-compile tests: what the type system must reject.
+  file(GLOB compile_fail_sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/tests/compile_fail/*.cc")
+  foreach(source IN LISTS compile_fail_sources)
+    get_filename_component(stem "${source}" NAME_WE)
+    vw_add_compile_fail_test(${module}.compile_fail.${stem} "${source}" vw${module})
+  endforeach()
 endfunction()
 
-# vw_add_compile_fail_test(<name> <source> <library target>): the source must compile with
+# vw_add_compile_fail_test(<name> <source> <library target>), for each tests/compile_fail/*.cc
+# of a module: the source must compile with
 # -DVW_COMPILE_FAIL_CONTROL and must NOT compile without it, so the test cannot pass merely
 # because the file is broken.
 function(vw_add_compile_fail_test name source lib)
