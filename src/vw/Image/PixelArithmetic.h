@@ -101,22 +101,26 @@ template <detail::ArithmeticPixel P> constexpr auto operator-(P const& p) {
 }
 
 template <detail::ArithmeticPixel A, class B>
-  requires detail::PixelOperands<A, B> && detail::AssignableResult<A, decltype(std::declval<A>() + std::declval<B>())>
+  requires detail::PixelOperands<A, B> &&
+           detail::AssignableResult<A, decltype(std::declval<A>() + std::declval<B>())>
 constexpr A& operator+=(A& a, B const& b) {
   return a = pixel_channel_cast<PixelChannelType_t<A>>(a + b);
 }
 template <detail::ArithmeticPixel A, class B>
-  requires detail::PixelOperands<A, B> && detail::AssignableResult<A, decltype(std::declval<A>() - std::declval<B>())>
+  requires detail::PixelOperands<A, B> &&
+           detail::AssignableResult<A, decltype(std::declval<A>() - std::declval<B>())>
 constexpr A& operator-=(A& a, B const& b) {
   return a = pixel_channel_cast<PixelChannelType_t<A>>(a - b);
 }
 template <detail::ArithmeticPixel A, class B>
-  requires detail::PixelOperands<A, B> && detail::AssignableResult<A, decltype(std::declval<A>() * std::declval<B>())>
+  requires detail::PixelOperands<A, B> &&
+           detail::AssignableResult<A, decltype(std::declval<A>() * std::declval<B>())>
 constexpr A& operator*=(A& a, B const& b) {
   return a = pixel_channel_cast<PixelChannelType_t<A>>(a * b);
 }
 template <detail::ArithmeticPixel A, class B>
-  requires detail::PixelOperands<A, B> && detail::AssignableResult<A, decltype(std::declval<A>() / std::declval<B>())>
+  requires detail::PixelOperands<A, B> &&
+           detail::AssignableResult<A, decltype(std::declval<A>() / std::declval<B>())>
 constexpr A& operator/=(A& a, B const& b) {
   return a = pixel_channel_cast<PixelChannelType_t<A>>(a / b);
 }

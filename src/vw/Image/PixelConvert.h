@@ -66,14 +66,16 @@ template <class T>
 using ColorWorkType =
     std::conditional_t<std::is_same_v<T, float> ||
                            (std::is_integral_v<T> && sizeof(T) <= 2),
-                       float, std::conditional_t<std::is_same_v<T, long double>, long double, double>>;
+                       float,
+                       std::conditional_t<std::is_same_v<T, long double>, long double, double>>;
 
 /// w rounded to nearest (halves away from zero) and saturated to T's representable range.
 template <class T, class W> constexpr T round_saturate(W w) {
   if constexpr (std::is_floating_point_v<T>) {
     return static_cast<T>(w);
   } else {
-    if (!(w > static_cast<W>(std::numeric_limits<T>::lowest()))) return std::numeric_limits<T>::lowest();
+    if (!(w > static_cast<W>(std::numeric_limits<T>::lowest())))
+      return std::numeric_limits<T>::lowest();
     if (w >= static_cast<W>(std::numeric_limits<T>::max())) return std::numeric_limits<T>::max();
     return static_cast<T>(w < 0 ? w - W(0.5) : w + W(0.5));
   }
@@ -214,7 +216,9 @@ template <class D, class S> constexpr D channel_cast_rescale(S const& c) {
   } else if constexpr (std::is_floating_point_v<S> && std::is_floating_point_v<D>) {
     return static_cast<D>(c);
   } else if constexpr (std::is_floating_point_v<D>) {  // integer -> floating
-    using W = std::conditional_t<(sizeof(S) > 4), long double, double>;
+    // float holds 16-bit integers exactly, so one correctly rounded float division suffices.
+    using W = std::conditional_t<(std::is_same_v<D, float> && sizeof(S) <= 2), float,
+                                 std::conditional_t<(sizeof(S) > 4), long double, double>>;
     return static_cast<D>(static_cast<W>(c) / static_cast<W>(ChannelRange<S>::max()));
   } else if constexpr (std::is_floating_point_v<S>) {  // floating -> integer
     using W = std::conditional_t<(sizeof(D) > 4), long double, double>;
@@ -228,7 +232,8 @@ template <class D, class S> constexpr D channel_cast_rescale(S const& c) {
 
 } // namespace detail
 
-template <class DstPixelT, class SrcPixelT> constexpr DstPixelT convert_pixel(SrcPixelT const& src) {
+template <class DstPixelT, class SrcPixelT>
+constexpr DstPixelT convert_pixel(SrcPixelT const& src) {
   using DstCh = PixelChannelType_t<DstPixelT>;
   if constexpr (std::is_same_v<DstPixelT, SrcPixelT>) {
     return src;
@@ -272,7 +277,8 @@ template <class NewPixelT, class PixelT> constexpr NewPixelT pixel_cast_rescale(
   if constexpr (std::is_floating_point_v<NewCh> || !std::is_floating_point_v<OldCh>)
     return convert_pixel<NewPixelT>(pixel_channel_cast_rescale<NewCh>(p));
   else
-    return pixel_channel_cast_rescale<NewCh>(convert_pixel<PixelChannelCast_t<NewPixelT, OldCh>>(p));
+    return pixel_channel_cast_rescale<NewCh>(
+        convert_pixel<PixelChannelCast_t<NewPixelT, OldCh>>(p));
 }
 
 } // namespace vw

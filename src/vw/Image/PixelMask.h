@@ -48,7 +48,8 @@ public:
   template <class C>
     requires(!std::is_same_v<C, ChildT> && std::is_constructible_v<ChildT, C const&>)
   constexpr explicit(!std::is_convertible_v<C const&, ChildT>) PixelMask(PixelMask<C> const& other)
-      : m_child(other.child()), m_valid(other.valid() ? ChannelRange<channel_type>::max() : channel_type(0)) {}
+      : m_child(other.child()),
+        m_valid(other.valid() ? ChannelRange<channel_type>::max() : channel_type(0)) {}
 
   /// A pixel with the given child and validity.
   static constexpr PixelMask with_validity(ChildT const& child, bool valid) {

@@ -167,35 +167,40 @@ using std::atan2;
 template <class A, class B>
   requires detail::MathPixelPair<A, B>
 auto atan2(A const& a, B const& b) {
-  return apply_per_pixel_channel([](auto const& x, auto const& y) { return std::atan2(x, y); }, a, b);
+  return apply_per_pixel_channel(
+      [](auto const& x, auto const& y) { return std::atan2(x, y); }, a, b);
 }
 
 using std::pow;
 template <class A, class B>
   requires detail::MathPixelPair<A, B>
 auto pow(A const& a, B const& b) {
-  return apply_per_pixel_channel([](auto const& x, auto const& y) { return std::pow(x, y); }, a, b);
+  return apply_per_pixel_channel(
+      [](auto const& x, auto const& y) { return std::pow(x, y); }, a, b);
 }
 
 using std::hypot;
 template <class A, class B>
   requires detail::MathPixelPair<A, B>
 auto hypot(A const& a, B const& b) {
-  return apply_per_pixel_channel([](auto const& x, auto const& y) { return std::hypot(x, y); }, a, b);
+  return apply_per_pixel_channel(
+      [](auto const& x, auto const& y) { return std::hypot(x, y); }, a, b);
 }
 
 using std::copysign;
 template <class A, class B>
   requires detail::MathPixelPair<A, B>
 auto copysign(A const& a, B const& b) {
-  return apply_per_pixel_channel([](auto const& x, auto const& y) { return std::copysign(x, y); }, a, b);
+  return apply_per_pixel_channel(
+      [](auto const& x, auto const& y) { return std::copysign(x, y); }, a, b);
 }
 
 using std::fdim;
 template <class A, class B>
   requires detail::MathPixelPair<A, B>
 auto fdim(A const& a, B const& b) {
-  return apply_per_pixel_channel([](auto const& x, auto const& y) { return std::fdim(x, y); }, a, b);
+  return apply_per_pixel_channel(
+      [](auto const& x, auto const& y) { return std::fdim(x, y); }, a, b);
 }
 
 using std::abs;
@@ -215,7 +220,8 @@ template <class A, class B>
 auto min(A const& a, B const& b) {
   return apply_per_pixel_channel(
       [](auto const& x, auto const& y) {
-        using R = std::common_type_t<std::remove_cvref_t<decltype(x)>, std::remove_cvref_t<decltype(y)>>;
+        using R = std::common_type_t<std::remove_cvref_t<decltype(x)>,
+                                     std::remove_cvref_t<decltype(y)>>;
         return y < x ? static_cast<R>(y) : static_cast<R>(x);
       },
       a, b);
@@ -226,7 +232,8 @@ template <class A, class B>
 auto max(A const& a, B const& b) {
   return apply_per_pixel_channel(
       [](auto const& x, auto const& y) {
-        using R = std::common_type_t<std::remove_cvref_t<decltype(x)>, std::remove_cvref_t<decltype(y)>>;
+        using R = std::common_type_t<std::remove_cvref_t<decltype(x)>,
+                                     std::remove_cvref_t<decltype(y)>>;
         return x < y ? static_cast<R>(y) : static_cast<R>(x);
       },
       a, b);

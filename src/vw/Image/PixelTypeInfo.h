@@ -84,7 +84,8 @@ template <class P> using UnmaskedPixelType_t = typename UnmaskedPixelType<P>::ty
 
 /// Two pixel types of one family: the same kind of pixel, channel types aside.
 template <class A, class B>
-inline constexpr bool IsSamePixelFamily_v = std::is_same_v<PixelChannelCast_t<A, PixelChannelType_t<B>>, B>;
+inline constexpr bool IsSamePixelFamily_v =
+    std::is_same_v<PixelChannelCast_t<A, PixelChannelType_t<B>>, B>;
 
 /// A pixel: a scalar (table 3.1, std::complex) or a type declared compound.
 template <class P>

@@ -22,7 +22,8 @@ static_assert(std::is_same_v<PixelChannelCast_t<MaskRGB, uint8>, PixelMask<Pixel
 static_assert(IsCompound_v<PixelMask<float>>);
 static_assert(IsMasked_v<MaskRGB> && !IsMasked_v<PixelRGB<float>>);
 static_assert(std::is_same_v<UnmaskedPixelType_t<MaskRGB>, PixelRGB<float>>);
-static_assert(std::is_same_v<PixelMakeComplex_t<MaskRGB>, PixelMask<PixelRGB<std::complex<float>>>>);
+static_assert(
+    std::is_same_v<PixelMakeComplex_t<MaskRGB>, PixelMask<PixelRGB<std::complex<float>>>>);
 
 TEST(PixelMask, ConstructionAndAccess) {
   MaskRGB invalid;

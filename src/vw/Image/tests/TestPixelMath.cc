@@ -75,7 +75,8 @@ TEST(PixelMath, ResultTypesFollowCpp) {
   static_assert(std::is_same_v<decltype(abs(PixelRGB<int>())), PixelRGB<int>>);
   // Mixed: as std::pow(float, double).
   static_assert(std::is_same_v<decltype(pow(PixelRGB<float>(), 2.0)), PixelRGB<double>>);
-  static_assert(std::is_same_v<decltype(max(PixelRGB<uint8>(), PixelRGB<uint8>())), PixelRGB<uint8>>);
+  static_assert(
+      std::is_same_v<decltype(max(PixelRGB<uint8>(), PixelRGB<uint8>())), PixelRGB<uint8>>);
   static_assert(std::is_same_v<decltype(min(PixelRGB<uint8>(), 1.5)), PixelRGB<double>>);
   static_assert(std::is_same_v<decltype(sqrt(Vector3f())), Vector3f>);
 }
@@ -87,10 +88,12 @@ TEST(PixelMath, BinaryFunctions) {
   EXPECT_EQ(pow(a, b), PixelRGB<float>(1, 4, 3));
   EXPECT_EQ(hypot(PixelGray<double>(3), PixelGray<double>(4)), PixelGray<double>(5));
   EXPECT_EQ(hypot(PixelGray<double>(3), 4.0), PixelGray<double>(5));
-  EXPECT_EQ(atan2(a, b), PixelRGB<float>(std::atan2(1.f, 3.f), std::atan2(2.f, 2.f), std::atan2(3.f, 1.f)));
+  EXPECT_EQ(atan2(a, b),
+            PixelRGB<float>(std::atan2(1.f, 3.f), std::atan2(2.f, 2.f), std::atan2(3.f, 1.f)));
   EXPECT_EQ(atan2(1.0f, a)[2], std::atan2(1.0f, 3.0f));
   EXPECT_EQ(copysign(a, -1.0f), PixelRGB<float>(-1, -2, -3));
-  EXPECT_EQ(copysign(PixelRGB<float>(1, -2, 3), PixelRGB<float>(-1, 1, -1)), PixelRGB<float>(-1, 2, -3));
+  EXPECT_EQ(copysign(PixelRGB<float>(1, -2, 3), PixelRGB<float>(-1, 1, -1)),
+            PixelRGB<float>(-1, 2, -3));
   EXPECT_EQ(fdim(a, b), PixelRGB<float>(0, 0, 2));
   EXPECT_EQ(fdim(a, 2.0f), PixelRGB<float>(0, 0, 1));
   EXPECT_EQ(min(a, b), PixelRGB<float>(1, 2, 1));

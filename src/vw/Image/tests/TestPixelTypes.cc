@@ -218,7 +218,8 @@ TEST(PixelArithmetic, MixedChannelTypes) {
   auto m = PixelGray<int>(3) * PixelGray<double>(0.5);
   static_assert(std::is_same_v<decltype(m), PixelGray<double>>);
   EXPECT_EQ(m.v(), 1.5);
-  auto c = PixelRGB<std::complex<float>>(std::complex<float>(1, 1), 0, 0) + PixelRGB<double>(1, 2, 3);
+  auto c =
+      PixelRGB<std::complex<float>>(std::complex<float>(1, 1), 0, 0) + PixelRGB<double>(1, 2, 3);
   static_assert(std::is_same_v<decltype(c), PixelRGB<std::complex<double>>>);
   EXPECT_EQ(c.r(), std::complex<double>(2, 1));
 }
@@ -324,7 +325,8 @@ TEST(PixelApply, ResultChannelTypeIsTheFunctions) {
   EXPECT_EQ(b, PixelRGB<bool>(false, false, true));
   // Scalars are pixels too, and broadcast against a compound pixel.
   EXPECT_EQ(apply_per_pixel_channel(&triple, 2.0f), 6.0f);
-  EXPECT_EQ(apply_per_pixel_channel(&add, PixelRGB<float>(1, 2, 3), 1.0f), PixelRGB<float>(2, 3, 4));
+  EXPECT_EQ(apply_per_pixel_channel(&add, PixelRGB<float>(1, 2, 3), 1.0f),
+            PixelRGB<float>(2, 3, 4));
   EXPECT_EQ(apply_per_pixel_channel(&add, 1.0f, PixelGray<float>(2)), PixelGray<float>(3));
   auto v = apply_per_pixel_channel([](double x) { return int(x * 2); }, Vector3(1, 2, 3));
   static_assert(std::is_same_v<decltype(v), Vector<int, 3>>);
