@@ -1,0 +1,293 @@
+// Tests of <vw/Image/BlockRasterize.h>.
+#include <vw/Image/BlockRasterize.h>
+#include <vw/Image/ImageView.h>
+#include <vw/Image/ImageViewRef.h>
+#include <vw/Image/PerPixelViews.h>
+#include <vw/Image/Rasterize.h>
+
+#include <vw/Core/Cache.h>
+#include <vw/Core/Progress.h>
+#include <vw/Core/Thread.h>
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <atomic>
+#include <cmath>
+#include <memory>
+#include <mutex>
+#include <numeric>
+#include <set>
+#include <vector>
+
+namespace {
+using namespace vw;
+
+ImageView<float> ramp(int32 cols, int32 rows, int32 planes = 1) {
+  ImageView<float> im(cols, rows, planes);
+  std::iota(im.begin(), im.end(), 0.0f);
+  return im;
+}
+
+/// A per-pixel functor that counts its calls.
+struct Counting {
+  std::atomic<long>* calls;
+  float operator()(float x) const {
+    calls->fetch_add(1, std::memory_order_relaxed);
+    return std::sqrt(x) * 2 + 1;
+  }
+};
+
+template <class A, class B> bool same(A const& a, B const& b) {
+  if (a.cols() != b.cols() || a.rows() != b.rows() || a.planes() != b.planes()) return false;
+  for (int32 p = 0; p < a.planes(); ++p)
+    for (int32 y = 0; y < a.rows(); ++y)
+      for (int32 x = 0; x < a.cols(); ++x)
+        if (!(a(x, y, p) == b(x, y, p))) return false;
+  return true;
+}
+
+std::vector<Vector2i> block_sizes() {
+  return {Vector2i(1, 1), Vector2i(7, 5), Vector2i(16, 16), Vector2i(64, 3), Vector2i(256, 256),
+          Vector2i(1000, 1000)};
+}
+
+TEST(BlockGrid, CoversTheImageRowMajor) {
+  BlockGrid g(10, 7, Vector2i(4, 3));
+  EXPECT_EQ(g.blocks_x(), 3);
+  EXPECT_EQ(g.blocks_y(), 3);
+  EXPECT_EQ(g.size(), 9u);
+  EXPECT_EQ(g.bbox(0), BBox2i(0, 0, 4, 3));
+  EXPECT_EQ(g.bbox(2), BBox2i(8, 0, 2, 3));
+  EXPECT_EQ(g.bbox(8), BBox2i(8, 6, 2, 1));
+  EXPECT_EQ(BlockGrid(0, 5, Vector2i(4, 4)).size(), 0u);
+  EXPECT_THROW(BlockGrid(4, 4, Vector2i(0, 4)), ArgumentErr);
+}
+
+TEST(BlockRasterize, SerialIdenticalForAnyBlockSize) {
+  ImageView<float> a = ramp(53, 37, 2);
+  auto v = per_pixel_filter(a, [](float x) { return std::sin(x) + x; });
+  ImageView<float> ref(53, 37, 2);
+  rasterize(v, ref);
+  for (Vector2i bs : block_sizes()) {
+    ImageView<float> out(53, 37, 2);
+    block_rasterize(v, out, bs, {1, 0, nullptr});
+    EXPECT_TRUE(same(out, ref)) << bs.x() << "x" << bs.y();
+    // A non-memory destination (a BufferView over a fresh image) goes the generic way.
+    ImageView<float> mem(53, 37, 2);
+    BufferView<float> dst(mem, BBox2i(0, 0, 53, 37));
+    block_rasterize(v, dst, bs, {1, 0, nullptr});
+    EXPECT_TRUE(same(mem, ref)) << bs.x() << "x" << bs.y();
+  }
+  ImageView<float> wrong(5, 5);
+  EXPECT_THROW(block_rasterize(v, wrong), ArgumentErr);
+}
+
+TEST(BlockRasterizeConcurrency, IdenticalForAnyThreadCountAndBlockSize) {
+  ImageView<float> a = ramp(301, 167);
+  ImageViewRef<float> v = per_pixel_filter(a, [](float x) { return std::sin(x) * x; });
+  ImageView<float> ref(301, 167);
+  rasterize(v, ref);
+  for (int threads : {1, 2, 3, 8})
+    for (Vector2i bs : block_sizes()) {
+      if (bs.x() * bs.y() < 16 && threads > 2) continue;  // 1x1 blocks: keep the test quick
+      ImageView<float> out(301, 167);
+      block_rasterize(v, out, bs, {threads, 0, nullptr});
+      EXPECT_TRUE(std::equal(out.begin(), out.end(), ref.begin())) << threads << " " << bs.x();
+    }
+}
+
+TEST(BlockRasterizeConcurrency, ProgressReachesOneAndAbortThrows) {
+  ImageView<float> a = ramp(256, 256);
+  ImageView<float> out(256, 256);
+  ProgressCallback progress;
+  block_rasterize(a, out, Vector2i(32, 32), {2, 0, &progress});
+  EXPECT_DOUBLE_EQ(progress.progress(), 1.0);
+  EXPECT_TRUE(std::equal(out.begin(), out.end(), a.begin()));
+
+  // Abort from inside the computation after a few blocks.
+  std::atomic<long> calls{0};
+  ProgressCallback abort_me;
+  auto v = per_pixel_filter(a, [&](float x) {
+    if (calls.fetch_add(1, std::memory_order_relaxed) == 5 * 32 * 32) abort_me.request_abort();
+    return x;
+  });
+  ImageView<float> out2(256, 256);
+  EXPECT_THROW(block_rasterize(v, out2, Vector2i(32, 32), {2, 0, &abort_me}), Aborted);
+  EXPECT_LT(calls.load(), 256L * 256) << "stopped early";
+  EXPECT_LT(abort_me.progress(), 1.0);
+}
+
+TEST(RasterizeBlocksConcurrency, SinkGetsEveryBlockOnceAndMemoryIsBounded) {
+  ImageView<float> a = ramp(250, 130, 2);
+  auto v = per_pixel_filter(a, [](float x) { return x * 2; });
+  for (int threads : {1, 2, 4}) {
+    Mutex mutex;
+    std::vector<int> seen(BlockGrid(250, 130, Vector2i(32, 24)).size(), 0);
+    std::set<float const*> buffers;
+    std::vector<std::weak_ptr<void>> live;
+    std::size_t peak_live = 0;
+    ImageView<float> assembled(250, 130, 2);
+    std::atomic<int> inside{0}, peak_inside{0};
+    ProgressCallback progress;
+    rasterize_blocks(
+        v, Vector2i(32, 24),
+        [&](ImageView<float> const& block, BBox2i const& where) {
+          int const now = inside.fetch_add(1) + 1;
+          int prev = peak_inside.load();
+          while (now > prev && !peak_inside.compare_exchange_weak(prev, now)) {}
+          BlockGrid g(250, 130, Vector2i(32, 24));
+          {
+            std::lock_guard<Mutex> lock(mutex);
+            seen[g.index(g.block_col(where.min().x()), g.block_row(where.min().y()))]++;
+            buffers.insert(block.data());
+            std::erase_if(live, [](auto const& w) { return w.expired(); });
+            live.push_back(block.buffer());
+            peak_live = std::max(peak_live, live.size());
+          }
+          EXPECT_EQ(block.cols(), where.width());
+          EXPECT_EQ(block.rows(), where.height());
+          EXPECT_EQ(block.planes(), 2);
+          for (int32 p = 0; p < 2; ++p)
+            for (int32 y = 0; y < block.rows(); ++y)
+              for (int32 x = 0; x < block.cols(); ++x)
+                assembled(where.min().x() + x, where.min().y() + y, p) = block(x, y, p);
+          inside.fetch_sub(1);
+        },
+        {threads, 0, &progress});
+    EXPECT_TRUE(std::all_of(seen.begin(), seen.end(), [](int n) { return n == 1; }));
+    EXPECT_TRUE(same(assembled, v));
+    EXPECT_LE(peak_inside.load(), threads);
+    EXPECT_LE(peak_live, std::size_t(threads));
+    EXPECT_LE(buffers.size(), std::size_t(threads)) << "block memory is reused per thread";
+    EXPECT_DOUBLE_EQ(progress.progress(), 1.0);
+  }
+}
+
+TEST(RasterizeBlocksConcurrency, AbortStopsEarly) {
+  ImageView<float> a = ramp(512, 512);
+  ProgressCallback progress;
+  std::atomic<int> blocks{0};
+  EXPECT_THROW(rasterize_blocks(a, Vector2i(16, 16),
+                                [&](ImageView<float> const&, BBox2i const&) {
+                                  if (blocks.fetch_add(1) == 3) progress.request_abort();
+                                },
+                                {2, 0, &progress}),
+               Aborted);
+  EXPECT_LT(blocks.load(), 32 * 32);
+}
+
+TEST(BlockCache, EqualsTheChildEverywhere) {
+  ImageView<float> a = ramp(77, 45, 2);
+  std::atomic<long> calls{0};
+  auto v = per_pixel_filter(a, Counting{&calls});
+  Cache cache(1 << 24);
+  for (Vector2i bs : block_sizes()) {
+    auto c = block_cache(v, bs, cache);
+    EXPECT_EQ(c.cols(), 77);
+    EXPECT_EQ(c.planes(), 2);
+    EXPECT_TRUE(same(c, v)) << bs.x();
+    for (int32 p = 0; p < 2; ++p)
+      for (int32 y = 0; y < 45; ++y) {
+        auto r = c.row(y, p);
+        for (int32 x = 0; x < 77; ++x) ASSERT_EQ(r[x], v(x, y, p));
+        for (int32 x = 76; x >= 0; x -= 5) ASSERT_EQ(r[x], v(x, y, p));
+      }
+    ImageView<float> out = c;  // rasterize_parallel through prerasterize
+    EXPECT_TRUE(same(out, v));
+    ImageView<float> out2(77, 45, 2);
+    block_rasterize(c, out2, Vector2i(10, 9), {1, 0, nullptr});
+    EXPECT_TRUE(same(out2, v));
+  }
+}
+
+TEST(BlockCache, PrerasterizeInsideOneBlockSharesTheCachedPixels) {
+  ImageView<float> a = ramp(100, 100);
+  Cache cache(1 << 24);
+  auto c = block_cache(a, Vector2i(32, 32), cache);
+  BufferView<float> inside = c.prerasterize(BBox2i(33, 40, 10, 10));
+  EXPECT_EQ(inside.bbox(), BBox2i(32, 32, 32, 32));
+  EXPECT_EQ(inside.buffer().data(), c.block(1, 1)->data());
+  EXPECT_EQ(inside(40, 45), a(40, 45));
+  BufferView<float> across = c.prerasterize(BBox2i(20, 20, 30, 50));
+  EXPECT_EQ(across.bbox(), BBox2i(20, 20, 30, 50));
+  for (int32 y = 20; y < 70; ++y)
+    for (int32 x = 20; x < 50; ++x) ASSERT_EQ(across(x, y), a(x, y));
+}
+
+TEST(BlockCache, ReadingTwiceComputesEachPixelOnce) {
+  ImageView<float> a = ramp(200, 150);
+  std::atomic<long> calls{0};
+  Cache cache(1 << 24);
+  auto c = block_cache(per_pixel_filter(a, Counting{&calls}), Vector2i(64, 64), cache);
+  EXPECT_EQ(calls.load(), 0) << "nothing computed before a read";
+  ImageView<float> first(200, 150), second(200, 150);
+  block_rasterize(c, first, Vector2i(50, 50), {1, 0, nullptr});
+  EXPECT_EQ(calls.load(), 200L * 150);
+  block_rasterize(c, second, Vector2i(30, 70), {2, 0, nullptr});
+  ImageView<float> third = c;
+  EXPECT_EQ(calls.load(), 200L * 150) << "second and third reads come from the cache";
+  EXPECT_TRUE(same(first, second));
+  EXPECT_TRUE(same(first, third));
+  EXPECT_GT(cache.hits(), 0u);
+  // Reading a region computes only the blocks it meets.
+  calls = 0;
+  c.invalidate();
+  ImageView<float> part(10, 10);
+  c.rasterize(part, BBox2i(60, 60, 10, 10));  // blocks (0,0),(1,0),(0,1),(1,1)
+  EXPECT_EQ(calls.load(), 4L * 64 * 64);
+  EXPECT_EQ(part(0, 0), c(60, 60));
+  EXPECT_EQ(calls.load(), 4L * 64 * 64);
+}
+
+TEST(BlockCache, TinyCacheRegeneratesAndStaysCorrect) {
+  ImageView<float> a = ramp(120, 90);
+  std::atomic<long> calls{0};
+  auto v = per_pixel_filter(a, Counting{&calls});
+  ImageView<float> ref = v;
+  calls = 0;
+  Cache cache(16 * 16 * sizeof(float));  // room for one block
+  auto c = block_cache(v, Vector2i(16, 16), cache);
+  ImageView<float> first(120, 90), second(120, 90);
+  block_rasterize(c, first, Vector2i(16, 16), {1, 0, nullptr});
+  block_rasterize(c, second, Vector2i(16, 16), {1, 0, nullptr});
+  EXPECT_TRUE(same(first, ref));
+  EXPECT_TRUE(same(second, ref));
+  EXPECT_GT(calls.load(), 120L * 90) << "evicted blocks were regenerated";
+  EXPECT_LE(cache.size(), cache.max_size());
+  EXPECT_GT(cache.evictions(), 0u);
+}
+
+TEST(BlockCache, UsesTheSystemCacheByDefault) {
+  ImageView<float> a = ramp(40, 40);
+  vw_system_cache().reset_counters();
+  auto c = block_cache(a, Vector2i(16, 16));
+  EXPECT_EQ(c(20, 20), a(20, 20));
+  EXPECT_EQ(c(21, 20), a(21, 20));
+  EXPECT_GE(vw_system_cache().hits() + vw_system_cache().misses(), 2u);
+}
+
+TEST(BlockCacheConcurrency, ManyThreadsReadOneCachedView) {
+  ImageView<float> a = ramp(333, 222);
+  std::atomic<long> calls{0};
+  auto v = per_pixel_filter(a, Counting{&calls});
+  ImageView<float> ref(333, 222);
+  rasterize(v, ref);
+  calls = 0;
+  for (std::size_t cache_bytes : {std::size_t(1) << 24, std::size_t(3 * 32 * 32 * sizeof(float))}) {
+    Cache cache(cache_bytes);
+    auto c = block_cache(v, Vector2i(32, 32), cache);
+    for (int threads : {2, 4})
+      for (Vector2i bs : {Vector2i(17, 23), Vector2i(64, 64), Vector2i(400, 1)}) {
+        ImageView<float> out(333, 222);
+        block_rasterize(c, out, bs, {threads, 0, nullptr});
+        EXPECT_TRUE(std::equal(out.begin(), out.end(), ref.begin()));
+        ImageView<float> out2(333, 222);
+        rasterize_parallel(c, out2, {threads, 5, nullptr});
+        EXPECT_TRUE(std::equal(out2.begin(), out2.end(), ref.begin()));
+      }
+    if (cache_bytes > (1u << 20)) EXPECT_EQ(calls.load(), 333L * 222) << "each pixel computed once";
+    calls = 0;
+  }
+}
+} // namespace

@@ -1,0 +1,154 @@
+// Tests of <vw/Image/ImageViewRef.h>.
+#include <vw/Image/ImageViewRef.h>
+#include <vw/Image/ImageView.h>
+#include <vw/Image/PerPixelViews.h>
+#include <vw/Image/Rasterize.h>
+
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <cmath>
+#include <numeric>
+
+namespace {
+using namespace vw;
+
+ImageView<float> ramp(int32 cols, int32 rows, int32 planes = 1) {
+  ImageView<float> im(cols, rows, planes);
+  std::iota(im.begin(), im.end(), 0.0f);
+  return im;
+}
+
+static_assert(ImageViewConcept<ImageViewRef<float>>);
+static_assert(!WritableView<ImageViewRef<float>>);
+static_assert(std::is_convertible_v<ImageView<float>, ImageViewRef<float>>);
+static_assert(std::is_convertible_v<ImageView<float>, ImageViewRef<double>>);
+
+template <class A, class B> void expect_equal_everywhere(A const& a, B const& b) {
+  ASSERT_EQ(a.cols(), b.cols());
+  ASSERT_EQ(a.rows(), b.rows());
+  ASSERT_EQ(a.planes(), b.planes());
+  for (int32 p = 0; p < a.planes(); ++p)
+    for (int32 y = 0; y < a.rows(); ++y) {
+      auto ra = a.row(y, p);
+      for (int32 x = 0; x < a.cols(); ++x) {
+        ASSERT_EQ(a(x, y, p), b(x, y, p)) << x << "," << y << "," << p;
+        ASSERT_EQ(ra[x], b(x, y, p)) << x << "," << y << "," << p;
+      }
+    }
+}
+
+TEST(ImageViewRef, EqualsTheWrappedViewEverywhere) {
+  ImageView<float> a = ramp(137, 53, 2);
+  auto v = per_pixel_filter(a, [](float x) { return std::sqrt(x) + 0.5f; });
+  ImageViewRef<float> r = v;
+  EXPECT_EQ(r.cols(), 137);
+  EXPECT_EQ(r.rows(), 53);
+  EXPECT_EQ(r.planes(), 2);
+  expect_equal_everywhere(r, v);
+  ASSERT_NE(r.target<decltype(v)>(), nullptr);
+  EXPECT_EQ(r.target<ImageView<float>>(), nullptr);
+  // Converting pixel type.
+  ImageViewRef<double> rd = a;
+  EXPECT_EQ(rd(5, 6, 1), double(a(5, 6, 1)));
+  // A ref of a ref.
+  ImageViewRef<float> rr = r;
+  expect_equal_everywhere(rr, v);
+  ImageViewRef<double> rdr = r;
+  EXPECT_EQ(rdr(100, 50, 1), double(v(100, 50, 1)));
+}
+
+TEST(ImageViewRef, RowReadsBackwardsAndAcrossChunks) {
+  ImageView<float> a = ramp(300, 3);
+  ImageViewRef<float> r = a;
+  auto row = r.row(1);
+  for (int32 x = 299; x >= 0; --x) ASSERT_EQ(row[x], a(x, 1));
+  for (int32 x = 0; x < 300; x += 37) ASSERT_EQ(row[x], a(x, 1));
+}
+
+TEST(ImageViewRef, DefaultIsEmptyAndCopiesAreShallow) {
+  ImageViewRef<float> e;
+  EXPECT_EQ(e.cols(), 0);
+  EXPECT_EQ(e.rows(), 0);
+  ImageView<float> out = e;
+  EXPECT_EQ(out.cols(), 0);
+  ImageView<float> a = ramp(4, 4);
+  ImageViewRef<float> r = a;
+  a(1, 1) = 99;  // the ref holds a shallow copy of the ImageView
+  EXPECT_EQ(r(1, 1), 99);
+  ImageViewRef<float> s = r;
+  EXPECT_EQ(&s.interface(), &r.interface());
+}
+
+TEST(ImageViewRef, TiledEqualsWholeForAnyTiling) {
+  ImageView<float> a = ramp(211, 97);
+  ImageViewRef<float> r = per_pixel_filter(a, [](float x) { return x * 0.25f - 3; });
+  ImageView<float> whole(211, 97);
+  rasterize(r, whole);
+  expect_equal_everywhere(whole, r);
+  for (int threads : {1, 2, 4})
+    for (int32 tile_rows : {1, 7, 97, 500}) {
+      ImageView<float> out(211, 97);
+      rasterize_parallel(r, out, {threads, tile_rows, nullptr});
+      expect_equal_everywhere(out, whole);
+    }
+  ImageView<float> assigned = r;
+  expect_equal_everywhere(assigned, whole);
+}
+
+TEST(ImageViewRef, PrerasterizeIsABufferInTheSameCoordinates) {
+  ImageView<float> a = ramp(50, 40);
+  ImageViewRef<float> r = per_pixel_filter(a, [](float x) { return -x; });
+  BBox2i const box(11, 13, 17, 5);
+  BufferView<float> b = r.prerasterize(box);
+  EXPECT_EQ(b.bbox(), box);
+  EXPECT_EQ(b.cols(), 50);
+  for (int32 y = 13; y < 18; ++y) {
+    auto row = b.row(y);
+    for (int32 x = 11; x < 28; ++x) ASSERT_EQ(row[x], -a(x, y));
+  }
+}
+
+TEST(ImageViewRef, RasterizeForwardsToTheChildForMemoryDestinations) {
+  std::atomic<int> calls{0};
+  ImageView<float> a = ramp(64, 32);
+  auto counting = [c = &calls](float x) {
+    c->fetch_add(1, std::memory_order_relaxed);
+    return x + 1;
+  };
+  ImageViewRef<float> r = per_pixel_filter(a, counting);
+  BBox2i const box(3, 4, 20, 10);
+  ImageView<float> dest(20, 10);
+  r.rasterize(dest, box);
+  EXPECT_EQ(calls.load(), 200) << "each pixel computed once, straight into dest";
+  StridedView<float> sv = dest;
+  r.rasterize(sv, BBox2i(0, 0, 20, 10));
+  EXPECT_EQ(sv(19, 9), a(19, 9) + 1);
+  ImageView<double> other(20, 10);  // generic path
+  r.rasterize(other, box);
+  for (int32 y = 0; y < 10; ++y)
+    for (int32 x = 0; x < 20; ++x) ASSERT_EQ(other(x, y), a(3 + x, 4 + y) + 1);
+  EXPECT_THROW(r.rasterize(dest, BBox2i(0, 0, 5, 5)), ArgumentErr);
+}
+
+TEST(ImageViewRef, ComposesWithPerPixelViews) {
+  ImageView<float> a = ramp(31, 17);
+  ImageViewRef<float> r = a;
+  auto sum = binary_per_pixel_filter(r, a, [](float x, float y) { return x + y; });
+  ImageView<float> out = sum;
+  for (int32 y = 0; y < 17; ++y)
+    for (int32 x = 0; x < 31; ++x) ASSERT_EQ(out(x, y), 2 * a(x, y));
+}
+
+TEST(ImageViewRefConcurrency, ManyThreadsRasterizeOneRef) {
+  ImageView<float> a = ramp(512, 300);
+  ImageViewRef<float> r = per_pixel_filter(a, [](float x) { return x * 3; });
+  ImageView<float> ref(512, 300);
+  rasterize_parallel(r, ref, {1, 0, nullptr});
+  for (int round = 0; round < 3; ++round) {
+    ImageView<float> out(512, 300);
+    rasterize_parallel(r, out, {4, 3, nullptr});
+    ASSERT_TRUE(std::equal(out.begin(), out.end(), ref.begin()));
+  }
+}
+} // namespace
