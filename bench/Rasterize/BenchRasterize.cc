@@ -1,0 +1,157 @@
+// Rasterization speed on a compute-bound per-pixel view, sqrt(exp(a)) + sin(b) over two
+// 4096 x 4096 float images:
+//   direct/N      rasterize_parallel with N threads (row bands)
+//   block/2       block_rasterize in 256 x 256 blocks, 2 threads
+//   ref/1         the same view behind an ImageViewRef<float>, 1 thread
+//   cache_hit/1   a warm block_cache of the view, 1 thread (a copy out of cached blocks)
+//   copy/1        rasterizing a plain ImageView, 1 thread (the memory-bound floor)
+// After the runs it prints ratios of the median real times (run with
+// --benchmark_repetitions=5; the machine is shared, so check the load first).
+#include <vw/Core/Cache.h>
+#include <vw/Image/BlockRasterize.h>
+#include <vw/Image/ImageView.h>
+#include <vw/Image/ImageViewRef.h>
+#include <vw/Image/PerPixelViews.h>
+#include <vw/Image/Rasterize.h>
+
+#include <benchmark/benchmark.h>
+
+#include <cmath>
+#include <cstdio>
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace {
+using namespace vw;
+
+constexpr int32 kSize = 4096;
+
+struct Expensive {
+  float operator()(float a, float b) const { return std::sqrt(std::exp(a)) + std::sin(b); }
+};
+
+ImageView<float> const& input(int which) {
+  static ImageView<float> const images[2] = {[] {
+    ImageView<float> im(kSize, kSize);
+    for (int32 y = 0; y < kSize; ++y)
+      for (int32 x = 0; x < kSize; ++x) im(x, y) = float((x * 7 + y * 3) % 1000) * 1e-3f;
+    return im;
+  }(), [] {
+    ImageView<float> im(kSize, kSize);
+    for (int32 y = 0; y < kSize; ++y)
+      for (int32 x = 0; x < kSize; ++x) im(x, y) = float((x + y * 11) % 977) * 1e-2f;
+    return im;
+  }()};
+  return images[which];
+}
+
+auto expensive_view() { return binary_per_pixel_filter(input(0), input(1), Expensive()); }
+
+ImageView<float>& output() {
+  static ImageView<float> out(kSize, kSize);
+  return out;
+}
+
+void finish(benchmark::State& state) {
+  benchmark::DoNotOptimize(output().data());
+  state.SetItemsProcessed(state.iterations() * int64_t(kSize) * kSize);
+}
+
+void direct(benchmark::State& state) {
+  auto v = expensive_view();
+  int const threads = int(state.range(0));
+  for (auto _ : state) rasterize_parallel(v, output(), {threads, 0, nullptr});
+  finish(state);
+}
+
+void block(benchmark::State& state) {
+  auto v = expensive_view();
+  int const threads = int(state.range(0));
+  for (auto _ : state) block_rasterize(v, output(), Vector2i(256, 256), {threads, 0, nullptr});
+  finish(state);
+}
+
+void ref(benchmark::State& state) {
+  ImageViewRef<float> v = expensive_view();
+  int const threads = int(state.range(0));
+  for (auto _ : state) rasterize_parallel(v, output(), {threads, 0, nullptr});
+  finish(state);
+}
+
+void cache_hit(benchmark::State& state) {
+  Cache cache(std::size_t(256) << 20);
+  auto v = block_cache(expensive_view(), Vector2i(256, 256), cache);
+  int const threads = int(state.range(0));
+  rasterize_parallel(v, output(), {2, 0, nullptr});  // warm: every block computed
+  for (auto _ : state) rasterize_parallel(v, output(), {threads, 0, nullptr});
+  finish(state);
+}
+
+void copy(benchmark::State& state) {
+  int const threads = int(state.range(0));
+  for (auto _ : state) rasterize_parallel(input(0), output(), {threads, 0, nullptr});
+  finish(state);
+}
+
+class RatioReporter : public benchmark::ConsoleReporter {
+public:
+  void ReportRuns(std::vector<Run> const& runs) override {
+    ConsoleReporter::ReportRuns(runs);
+    for (Run const& r : runs) {
+      std::string name = r.run_name.str();
+      if (auto at = name.find("/real_time"); at != std::string::npos) name.erase(at);
+      if (r.run_type == Run::RT_Aggregate && r.aggregate_name == "median")
+        m_median[name] = r.GetAdjustedRealTime();
+      else if (r.run_type == Run::RT_Iteration)
+        m_single[name] = r.GetAdjustedRealTime();
+    }
+  }
+  double time(std::string const& name) const {
+    if (auto it = m_median.find(name); it != m_median.end()) return it->second;
+    if (auto it = m_single.find(name); it != m_single.end()) return it->second;
+    return 0;
+  }
+
+private:
+  std::map<std::string, double> m_median, m_single;
+};
+
+} // namespace
+
+int main(int argc, char** argv) {
+  input(0);
+  input(1);
+  for (int t : {1, 2}) benchmark::RegisterBenchmark("direct", direct)->Arg(t)->UseRealTime();
+  benchmark::RegisterBenchmark("block", block)->Arg(2)->UseRealTime();
+  benchmark::RegisterBenchmark("ref", ref)->Arg(1)->UseRealTime();
+  benchmark::RegisterBenchmark("cache_hit", cache_hit)->Arg(1)->UseRealTime();
+  benchmark::RegisterBenchmark("copy", copy)->Arg(1)->UseRealTime();
+  benchmark::Initialize(&argc, argv);
+  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+  RatioReporter reporter;
+  benchmark::RunSpecifiedBenchmarks(&reporter);
+  benchmark::Shutdown();
+
+  struct Ratio {
+    char const* what;
+    char const* num;
+    char const* den;
+    char const* want;
+  };
+  Ratio const ratios[] = {
+      {"speed-up 1 -> 2 threads", "direct/1", "direct/2", ">= 1.7"},
+      {"block 256x256 / row bands (2 thr)", "block/2", "direct/2", "~1"},
+      {"ImageViewRef / direct (1 thr)", "ref/1", "direct/1", "~1"},
+      {"block_cache hit / plain copy", "cache_hit/1", "copy/1", "small"},
+      {"block_cache hit / compute", "cache_hit/1", "direct/1", "<< 1"},
+  };
+  std::printf("\n%-36s %14s %14s %8s  %s\n", "ratio", "num_ms", "den_ms", "ratio", "want");
+  for (Ratio const& r : ratios) {
+    double const n = reporter.time(r.num), d = reporter.time(r.den);
+    if (n == 0 || d == 0) continue;
+    std::printf("%-36s %14.2f %14.2f %8.3f  %s\n", r.what, n * 1e-6, d * 1e-6, n / d, r.want);
+  }
+  return 0;
+}
