@@ -1,0 +1,402 @@
+// Image math on 4096x4096 float32 images, in one process, at 1 and 2 threads:
+//   a  background += 0.1f * (source - background)       (in place)
+//   b  abs(a - b) * 0.5f + min(a, b) * c                  (into a reused destination)
+//   c  sqrt(exp(a)) + sin(b)                              (compute bound: thread scaling)
+//   e  crop / transpose / flip views: free to build; rasterizing a 256x256 crop costs
+//      256x256 pixels
+// each next to the same expression as a hand-fused loop over 64-byte aligned raw arrays (the
+// ceiling; threaded in the same 16-row bands on the same pool) and OpenCV composed from its
+// per-operation functions (and cv::addWeighted for a, a single call). Steady state: inputs and
+// destinations are allocated once; "cold" runs allocate the destination (and OpenCV its
+// temporaries) in every iteration. The table at the end gives the ratios of the median times
+// (--benchmark_repetitions=5) and of the fastest repetitions.
+#include <vw/Core/Settings.h>
+#include <vw/Core/ThreadPool.h>
+#include <vw/Image/ImageMath.h>
+#include <vw/Image/ImageView.h>
+#include <vw/Image/Rasterize.h>
+
+#if VW_BENCH_HAVE_OPENCV
+#include <opencv2/core.hpp>
+#include <opencv2/imgproc.hpp>
+#endif
+#include <benchmark/benchmark.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <map>
+#include <memory>
+#include <new>
+#include <random>
+#include <string>
+#include <vector>
+
+namespace {
+using namespace vw;
+
+constexpr int32 kSize = 4096;
+constexpr std::size_t kPixels = std::size_t(kSize) * kSize;
+constexpr int32 kBandRows = 16;  // the rasterizer's default tile: 64K pixels
+
+struct AlignedFree {
+  void operator()(float* p) const { ::operator delete(p, std::align_val_t(64)); }
+};
+using RawArray = std::unique_ptr<float[], AlignedFree>;
+RawArray raw_array() {
+  return RawArray(static_cast<float*>(::operator new(kPixels * sizeof(float), std::align_val_t(64))));
+}
+
+// The same numbers as vw images, raw arrays and OpenCV matrices. Values in [1, 2): no
+// denormals however long the IIR runs, no overflow in exp.
+struct Inputs {
+  ImageView<float> a, b, c, src, bg, dst;
+  RawArray ra = raw_array(), rb = raw_array(), rc = raw_array(), rsrc = raw_array(),
+           rbg = raw_array(), rdst = raw_array();
+#if VW_BENCH_HAVE_OPENCV
+  cv::Mat ma, mb, mc, msrc, mbg, mdst, t1, t2;
+#endif
+  Inputs()
+      : a(kSize, kSize), b(kSize, kSize), c(kSize, kSize), src(kSize, kSize), bg(kSize, kSize),
+        dst(kSize, kSize) {
+    std::mt19937 rng(7);
+    std::uniform_real_distribution<float> u(1.0f, 2.0f);
+    ImageView<float>* im[] = {&a, &b, &c, &src, &bg};
+    float* raw[] = {ra.get(), rb.get(), rc.get(), rsrc.get(), rbg.get()};
+    for (int k = 0; k < 5; ++k) {
+      for (std::size_t i = 0; i < kPixels; ++i) raw[k][i] = u(rng);
+      std::memcpy(im[k]->data(), raw[k], kPixels * sizeof(float));
+    }
+    std::fill_n(rdst.get(), kPixels, 0.0f);
+#if VW_BENCH_HAVE_OPENCV
+    cv::Mat* mats[] = {&ma, &mb, &mc, &msrc, &mbg};
+    for (int k = 0; k < 5; ++k) cv::Mat(kSize, kSize, CV_32F, raw[k]).copyTo(*mats[k]);
+    mdst = cv::Mat::zeros(kSize, kSize, CV_32F);
+    t1 = cv::Mat::zeros(kSize, kSize, CV_32F);
+    t2 = cv::Mat::zeros(kSize, kSize, CV_32F);
+#endif
+  }
+};
+Inputs& inputs() {
+  static Inputs in;
+  return in;
+}
+
+void set_threads(int n) {
+  vw_settings().set_default_num_threads(n);
+#if VW_BENCH_HAVE_OPENCV
+  cv::setNumThreads(n);
+#endif
+}
+
+// Runs body(first, count) over bands of whole rows, on the same pool the rasterizer uses.
+template <class F> void in_bands(int threads, F body) {
+  std::size_t const bands = std::size_t(kSize / kBandRows);
+  parallel_for(bands, [&](std::size_t t) {
+    body(t * kBandRows * std::size_t(kSize), std::size_t(kBandRows) * kSize);
+  }, threads);
+}
+
+// The hand-fused loops: the same expressions over raw arrays.
+void fused_iir(float* __restrict bg, float const* __restrict src, std::size_t n) {
+  for (std::size_t i = 0; i < n; ++i) bg[i] += 0.1f * (src[i] - bg[i]);
+}
+void fused_mix(float* __restrict out, float const* __restrict a, float const* __restrict b,
+               float const* __restrict c, std::size_t n) {
+  for (std::size_t i = 0; i < n; ++i)
+    out[i] = std::abs(a[i] - b[i]) * 0.5f + std::min(a[i], b[i]) * c[i];
+}
+void fused_transcendental(float* __restrict out, float const* __restrict a,
+                          float const* __restrict b, std::size_t n) {
+  for (std::size_t i = 0; i < n; ++i) out[i] = std::sqrt(std::exp(a[i])) + std::sin(b[i]);
+}
+
+void finish(benchmark::State& state, std::size_t arrays) {
+  state.SetBytesProcessed(int64_t(state.iterations()) * int64_t(arrays * kPixels * sizeof(float)));
+  state.SetItemsProcessed(int64_t(state.iterations()) * int64_t(kPixels));
+}
+
+// ---- a: in-place IIR background ----------------------------------------------------------
+void a_vw(benchmark::State& s, int threads) {
+  auto& in = inputs();
+  set_threads(threads);
+  for (auto _ : s) {
+    in.bg += 0.1f * (in.src - in.bg);
+    benchmark::ClobberMemory();
+  }
+  finish(s, 3);
+}
+void a_raw(benchmark::State& s, int threads) {
+  auto& in = inputs();
+  for (auto _ : s) {
+    in_bands(threads, [&](std::size_t off, std::size_t n) { fused_iir(in.rbg.get() + off, in.rsrc.get() + off, n); });
+    benchmark::ClobberMemory();
+  }
+  finish(s, 3);
+}
+#if VW_BENCH_HAVE_OPENCV
+void a_cv_composed(benchmark::State& s, int threads) {
+  auto& in = inputs();
+  set_threads(threads);
+  for (auto _ : s) {
+    cv::subtract(in.msrc, in.mbg, in.t1);
+    cv::scaleAdd(in.t1, 0.1, in.mbg, in.mbg);
+    benchmark::ClobberMemory();
+  }
+  finish(s, 3);
+}
+void a_cv_addweighted(benchmark::State& s, int threads) {
+  auto& in = inputs();
+  set_threads(threads);
+  for (auto _ : s) {
+    cv::addWeighted(in.msrc, 0.1, in.mbg, 0.9, 0.0, in.mbg);
+    benchmark::ClobberMemory();
+  }
+  finish(s, 3);
+}
+#endif
+
+// ---- b: abs(a - b) * 0.5f + min(a, b) * c ------------------------------------------------
+void b_vw(benchmark::State& s, int threads) {
+  auto& in = inputs();
+  set_threads(threads);
+  for (auto _ : s) {
+    in.dst = abs(in.a - in.b) * 0.5f + min(in.a, in.b) * in.c;
+    benchmark::ClobberMemory();
+  }
+  finish(s, 4);
+}
+void b_raw(benchmark::State& s, int threads) {
+  auto& in = inputs();
+  for (auto _ : s) {
+    in_bands(threads, [&](std::size_t off, std::size_t n) {
+      fused_mix(in.rdst.get() + off, in.ra.get() + off, in.rb.get() + off, in.rc.get() + off, n);
+    });
+    benchmark::ClobberMemory();
+  }
+  finish(s, 4);
+}
+void b_vw_cold(benchmark::State& s, int threads) {
+  auto& in = inputs();
+  set_threads(threads);
+  for (auto _ : s) {
+    ImageView<float> out = abs(in.a - in.b) * 0.5f + min(in.a, in.b) * in.c;
+    benchmark::DoNotOptimize(out.data());
+  }
+  finish(s, 4);
+}
+#if VW_BENCH_HAVE_OPENCV
+void cv_mix(Inputs& in, cv::Mat& t1, cv::Mat& t2, cv::Mat& dst) {
+  cv::absdiff(in.ma, in.mb, t1);
+  cv::min(in.ma, in.mb, t2);
+  cv::multiply(t2, in.mc, t2);
+  cv::scaleAdd(t1, 0.5, t2, dst);
+}
+void b_cv_composed(benchmark::State& s, int threads) {
+  auto& in = inputs();
+  set_threads(threads);
+  for (auto _ : s) {
+    cv_mix(in, in.t1, in.t2, in.mdst);
+    benchmark::ClobberMemory();
+  }
+  finish(s, 4);
+}
+void b_cv_cold(benchmark::State& s, int threads) {
+  auto& in = inputs();
+  set_threads(threads);
+  for (auto _ : s) {
+    cv::Mat t1, t2, dst;
+    cv_mix(in, t1, t2, dst);
+    benchmark::DoNotOptimize(dst.data);
+  }
+  finish(s, 4);
+}
+#endif
+
+// ---- c: compute bound ----------------------------------------------------------------
+void c_vw(benchmark::State& s, int threads) {
+  auto& in = inputs();
+  set_threads(threads);
+  for (auto _ : s) {
+    in.dst = sqrt(exp(in.a)) + sin(in.b);
+    benchmark::ClobberMemory();
+  }
+  finish(s, 3);
+}
+void c_raw(benchmark::State& s, int threads) {
+  auto& in = inputs();
+  for (auto _ : s) {
+    in_bands(threads, [&](std::size_t off, std::size_t n) {
+      fused_transcendental(in.rdst.get() + off, in.ra.get() + off, in.rb.get() + off, n);
+    });
+    benchmark::ClobberMemory();
+  }
+  finish(s, 3);
+}
+
+// ---- e: views over memory cost nothing until rasterized --------------------------------
+StridedView<float> crop_of(ImageView<float> const& im, int32 x, int32 y, int32 w, int32 h) {
+  return StridedView<float>(im.buffer(), &im(x, y), w, h, 1, 1, im.rstride(), im.pstride());
+}
+StridedView<float> transpose_of(StridedView<float> const& v) {
+  return StridedView<float>(v.owner(), v.data(), v.rows(), v.cols(), v.planes(), v.rstride(),
+                            v.cstride(), v.pstride());
+}
+StridedView<float> flip_of(StridedView<float> const& v) {  // flip_vertical
+  return StridedView<float>(v.owner(), &v(0, v.rows() - 1), v.cols(), v.rows(), v.planes(),
+                            v.cstride(), -v.rstride(), v.pstride());
+}
+void e_build_views(benchmark::State& s, int) {
+  auto& in = inputs();
+  for (auto _ : s) {
+    auto v = flip_of(transpose_of(crop_of(in.a, 1000, 2000, 256, 256)));
+    benchmark::DoNotOptimize(v);
+  }
+}
+void e_crop_256(benchmark::State& s, int) {
+  auto& in = inputs();
+  ImageView<float> out(256, 256);
+  set_threads(1);
+  for (auto _ : s) {
+    out = crop_of(in.a, 1000, 2000, 256, 256);
+    benchmark::ClobberMemory();
+  }
+  s.SetItemsProcessed(int64_t(s.iterations()) * 256 * 256);
+}
+void e_transposed_crop_256(benchmark::State& s, int) {
+  auto& in = inputs();
+  ImageView<float> out(256, 256);
+  set_threads(1);
+  for (auto _ : s) {
+    out = flip_of(transpose_of(crop_of(in.a, 1000, 2000, 256, 256)));
+    benchmark::ClobberMemory();
+  }
+  s.SetItemsProcessed(int64_t(s.iterations()) * 256 * 256);
+}
+void e_math_on_crop_256(benchmark::State& s, int) {
+  auto& in = inputs();
+  ImageView<float> out(256, 256);
+  set_threads(1);
+  for (auto _ : s) {
+    out = crop_of(in.a, 1000, 2000, 256, 256) * 2.0f + crop_of(in.b, 0, 0, 256, 256);
+    benchmark::ClobberMemory();
+  }
+  s.SetItemsProcessed(int64_t(s.iterations()) * 256 * 256);
+}
+void e_full_copy(benchmark::State& s, int) {
+  auto& in = inputs();
+  set_threads(1);
+  for (auto _ : s) {
+    in.dst = StridedView<float>(in.a);
+    benchmark::ClobberMemory();
+  }
+  s.SetItemsProcessed(int64_t(s.iterations()) * int64_t(kPixels));
+}
+
+// Console output as usual, and the real time per benchmark name for the ratio table.
+class RatioReporter : public benchmark::ConsoleReporter {
+public:
+  void ReportRuns(std::vector<Run> const& runs) override {
+    ConsoleReporter::ReportRuns(runs);
+    for (auto const& r : runs) {
+      std::string const name = r.run_name.function_name;
+      if (r.run_type == Run::RT_Aggregate && r.aggregate_name == "median")
+        median[name] = r.GetAdjustedRealTime();
+      else if (r.run_type == Run::RT_Aggregate && r.aggregate_name == "min")
+        fastest[name] = r.GetAdjustedRealTime();
+      else if (r.run_type == Run::RT_Iteration)
+        single[name] = r.GetAdjustedRealTime();
+    }
+  }
+  double time(std::string const& n) const { return find(median, n); }
+  double min_time(std::string const& n) const { return find(fastest, n); }
+
+private:
+  double find(std::map<std::string, double> const& m, std::string const& n) const {
+    if (auto it = m.find(n); it != m.end()) return it->second;
+    if (auto it = single.find(n); it != single.end()) return it->second;
+    return 0;
+  }
+  std::map<std::string, double> median, fastest, single;
+};
+
+using BenchFn = void (*)(benchmark::State&, int);
+std::string name_of(char const* base, int threads) {
+  return std::string(base) + "/" + std::to_string(threads) + "t";
+}
+
+} // namespace
+
+int main(int argc, char** argv) {
+  auto fastest = [](std::vector<double> const& v) {
+    return v.empty() ? 0.0 : *std::min_element(v.begin(), v.end());
+  };
+  struct Entry { char const* name; BenchFn fn; bool threaded; bool cold; };
+  std::vector<Entry> const entries = {
+      {"a/vw", a_vw, true, false},
+      {"a/raw", a_raw, true, false},
+#if VW_BENCH_HAVE_OPENCV
+      {"a/cv_composed", a_cv_composed, true, false},
+      {"a/cv_addWeighted", a_cv_addweighted, true, false},
+#endif
+      {"b/vw", b_vw, true, false},
+      {"b/raw", b_raw, true, false},
+#if VW_BENCH_HAVE_OPENCV
+      {"b/cv_composed", b_cv_composed, true, false},
+#endif
+      {"b/vw_cold", b_vw_cold, true, true},
+#if VW_BENCH_HAVE_OPENCV
+      {"b/cv_cold", b_cv_cold, true, true},
+#endif
+      {"c/vw", c_vw, true, false},
+      {"c/raw", c_raw, true, false},
+      {"e/build_views", e_build_views, false, false},
+      {"e/crop_256", e_crop_256, false, false},
+      {"e/flip_transpose_crop_256", e_transposed_crop_256, false, false},
+      {"e/math_on_crops_256", e_math_on_crop_256, false, false},
+      {"e/full_copy_4096", e_full_copy, false, false},
+  };
+  for (auto const& e : entries)
+    for (int threads : {1, 2}) {
+      if (!e.threaded && threads == 2) continue;
+      auto* b = benchmark::RegisterBenchmark(name_of(e.name, threads).c_str(),
+                                             [fn = e.fn, threads](benchmark::State& s) { fn(s, threads); });
+      b->UseRealTime()->Unit(benchmark::kMillisecond)->ComputeStatistics("min", fastest);
+      if (e.cold) b->Iterations(3);
+      if (e.name[0] == 'e') b->Unit(benchmark::kMicrosecond);
+    }
+  benchmark::Initialize(&argc, argv);
+  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+  inputs();  // allocate and fill before any timing
+  RatioReporter rep;
+  benchmark::RunSpecifiedBenchmarks(&rep);
+  benchmark::Shutdown();
+
+  auto line = [&](char const* what, std::string const& x, std::string const& y, char const* goal) {
+    double const tx = rep.time(x), ty = rep.time(y), mx = rep.min_time(x), my = rep.min_time(y);
+    if (tx == 0 || ty == 0) return;
+    std::printf("%-44s %9.3f %9.3f %8.3f %8.3f   %s\n", what, tx, ty, ty / tx, my / mx, goal);
+  };
+  std::printf("\n%-44s %9s %9s %8s %8s   %s\n", "ratio = time(peer) / time(vw)", "vw_ms", "peer_ms",
+              "median", "fastest", "goal");
+  for (int t : {1, 2}) {
+    std::string const T = "/" + std::to_string(t) + "t";
+    std::string const tag = " (" + std::to_string(t) + "t)";
+    line(("a vw vs raw fused" + tag).c_str(), "a/vw" + T, "a/raw" + T, ">= 0.9");
+    line(("a vw vs cv subtract+scaleAdd" + tag).c_str(), "a/vw" + T, "a/cv_composed" + T, ">= 2");
+    line(("a vw vs cv addWeighted" + tag).c_str(), "a/vw" + T, "a/cv_addWeighted" + T, "");
+    line(("b vw vs raw fused" + tag).c_str(), "b/vw" + T, "b/raw" + T, ">= 0.9");
+    line(("b vw vs cv composed" + tag).c_str(), "b/vw" + T, "b/cv_composed" + T, ">= 2");
+    line(("b cold: vw vs cv composed" + tag).c_str(), "b/vw_cold" + T, "b/cv_cold" + T, "");
+    line(("c vw vs raw fused" + tag).c_str(), "c/vw" + T, "c/raw" + T, "");
+  }
+  line("c vw thread speed-up: 1t time / 2t time", "c/vw/2t", "c/vw/1t", ">= 1.7");
+  line("c raw thread speed-up: 1t time / 2t time", "c/raw/2t", "c/raw/1t", "");
+  double const crop = rep.time("e/crop_256/1t"), full = rep.time("e/full_copy_4096/1t");
+  if (crop > 0 && full > 0)
+    std::printf("e 256x256 crop / full 4096x4096 copy: %.5f (pixel ratio %.5f); building "
+                "crop+transpose+flip views: %.1f ns\n",
+                crop / full, 1.0 / 256, rep.time("e/build_views/1t") * 1000.0);
+  return 0;
+}

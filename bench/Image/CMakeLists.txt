@@ -1,0 +1,11 @@
+# Image math timed next to a hand-fused loop over raw arrays (the ceiling) and, when it is
+# installed, OpenCV (a benchmark peer only: never linked into the library).
+find_package(OpenCV QUIET COMPONENTS core imgproc)
+if(OpenCV_FOUND)
+  vw_add_benchmark(bench_image_math BenchImageMath.cc LIBRARIES vwImage ${OpenCV_LIBS})
+  target_include_directories(bench_image_math SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
+  target_compile_definitions(bench_image_math PRIVATE VW_BENCH_HAVE_OPENCV=1)
+else()
+  message(STATUS "OpenCV not found: bench_image_math runs without the OpenCV peer")
+  vw_add_benchmark(bench_image_math BenchImageMath.cc LIBRARIES vwImage)
+endif()
