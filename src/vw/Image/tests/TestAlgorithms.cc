@@ -1,6 +1,7 @@
 // Tests of <vw/Image/Algorithms.h> with hand-computed answers.
 #include <vw/Image/Algorithms.h>
 #include <vw/Image/ImageView.h>
+#include <vw/Image/Manipulation.h>
 #include <vw/Image/PerPixelViews.h>
 #include <vw/Image/PixelTypes.h>
 
@@ -10,6 +11,7 @@
 #include <cstdlib>
 #include <functional>
 #include <numeric>
+#include <queue>
 #include <string>
 #include <vector>
 
@@ -458,6 +460,107 @@ TEST(Algorithms, MaskPropagatesThroughPixelMath) {
   EXPECT_TRUE(scaled(0, 0).valid());
   EXPECT_FALSE(scaled(1, 0).valid());
   EXPECT_EQ(blob_index(sum)(1, 0), 0u);
+}
+
+TEST(Algorithms, FillThroughSelectChannelAndCropFromManipulation) {
+  ImageView<PixelRGBA<float>> rgba(4, 3);
+  fill(rgba, PixelRGBA<float>(0.5f, 0.25f, 0.125f, 0.0f));
+  fill(select_channel(rgba, 3), 1.0);  // the documented idiom: make the image opaque
+  for (auto const& p : rgba) EXPECT_EQ(p, PixelRGBA<float>(0.5f, 0.25f, 0.125f, 1.0f));
+  ImageView<uint8> g(5, 5);
+  fill(crop(g, 1, 1, 3, 2), 9);
+  EXPECT_EQ(nonzero_data_bounding_box(g), BBox2i(1, 1, 3, 2));
+}
+
+TEST(Algorithms, CopyOfFlipVerticalIsTheSafeSelfAssignment) {
+  ImageView<float> im = ramp(3, 5);
+  im = copy(flip_vertical(im));
+  for (int32 y = 0; y < 5; ++y)
+    for (int32 x = 0; x < 3; ++x) EXPECT_EQ(im(x, y), float((4 - y) * 3 + x));
+}
+
+/// Reference labelling by breadth-first flood fill in raster order.
+ImageView<uint32> flood_labels(ImageView<PixelMask<uint8>> const& m, int connectivity, uint32& n) {
+  ImageView<uint32> out(m.cols(), m.rows());
+  n = 0;
+  for (int32 y = 0; y < m.rows(); ++y)
+    for (int32 x = 0; x < m.cols(); ++x) {
+      if (!m(x, y).valid() || out(x, y)) continue;
+      out(x, y) = ++n;
+      std::queue<std::pair<int32, int32>> q;
+      q.push({x, y});
+      while (!q.empty()) {
+        auto [cx, cy] = q.front();
+        q.pop();
+        for (int32 dy = -1; dy <= 1; ++dy)
+          for (int32 dx = -1; dx <= 1; ++dx) {
+            if ((dx == 0 && dy == 0) || (connectivity == 4 && dx != 0 && dy != 0)) continue;
+            int32 const nx = cx + dx, ny = cy + dy;
+            if (nx < 0 || ny < 0 || nx >= m.cols() || ny >= m.rows()) continue;
+            if (!m(nx, ny).valid() || out(nx, ny)) continue;
+            out(nx, ny) = n;
+            q.push({nx, ny});
+          }
+      }
+    }
+  return out;
+}
+
+TEST(Algorithms, RandomImagesAgainstReferenceImplementations) {
+  uint32 s = 987654321u;
+  auto next = [&]() {
+    s = s * 1664525u + 1013904223u;
+    return s >> 8;
+  };
+  for (int trial = 0; trial < 300; ++trial) {
+    int32 const cols = int32(next() % 10), rows = int32(next() % 10);
+    uint32 const density = next() % 100;
+    ImageView<PixelMask<uint8>> m(cols, rows);
+    for (auto& p : m) {
+      uint8 const v = uint8(next() % 3);
+      p = PixelMask<uint8>::with_validity(v, next() % 100 < density);
+    }
+    for (int connectivity : {4, 8}) {
+      uint32 n = 0, n_ref = 0;
+      ImageView<uint32> b = blob_index(m, connectivity, &n);
+      ImageView<uint32> ref = flood_labels(m, connectivity, n_ref);
+      ASSERT_EQ(n, n_ref) << cols << "x" << rows << " trial " << trial;
+      ASSERT_EQ(as_rows(b), as_rows(ref)) << cols << "x" << rows << " trial " << trial;
+    }
+    ImageView<int32> g = grassfire(m);
+    BBox2i box;
+    for (int32 y = 0; y < rows; ++y)
+      for (int32 x = 0; x < cols; ++x) {
+        bool const zero = !m(x, y).valid() || m(x, y).child() == 0;
+        if (!zero) box.grow(math::Vector2i(x, y));
+        int32 best = zero ? 0 : std::min({x + 1, y + 1, cols - x, rows - y});
+        for (int32 j = 0; j < rows; ++j)
+          for (int32 i = 0; i < cols; ++i)
+            if (!m(i, j).valid() || m(i, j).child() == 0)
+              best = std::min(best, std::abs(i - x) + std::abs(j - y));
+        ASSERT_EQ(g(x, y), best) << cols << "x" << rows << " at " << x << "," << y;
+      }
+    ASSERT_EQ(nonzero_data_bounding_box(m), box) << cols << "x" << rows;
+  }
+}
+
+TEST(Algorithms, DegenerateSizes) {
+  for (auto [c, r] : {std::pair{0, 0}, std::pair{0, 5}, std::pair{5, 0}}) {
+    ImageView<PixelMask<float>> m(c, r);
+    uint32 n = 7;
+    ImageView<uint32> b = blob_index(m, 8, &n);
+    EXPECT_EQ(b.cols(), c);
+    EXPECT_EQ(b.rows(), r);
+    EXPECT_EQ(n, 0u);
+    ImageView<int32> g = grassfire(m);
+    EXPECT_EQ(g.cols(), c);
+    EXPECT_EQ(g.rows(), r);
+    EXPECT_TRUE(nonzero_data_bounding_box(m).empty());
+    EXPECT_TRUE(image_blocks(m, 2, 2).empty());
+    EXPECT_EQ(copy(m).cols(), c);
+    fill(m, PixelMask<float>(1.0f));  // nothing to do, nothing to break
+    EXPECT_EQ(count_valid_pixels(m), 0u);
+  }
 }
 
 } // namespace
