@@ -69,6 +69,7 @@ struct Inputs {
       std::memcpy(im[k]->data(), raw[k], kPixels * sizeof(float));
     }
     std::fill_n(rdst.get(), kPixels, 0.0f);
+    std::fill(dst.begin(), dst.end(), 0.0f);  // first touch outside the timings
 #if VW_BENCH_HAVE_OPENCV
     cv::Mat* mats[] = {&ma, &mb, &mc, &msrc, &mbg};
     for (int k = 0; k < 5; ++k) cv::Mat(kSize, kSize, CV_32F, raw[k]).copyTo(*mats[k]);
