@@ -2,6 +2,7 @@
 //   a  background += 0.1f * (source - background)       (in place)
 //   b  abs(a - b) * 0.5f + min(a, b) * c                  (into a reused destination)
 //   c  sqrt(exp(a)) + sin(b)                              (compute bound: thread scaling)
+//   d  RGB<uint8> -> gray with weighted_rgb_to_gray vs cv::cvtColor (when Manipulation.h is there)
 //   e  crop / transpose / flip views: free to build; rasterizing a 256x256 crop costs
 //      256x256 pixels
 // each next to the same expression as a hand-fused loop over 64-byte aligned raw arrays (the
@@ -15,6 +16,10 @@
 #include <vw/Image/ImageMath.h>
 #include <vw/Image/ImageView.h>
 #include <vw/Image/Rasterize.h>
+#if __has_include(<vw/Image/Manipulation.h>)
+#include <vw/Image/Manipulation.h>
+#define VW_BENCH_HAVE_MANIPULATION 1
+#endif
 
 #if VW_BENCH_HAVE_OPENCV
 #include <opencv2/core.hpp>
@@ -236,6 +241,77 @@ void c_raw(benchmark::State& s, int threads) {
   finish(s, 3);
 }
 
+// ---- d: RGB<uint8> -> gray ------------------------------------------------------------
+#if VW_BENCH_HAVE_MANIPULATION
+struct RgbInputs {
+  ImageView<PixelRGB<uint8>> rgb{kSize, kSize};
+  ImageView<PixelGray<uint8>> gray{kSize, kSize};
+#if VW_BENCH_HAVE_OPENCV
+  cv::Mat mrgb, mgray;
+#endif
+  RgbInputs() {
+    std::mt19937 rng(3);
+    for (auto& p : rgb) p = PixelRGB<uint8>(uint8(rng()), uint8(rng()), uint8(rng()));
+    for (auto& g : gray) g = PixelGray<uint8>(0);
+#if VW_BENCH_HAVE_OPENCV
+    cv::Mat(kSize, kSize, CV_8UC3, rgb.data()).copyTo(mrgb);
+    mgray = cv::Mat::zeros(kSize, kSize, CV_8U);
+#endif
+  }
+};
+RgbInputs& rgb_inputs() {
+  static RgbInputs in;
+  return in;
+}
+void d_vw(benchmark::State& s, int threads) {
+  auto& in = rgb_inputs();
+  set_threads(threads);
+  for (auto _ : s) {
+    in.gray = weighted_rgb_to_gray(in.rgb);
+    benchmark::ClobberMemory();
+  }
+  s.SetBytesProcessed(int64_t(s.iterations()) * int64_t(kPixels * 4));
+}
+#if VW_BENCH_HAVE_OPENCV
+void d_cv(benchmark::State& s, int threads) {
+  auto& in = rgb_inputs();
+  set_threads(threads);
+  for (auto _ : s) {
+    cv::cvtColor(in.mrgb, in.mgray, cv::COLOR_RGB2GRAY);
+    benchmark::ClobberMemory();
+  }
+  s.SetBytesProcessed(int64_t(s.iterations()) * int64_t(kPixels * 4));
+}
+#endif
+void e_manip_views(benchmark::State& s, int) {
+  auto& in = rgb_inputs();
+  for (auto _ : s) {
+    auto v = select_channel(flip_vertical(transpose(crop(in.rgb, 1000, 2000, 256, 256))), 1);
+    benchmark::DoNotOptimize(v);
+  }
+}
+void e_manip_crop_256(benchmark::State& s, int) {
+  auto& in = inputs();
+  ImageView<float> out(256, 256);
+  set_threads(1);
+  for (auto _ : s) {
+    out = crop(in.a, 1000, 2000, 256, 256);
+    benchmark::ClobberMemory();
+  }
+  s.SetItemsProcessed(int64_t(s.iterations()) * 256 * 256);
+}
+void e_manip_channel_crop_256(benchmark::State& s, int) {
+  auto& in = rgb_inputs();
+  ImageView<uint8> out(256, 256);
+  set_threads(1);
+  for (auto _ : s) {
+    out = select_channel(crop(in.rgb, 1000, 2000, 256, 256), 1);
+    benchmark::ClobberMemory();
+  }
+  s.SetItemsProcessed(int64_t(s.iterations()) * 256 * 256);
+}
+#endif
+
 // ---- e: views over memory cost nothing until rasterized --------------------------------
 StridedView<float> crop_of(ImageView<float> const& im, int32 x, int32 y, int32 w, int32 h) {
   return StridedView<float>(im.buffer(), &im(x, y), w, h, 1, 1, im.rstride(), im.pstride());
@@ -352,6 +428,15 @@ int main(int argc, char** argv) {
 #endif
       {"c/vw", c_vw, true, false},
       {"c/raw", c_raw, true, false},
+#if VW_BENCH_HAVE_MANIPULATION
+      {"d/vw", d_vw, true, false},
+#if VW_BENCH_HAVE_OPENCV
+      {"d/cv_cvtColor", d_cv, true, false},
+#endif
+      {"e/manip_select_flip_transpose_crop_views", e_manip_views, false, false},
+      {"e/manip_crop_256", e_manip_crop_256, false, false},
+      {"e/manip_select_channel_crop_256", e_manip_channel_crop_256, false, false},
+#endif
       {"e/build_views", e_build_views, false, false},
       {"e/crop_256", e_crop_256, false, false},
       {"e/flip_transpose_crop_256", e_transposed_crop_256, false, false},
@@ -391,6 +476,7 @@ int main(int argc, char** argv) {
     line(("b vw vs cv composed" + tag).c_str(), "b/vw" + T, "b/cv_composed" + T, ">= 2");
     line(("b cold: vw vs cv composed" + tag).c_str(), "b/vw_cold" + T, "b/cv_cold" + T, "");
     line(("c vw vs raw fused" + tag).c_str(), "c/vw" + T, "c/raw" + T, "");
+    line(("d vw weighted_rgb_to_gray vs cv cvtColor" + tag).c_str(), "d/vw" + T, "d/cv_cvtColor" + T, ">= 1.0");
   }
   line("c vw thread speed-up: 1t time / 2t time", "c/vw/2t", "c/vw/1t", ">= 1.7");
   line("c raw thread speed-up: 1t time / 2t time", "c/raw/2t", "c/raw/1t", "");
