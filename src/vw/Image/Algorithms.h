@@ -38,6 +38,7 @@
 #include <cmath>
 #include <complex>
 #include <cstddef>
+#include <limits>
 #include <numeric>
 #include <type_traits>
 #include <utility>
@@ -79,9 +80,38 @@ template <class T> struct AccumulatorChannel<std::complex<T>> { using type = std
 template <> struct AccumulatorChannel<bool> { using type = uint64; };
 
 /// A channel value converted to channel type Ch, rounded to nearest for integer channels.
+/// Integer channels saturate at their numeric limits (so no out-of-range conversion).
 template <class Ch> constexpr Ch round_channel(double v) {
-  if constexpr (std::is_integral_v<Ch>) return static_cast<Ch>(std::floor(v + 0.5));
-  else return static_cast<Ch>(v);
+  if constexpr (std::is_integral_v<Ch>) {
+    double const r = std::floor(v + 0.5);
+    if (!(r > double(std::numeric_limits<Ch>::lowest()))) return std::numeric_limits<Ch>::lowest();
+    if (!(r < double(std::numeric_limits<Ch>::max()))) return std::numeric_limits<Ch>::max();
+    return static_cast<Ch>(r);
+  } else {
+    return static_cast<Ch>(v);
+  }
+}
+
+/// The channel range over the valid pixels; false when there is none.
+template <class V, class Ch>
+bool valid_channel_range(V const& view, Ch& lo, Ch& hi) {
+  using U = UnmaskedPixelType_t<view_pixel_t<V>>;
+  bool any = false;
+  for_each_pixel(view, [&](auto const& px, int32, int32, int32) {
+    if (!is_valid(px)) return;
+    auto const& v = unmask(px);
+    for_each_channel<U>([&](std::size_t i) {
+      Ch const c = compound_select_channel<Ch const&>(v, i);
+      if (!any) {
+        lo = hi = c;
+        any = true;
+      } else {
+        if (c < lo) lo = c;
+        if (hi < c) hi = c;
+      }
+    });
+  });
+  return any;
 }
 
 /// Visits every pixel of a view (through prerasterize and rows) as f(pixel, x, y, p).
@@ -163,12 +193,19 @@ template <ImageViewConcept V> auto clamp(V const& view) {
 
 // ---- threshold ----------------------------------------------------------------------------
 
-/// Each channel becomes high if it is greater than thresh, else low; validity is kept.
+/// Each channel becomes high if it is greater than thresh, else low; validity is kept. The
+/// threshold is held in the channel type for floating-point channels (threshold(im, 0.1) on
+/// a float image compares with 0.1f) and in double for integer ones (127.5 on uint8 works).
 template <class ChannelT> struct ChannelThresholdFunctor {
-  ChannelT thresh, low, high;
+  using thresh_type = std::conditional_t<std::is_floating_point_v<ChannelT>, ChannelT, double>;
+  thresh_type thresh;
+  ChannelT low, high;
   template <class P> constexpr P operator()(P const& p) const {
     return apply_per_pixel_channel(
-        [this](auto const& c) -> PixelChannelType_t<P> { return thresh < c ? high : low; }, p);
+        [this](auto const& c) -> PixelChannelType_t<P> {
+          return thresh < static_cast<thresh_type>(c) ? high : low;
+        },
+        p);
   }
 };
 
@@ -179,7 +216,8 @@ auto threshold(V const& view, ThreshT thresh, LowT low, HighT high) {
   using Ch = detail::view_channel_t<V>;
   using F = ChannelThresholdFunctor<Ch>;
   return UnaryPerPixelView<V, F>(
-      view, F{static_cast<Ch>(thresh), static_cast<Ch>(low), static_cast<Ch>(high)});
+      view, F{static_cast<typename F::thresh_type>(thresh), static_cast<Ch>(low),
+              static_cast<Ch>(high)});
 }
 /// Lazy view: 0 or high.
 template <ImageViewConcept V, class ThreshT, class HighT>
@@ -205,25 +243,9 @@ template <ImageViewConcept V> auto threshold(V const& view) {
 /// masks: the child's channels of the valid pixels). ArgumentErr if there is no such pixel.
 template <ImageViewConcept V, class MinT, class MaxT>
 void min_max_channel_values(V const& view, MinT& min, MaxT& max) {
-  using P = view_pixel_t<V>;
-  using U = UnmaskedPixelType_t<P>;
-  using Ch = PixelChannelType_t<U>;
-  bool any = false;
+  using Ch = PixelChannelType_t<UnmaskedPixelType_t<view_pixel_t<V>>>;
   Ch lo{}, hi{};
-  detail::for_each_pixel(view, [&](auto const& px, int32, int32, int32) {
-    if (!is_valid(px)) return;
-    auto const& v = detail::unmask(px);
-    detail::for_each_channel<U>([&](std::size_t i) {
-      Ch const c = compound_select_channel<Ch const&>(v, i);
-      if (!any) {
-        lo = hi = c;
-        any = true;
-      } else {
-        if (c < lo) lo = c;
-        if (hi < c) hi = c;
-      }
-    });
-  });
+  bool const any = detail::valid_channel_range(view, lo, hi);
   if (!any)
     vw_throw(ArgumentErr() << "min_max_channel_values: the image has no valid pixels");
   min = static_cast<MinT>(lo);
@@ -313,11 +335,10 @@ auto normalize(V const& view, A old_low, B old_high, C new_low, D new_high) {
 template <ImageViewConcept V, class LowT, class HighT>
   requires Scalar<LowT> && Scalar<HighT>
 auto normalize(V const& view, LowT low, HighT high) {
-  double lo = 0, hi = 0;
-  if (count_valid_pixels(view) > 0) {
-    min_max_channel_values(view, lo, hi);
-    return normalize(view, lo, hi, low, high);
-  }
+  using Ch = PixelChannelType_t<UnmaskedPixelType_t<view_pixel_t<V>>>;
+  Ch lo{}, hi{};
+  if (detail::valid_channel_range(view, lo, hi))
+    return normalize(view, double(lo), double(hi), low, high);
   return normalize(view, 0.0, 1.0, 0.0, 1.0);
 }
 /// normalize to [0, high].

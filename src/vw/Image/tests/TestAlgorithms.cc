@@ -171,6 +171,15 @@ TEST(Algorithms, ThresholdValuesAndDefaults) {
   rgb(0, 0) = PixelRGB<float>(0.2f, 0.6f, 0.4f);
   ImageView<PixelRGB<float>> trgb = threshold(rgb, 0.5);
   EXPECT_EQ(trgb(0, 0), PixelRGB<float>(0, 1, 0));
+  // The threshold is compared in the channel type for floats, in double for integers.
+  ImageView<float> tenth(1, 1);
+  tenth(0, 0) = 0.1f;
+  EXPECT_EQ(threshold(tenth, 0.1)(0, 0), 0.0f) << "0.1f is not greater than 0.1 as a float";
+  ImageView<uint8> mid(2, 1);
+  mid(0, 0) = 127;
+  mid(1, 0) = 128;
+  EXPECT_EQ(threshold(mid, 127.5)(0, 0), 0);
+  EXPECT_EQ(threshold(mid, 127.5)(1, 0), 255);
 }
 
 TEST(Algorithms, NormalizeSpansTheRange) {
@@ -193,6 +202,9 @@ TEST(Algorithms, NormalizeSpansTheRange) {
   ImageView<uint8> g = pattern({"1234"});
   ImageView<uint8> ng = normalize(g);
   EXPECT_EQ(as_rows(ng)[0], (std::vector<uint8>{0, 85, 170, 255}));
+  // Integer results outside the channel's limits saturate.
+  ImageView<uint8> sat = normalize(g, 2, 3, 0, 255);
+  EXPECT_EQ(as_rows(sat)[0], (std::vector<uint8>{0, 0, 255, 255}));
   // One value maps to low; a constant image does not divide by zero.
   ImageView<float> flat(3, 2);
   fill(flat, 7.0f);
