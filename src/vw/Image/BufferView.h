@@ -82,8 +82,12 @@ template <class PixelT> ImageView<PixelT> scratch_image(int32 cols, int32 rows, 
   if (bytes > max_retained_scratch_bytes) return ImageView<PixelT>(cols, rows, planes);
   static thread_local ImageView<PixelT> retained;
   if (!retained.unique()) retained = ImageView<PixelT>();  // still in use elsewhere: let it go
-  // The last other owner may have let go on another thread: order its accesses before ours.
+  // The last other owner may have let go on another thread: order its accesses before ours
+  // (its release decremented the count; use_count() is a relaxed load). ThreadSanitizer does
+  // not model fences; the library itself never lets go of a scratch buffer on another thread.
+#if !defined(__SANITIZE_THREAD__)
   std::atomic_thread_fence(std::memory_order_acquire);
+#endif
   retained.set_size(cols, rows, planes);                     // no-op when the size matches
   return retained;
 }

@@ -290,7 +290,9 @@ TEST(BlockCacheConcurrency, ManyThreadsReadOneCachedView) {
         rasterize_parallel(c, out2, {threads, 5, nullptr});
         EXPECT_TRUE(std::equal(out2.begin(), out2.end(), ref.begin()));
       }
-    if (cache_bytes > (1u << 20)) EXPECT_EQ(calls.load(), 333L * 222) << "each pixel computed once";
+    if (cache_bytes > (1u << 20)) {
+      EXPECT_EQ(calls.load(), 333L * 222) << "each pixel computed once";
+    }
     calls = 0;
   }
 }
