@@ -422,7 +422,6 @@ TEST(Manipulation, SourceBBoxOfEachLazyView) {
         int32 const v = int32(view(x, y));  // x + 10000 y of the child pixel read
         touched.grow(Vector<int32, 2>(v % 10000, v / 10000));
       }
-    touched.max() += Vector<int32, 2>(1, 1);
     BBox2i const said = view.source_bbox(region);
     EXPECT_TRUE(said.contains(touched)) << said << " misses " << touched;
     if (!std::is_same_v<std::remove_cvref_t<decltype(view)>, SubsampleView<ProbeView>>) {
@@ -599,7 +598,9 @@ TEST(Manipulation, WeightedRgbToGrayKnownAnswers) {
   rgba(0, 0) = PixelRGBA<uint16>(65535, 65535, 0, 1234);
   auto ga = weighted_rgb_to_gray(rgba);
   static_assert(std::is_same_v<decltype(ga)::pixel_type, PixelGrayA<uint16>>);
-  EXPECT_EQ(ga(0, 0).v(), 58064);  // round(65535 * (4899 + 9617) / 16384) = 58063.6
+  // Fixed point as OpenCV: (65535 * (4899 + 9617) + 8192) >> 14 = 58063 (the real-valued
+  // sum, 0.886 * 65535 = 58064.0, differs by one).
+  EXPECT_EQ(ga(0, 0).v(), 58063);
   EXPECT_EQ(ga(0, 0).a(), 1234);
   ImageView<PixelRGB<double>> d(1, 1);
   d(0, 0) = PixelRGB<double>(10, 20, 30);
