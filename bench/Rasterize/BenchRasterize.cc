@@ -1,9 +1,15 @@
 // Rasterization speed on a compute-bound per-pixel view, sqrt(exp(a)) + sin(b) over two
 // 4096 x 4096 float images:
 //   direct/N      rasterize_parallel with N threads (row bands)
-//   block/2       block_rasterize in 256 x 256 blocks, 2 threads
-//   ref/1         the same view behind an ImageViewRef<float>, 1 thread
-//   cache_hit/1   a warm block_cache of the view, 1 thread (a copy out of cached blocks)
+//   block/N       block_rasterize in 256 x 256 blocks, N threads
+//   ref/1         the same view behind an ImageViewRef<float>, 1 thread (row bands: each
+//                 band is computed into a buffer, then copied)
+//   ref_block/1   the ref through block_rasterize (one virtual rasterize per block, straight
+//                 into the destination)
+//   cache_hit/1   a warm block_cache of the view, 1 thread, row bands (each band assembled
+//                 from 16 cached blocks, then copied)
+//   cache_hit_block/1  the same through block_rasterize with the cache's block size (each
+//                 block read in place from the cache: one copy)
 //   copy/1        rasterizing a plain ImageView, 1 thread (the memory-bound floor)
 // After the runs it prints ratios of the median real times (run with
 // --benchmark_repetitions=5; the machine is shared, so check the load first).
@@ -80,6 +86,22 @@ void ref(benchmark::State& state) {
   finish(state);
 }
 
+void ref_block(benchmark::State& state) {
+  ImageViewRef<float> v = expensive_view();
+  int const threads = int(state.range(0));
+  for (auto _ : state) block_rasterize(v, output(), Vector2i(256, 256), {threads, 0, nullptr});
+  finish(state);
+}
+
+void cache_hit_block(benchmark::State& state) {
+  Cache cache(std::size_t(256) << 20);
+  auto v = block_cache(expensive_view(), Vector2i(256, 256), cache);
+  int const threads = int(state.range(0));
+  rasterize_parallel(v, output(), {2, 0, nullptr});
+  for (auto _ : state) block_rasterize(v, output(), Vector2i(256, 256), {threads, 0, nullptr});
+  finish(state);
+}
+
 void cache_hit(benchmark::State& state) {
   Cache cache(std::size_t(256) << 20);
   auto v = block_cache(expensive_view(), Vector2i(256, 256), cache);
@@ -124,9 +146,11 @@ int main(int argc, char** argv) {
   input(0);
   input(1);
   for (int t : {1, 2}) benchmark::RegisterBenchmark("direct", direct)->Arg(t)->UseRealTime();
-  benchmark::RegisterBenchmark("block", block)->Arg(2)->UseRealTime();
+  for (int t : {1, 2}) benchmark::RegisterBenchmark("block", block)->Arg(t)->UseRealTime();
   benchmark::RegisterBenchmark("ref", ref)->Arg(1)->UseRealTime();
+  benchmark::RegisterBenchmark("ref_block", ref_block)->Arg(1)->UseRealTime();
   benchmark::RegisterBenchmark("cache_hit", cache_hit)->Arg(1)->UseRealTime();
+  benchmark::RegisterBenchmark("cache_hit_block", cache_hit_block)->Arg(1)->UseRealTime();
   benchmark::RegisterBenchmark("copy", copy)->Arg(1)->UseRealTime();
   benchmark::Initialize(&argc, argv);
   if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
@@ -142,9 +166,13 @@ int main(int argc, char** argv) {
   };
   Ratio const ratios[] = {
       {"speed-up 1 -> 2 threads", "direct/1", "direct/2", ">= 1.7"},
+      {"speed-up 1 -> 2 threads, blocks", "block/1", "block/2", ">= 1.7"},
+      {"block 256x256 / row bands (1 thr)", "block/1", "direct/1", "~1"},
       {"block 256x256 / row bands (2 thr)", "block/2", "direct/2", "~1"},
       {"ImageViewRef / direct (1 thr)", "ref/1", "direct/1", "~1"},
+      {"ImageViewRef / direct, blocks", "ref_block/1", "block/1", "~1"},
       {"block_cache hit / plain copy", "cache_hit/1", "copy/1", "small"},
+      {"block_cache hit aligned / copy", "cache_hit_block/1", "copy/1", "~1"},
       {"block_cache hit / compute", "cache_hit/1", "direct/1", "<< 1"},
   };
   std::printf("\n%-36s %14s %14s %8s  %s\n", "ratio", "num_ms", "den_ms", "ratio", "want");
