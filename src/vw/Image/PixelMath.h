@@ -24,7 +24,8 @@ template <class P>
 concept MathPixel = IsCompound_v<P>;
 /// A binary one needs a compound operand, and the other of its family or a scalar.
 template <class A, class B>
-concept MathPixelPair = (IsCompound_v<A> || IsCompound_v<B>) && ChannelwiseCompatible<A, B>;
+concept MathPixelPair = (IsCompound_v<A> || IsCompound_v<B>) && ChannelwiseCompatible<A, B> &&
+                        (IsCompound_v<A> || Scalar<A>) && (IsCompound_v<B> || Scalar<B>);
 } // namespace detail
 
 
