@@ -10,8 +10,9 @@
 // The erased calls are coarse, so the rasterizer's inner loops stay raw pointer loops:
 // - rasterize(dest, bbox) into an ImageView<P> or StridedView<P> is one virtual call, which
 //   runs the wrapped view's own rasterize (other destinations go through prerasterize);
-// - prerasterize(bbox) computes the wrapped view over bbox into a buffer (one virtual call)
-//   and returns a BufferView of it, whose rows are pointers;
+// - prerasterize(bbox) is one virtual call returning a BufferView, whose rows are pointers:
+//   onto the wrapped view's own pixels when it is memory (an ImageView<P>, a block cache),
+//   else onto a buffer the wrapped view is rasterized into over bbox;
 // - row(y, p) on the ref itself fetches spans of up to row_chunk pixels per virtual call;
 // - operator() is one virtual call per pixel (for random access, not for loops).
 // A ref is read-only: its result_type is P by value.
@@ -63,6 +64,9 @@ public:
     /// The wrapped view's rasterize(dest, bbox).
     virtual void rasterize(ImageView<PixelT> const& dest, BBox2i const& bbox) const = 0;
     virtual void rasterize(StridedView<PixelT> const& dest, BBox2i const& bbox) const = 0;
+    /// The wrapped view readable over bbox: its own prerasterize when that is already memory
+    /// of PixelT (an ImageView, a block cache), else computed into a buffer.
+    virtual BufferView<PixelT> prerasterize(BBox2i const& bbox) const = 0;
   };
 
   /// Pixels per virtual call of the row accessor (about 1 KiB of them, 4 to 64).
@@ -114,8 +118,10 @@ public:
   PixelT operator()(int32 x, int32 y, int32 p = 0) const { return m_impl->pixel(x, y, p); }
   Row row(int32 y, int32 p = 0) const { return Row(m_impl.get(), y, p, m_cols); }
 
-  /// The wrapped view over bbox, computed into a buffer (reused per thread when free).
-  prerasterize_type prerasterize(BBox2i const& bbox) const { return make_buffer_view(*this, bbox); }
+  /// The wrapped view over bbox as memory: the wrapped view's own memory when it has some
+  /// (an ImageView<P>, a block cache of P), else computed now into a buffer (reused per
+  /// thread when free).
+  prerasterize_type prerasterize(BBox2i const& bbox) const { return m_impl->prerasterize(bbox); }
 
   void rasterize(ImageView<PixelT> const& dest, BBox2i const& bbox) const {
     m_impl->rasterize(dest, bbox);
@@ -153,6 +159,19 @@ private:
     }
     void rasterize(StridedView<PixelT> const& dest, BBox2i const& bbox) const override {
       view.rasterize(dest, bbox);
+    }
+    BufferView<PixelT> prerasterize(BBox2i const& bbox) const override {
+      using Pre = std::remove_cvref_t<decltype(view.prerasterize(bbox))>;
+      if constexpr (std::is_same_v<Pre, BufferView<PixelT>>) {
+        return view.prerasterize(bbox);
+      } else if constexpr (std::is_same_v<Pre, ImageView<PixelT>>) {
+        return BufferView<PixelT>(view.prerasterize(bbox), 0, 0, view.cols(), view.rows());
+      } else {
+        ImageView<PixelT> buffer = detail::scratch_image<PixelT>(bbox.width(), bbox.height(), view.planes());
+        view.rasterize(buffer, bbox);
+        return BufferView<PixelT>(std::move(buffer), bbox.min().x(), bbox.min().y(), view.cols(),
+                                  view.rows());
+      }
     }
     V view;
   };

@@ -213,6 +213,8 @@ TEST(BlockCache, PrerasterizeInsideOneBlockSharesTheCachedPixels) {
   EXPECT_EQ(inside.bbox(), BBox2i(32, 32, 32, 32));
   EXPECT_EQ(inside.buffer().data(), c.block(1, 1)->data());
   EXPECT_EQ(inside(40, 45), a(40, 45));
+  ImageViewRef<float> r = c;  // the ref passes the in-place block through
+  EXPECT_EQ(r.prerasterize(BBox2i(33, 40, 10, 10)).buffer().data(), c.block(1, 1)->data());
   BufferView<float> across = c.prerasterize(BBox2i(20, 20, 30, 50));
   EXPECT_EQ(across.bbox(), BBox2i(20, 20, 30, 50));
   for (int32 y = 20; y < 70; ++y)

@@ -109,6 +109,18 @@ TEST(ImageViewRef, PrerasterizeIsABufferInTheSameCoordinates) {
   }
 }
 
+TEST(ImageViewRef, PrerasterizeOfMemoryIsInPlace) {
+  ImageView<float> a = ramp(50, 40);
+  ImageViewRef<float> r = a;
+  BufferView<float> b = r.prerasterize(BBox2i(3, 4, 10, 10));
+  EXPECT_EQ(b.buffer().data(), a.data()) << "no copy of an ImageView of the same pixel type";
+  EXPECT_EQ(b(7, 8), a(7, 8));
+  ImageViewRef<double> rd = a;  // converting: computed into a buffer
+  BufferView<double> bd = rd.prerasterize(BBox2i(3, 4, 10, 10));
+  EXPECT_EQ(bd.bbox(), BBox2i(3, 4, 10, 10));
+  EXPECT_EQ(bd(7, 8), double(a(7, 8)));
+}
+
 TEST(ImageViewRef, RasterizeForwardsToTheChildForMemoryDestinations) {
   std::atomic<int> calls{0};
   ImageView<float> a = ramp(64, 32);
