@@ -2,6 +2,7 @@
 // 4096 x 4096 float images:
 //   direct/N      rasterize_parallel with N threads (row bands)
 //   block/N       block_rasterize in 256 x 256 blocks, N threads
+//   block_bands/1 block_rasterize in 4096 x 16 blocks (the shape of the row bands)
 //   ref/1         the same view behind an ImageViewRef<float>, 1 thread (row bands: each
 //                 band is computed into a buffer, then copied)
 //   ref_block/1   the ref through block_rasterize (one virtual rasterize per block, straight
@@ -79,6 +80,13 @@ void block(benchmark::State& state) {
   finish(state);
 }
 
+void block_bands(benchmark::State& state) {
+  auto v = expensive_view();
+  int const threads = int(state.range(0));
+  for (auto _ : state) block_rasterize(v, output(), Vector2i(kSize, 16), {threads, 0, nullptr});
+  finish(state);
+}
+
 void ref(benchmark::State& state) {
   ImageViewRef<float> v = expensive_view();
   int const threads = int(state.range(0));
@@ -147,6 +155,7 @@ int main(int argc, char** argv) {
   input(1);
   for (int t : {1, 2}) benchmark::RegisterBenchmark("direct", direct)->Arg(t)->UseRealTime();
   for (int t : {1, 2}) benchmark::RegisterBenchmark("block", block)->Arg(t)->UseRealTime();
+  benchmark::RegisterBenchmark("block_bands", block_bands)->Arg(1)->UseRealTime();
   benchmark::RegisterBenchmark("ref", ref)->Arg(1)->UseRealTime();
   benchmark::RegisterBenchmark("ref_block", ref_block)->Arg(1)->UseRealTime();
   benchmark::RegisterBenchmark("cache_hit", cache_hit)->Arg(1)->UseRealTime();
@@ -169,6 +178,7 @@ int main(int argc, char** argv) {
       {"speed-up 1 -> 2 threads, blocks", "block/1", "block/2", ">= 1.7"},
       {"block 256x256 / row bands (1 thr)", "block/1", "direct/1", "~1"},
       {"block 256x256 / row bands (2 thr)", "block/2", "direct/2", "~1"},
+      {"block_rasterize 4096x16 / row bands", "block_bands/1", "direct/1", "~1"},
       {"ImageViewRef / direct (1 thr)", "ref/1", "direct/1", "~1"},
       {"ImageViewRef / direct, blocks", "ref_block/1", "block/1", "~1"},
       {"block_cache hit / plain copy", "cache_hit/1", "copy/1", "small"},

@@ -92,8 +92,9 @@ template <class F> void run_blocks(std::size_t count, F&& body, RasterizeOptions
 } // namespace detail
 
 /// Rasterizes all of view into the same-sized dest in blocks of block_size, in parallel on the
-/// Core thread pool (options.num_threads; options.tile_rows is not used). Each block asks
-/// view.rasterize (memory destinations) or view.prerasterize (others) for its region.
+/// Core thread pool (options.num_threads; options.tile_rows is not used). Each block runs the
+/// row loops over view.prerasterize(block), or, for a view that PrefersDirectRasterize and a
+/// memory destination, view.rasterize(window of dest, block).
 /// Progress is the fraction of blocks done; an abort request stops starting blocks and throws
 /// vw::Aborted.
 template <ImageViewConcept V, class DestT>
@@ -109,7 +110,7 @@ void block_rasterize(V const& view, DestT const& dest, Vector2i const& block_siz
   }
   auto body = [&](std::size_t k) {
     BBox2i const block = grid.bbox(k);
-    if constexpr (detail::HasMemoryWindow<DestT>)
+    if constexpr (PrefersDirectRasterize<V>::value && detail::HasMemoryWindow<DestT>)
       view.rasterize(detail::memory_window(dest, block), block);
     else
       detail::rasterize_rows(view.prerasterize(block), dest, block, block.min().x(), block.min().y());
@@ -279,6 +280,8 @@ private:
 
   std::shared_ptr<State const> m_state;
 };
+
+template <class V> struct PrefersDirectRasterize<BlockRasterizeView<V>> : std::true_type {};
 
 /// view, computed block by block on demand and cached in `cache` (see BlockRasterizeView).
 template <ImageViewConcept V>

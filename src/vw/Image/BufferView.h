@@ -68,6 +68,11 @@ private:
 
 template <class P> struct IsMemoryView<BufferView<P>> : std::true_type {};
 
+/// Views whose rasterize(dest, bbox) into a memory destination beats prerasterize(bbox)
+/// followed by the row loops (it saves a copy: ImageViewRef, BlockRasterizeView). The block
+/// rasterizer hands such views a window of the destination.
+template <class V> struct PrefersDirectRasterize : std::false_type {};
+
 namespace detail {
 
 /// Largest scratch image (in bytes) a thread keeps for reuse between calls.

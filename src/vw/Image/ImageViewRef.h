@@ -180,6 +180,8 @@ private:
   int32 m_cols, m_rows, m_planes;
 };
 
+template <class P> struct PrefersDirectRasterize<ImageViewRef<P>> : std::true_type {};
+
 } // namespace vw
 
 #endif // VW_IMAGE_IMAGEVIEWREF_H
