@@ -21,11 +21,13 @@
 //   pixel_cast<P> pixel_cast_rescale<P> channel_cast<C> channel_cast_rescale<C>
 //   planes_to_channels<P> weighted_rgb_to_gray(im) weighted_rgb_to_gray(im, r, g, b)
 // weighted_rgb_to_gray maps PixelRGB<T> to PixelGray<T> and PixelRGBA<T> to PixelGrayA<T>
-// (alpha kept). Its default weights are 0.299, 0.587, 0.114, as OpenCV's cvtColor; uint8 and
-// uint16 use the same 14-bit fixed-point weights as OpenCV (4899, 9617, 1868, rounding to
-// nearest), so their results equal cv::cvtColor's RGB2GRAY exactly. Given weights are
-// rounded to 14-bit fixed point for uint8 and uint16 (the default weights give the default
-// result), results saturate to the channel range; floating point computes in the channel type.
+// (alpha kept). Its default weights are 0.299, 0.587, 0.114, as OpenCV's cvtColor. For uint8
+// and uint16 it uses OpenCV 4's fixed point, (9798 R + 19235 G + 3735 B + 2^14) >> 15, so the
+// result equals cv::cvtColor(..., COLOR_RGB2GRAY) exactly (checked against OpenCV 4.6 on
+// random 8- and 16-bit images: no pixel differs; the 14-bit weights 4899/9617/1868 of older
+// OpenCV and of pixel_cast differ by one on a few pixels). Given weights use 15-bit fixed
+// point too (apportioned to sum to 2^15 when they sum to 1, so the default weights give the
+// default result) and saturate; floating point channels compute in the channel type.
 #ifndef VW_IMAGE_MANIPULATION_H
 #define VW_IMAGE_MANIPULATION_H
 
@@ -37,6 +39,7 @@
 #include <vw/Image/PixelTypes.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
@@ -298,13 +301,55 @@ template <class Gray, class P, class T> constexpr Gray make_gray(P const& p, T v
 
 } // namespace detail
 
+namespace detail {
+
+/// OpenCV 4's 15-bit weights for 8- and 16-bit RGB to gray (its RY15, GY15, BY15): the
+/// default weights apportioned to sum to 1 << 15.
+inline constexpr uint32 kGrayWeight15[3] = {9798, 19235, 3735};
+
+/// Weights w in 15-bit fixed point. When they sum to 1 the fixed-point weights sum to exactly
+/// 1 << 15 (largest remainders get the rounding units), so the default weights give
+/// kGrayWeight15 and white stays white.
+inline std::array<int32, 3> gray_weights_15(double const (&w)[3]) {
+  std::array<int32, 3> fixed{};
+  double const sum = w[0] + w[1] + w[2];
+  if (std::abs(sum - 1.0) > 1e-9) {
+    for (int i = 0; i < 3; ++i)
+      fixed[i] = int32(std::llround(std::clamp(w[i], -1e4, 1e4) * 32768.0));
+    return fixed;
+  }
+  double frac[3];
+  int32 total = 0;
+  for (int i = 0; i < 3; ++i) {
+    double const scaled = std::clamp(w[i], -1e4, 1e4) * 32768.0;
+    fixed[i] = int32(std::floor(scaled));
+    frac[i] = scaled - std::floor(scaled);
+    total += fixed[i];
+  }
+  for (int32 left = 32768 - total; left > 0; --left) {
+    int const i = int(std::max_element(frac, frac + 3) - frac);
+    ++fixed[i];
+    frac[i] = -1.0;
+  }
+  return fixed;
+}
+
+} // namespace detail
+
 /// 0.299 R + 0.587 G + 0.114 B with OpenCV's arithmetic (see the top of this file).
 struct RgbToGrayFunctor {
   template <class P> constexpr auto operator()(P const& p) const {
     using T = PixelChannelType_t<P>;
     using Gray = typename detail::GrayOf<P>::type;
-    // uint8 and uint16: OpenCV's 14-bit weights summing to 16384, so no saturation.
-    return detail::make_gray<Gray>(p, detail::rgb_to_gray<T>(p[0], p[1], p[2]));
+    if constexpr (detail::IsFixedPointGray_v<T>) {
+      // The weights sum to 1 << 15, so the sum fits 32 bits unsigned and never saturates.
+      uint32 const sum = uint32(p[0]) * detail::kGrayWeight15[0] +
+                         uint32(p[1]) * detail::kGrayWeight15[1] +
+                         uint32(p[2]) * detail::kGrayWeight15[2];
+      return detail::make_gray<Gray>(p, T((sum + (1u << 14)) >> 15));
+    } else {
+      return detail::make_gray<Gray>(p, detail::rgb_to_gray<T>(p[0], p[1], p[2]));
+    }
   }
 };
 
@@ -312,24 +357,22 @@ struct RgbToGrayFunctor {
 template <class T> class WeightedRgbToGrayFunctor {
 public:
   WeightedRgbToGrayFunctor(double r, double g, double b) {
-    if constexpr (detail::IsFixedPointGray_v<T>) {
-      m_fixed[0] = int64(std::llround(r * 16384.0));
-      m_fixed[1] = int64(std::llround(g * 16384.0));
-      m_fixed[2] = int64(std::llround(b * 16384.0));
-    }
-    m_w[0] = W(r);
-    m_w[1] = W(g);
-    m_w[2] = W(b);
+    double const w[3] = {r, g, b};
+    if constexpr (detail::IsFixedPointGray_v<T>) m_fixed = detail::gray_weights_15(w);
+    for (int i = 0; i < 3; ++i) m_w[i] = W(w[i]);
   }
   template <class P> constexpr auto operator()(P const& p) const {
     using Gray = typename detail::GrayOf<P>::type;
     static_assert(std::is_same_v<PixelChannelType_t<P>, T>);
-    if constexpr (detail::IsFixedPointGray_v<T>) {
-      // int64: the weights may be anything, the sum still fits.
+    if constexpr (std::is_same_v<T, uint8>) {
+      // 64 bits: any weight (clamped to 1e4) stays exact.
       int64 const sum = int64(p[0]) * m_fixed[0] + int64(p[1]) * m_fixed[1] +
-                        int64(p[2]) * m_fixed[2] + 8192;
-      return detail::make_gray<Gray>(
-          p, T(std::clamp<int64>(sum >> 14, 0, int64(std::numeric_limits<T>::max()))));
+                        int64(p[2]) * m_fixed[2] + (1 << 14);
+      return detail::make_gray<Gray>(p, T(std::clamp<int64>(sum >> 15, 0, 255)));
+    } else if constexpr (std::is_same_v<T, uint16>) {
+      int64 const sum = int64(p[0]) * m_fixed[0] + int64(p[1]) * m_fixed[1] +
+                        int64(p[2]) * m_fixed[2] + (1 << 14);
+      return detail::make_gray<Gray>(p, T(std::clamp<int64>(sum >> 15, 0, 65535)));
     } else if constexpr (std::is_integral_v<T>) {
       return detail::make_gray<Gray>(
           p, detail::round_saturate<T>(m_w[0] * W(p[0]) + m_w[1] * W(p[1]) + m_w[2] * W(p[2])));
@@ -341,7 +384,7 @@ public:
 private:
   // Floating channels compute in their own type, other integers in double.
   using W = std::conditional_t<std::is_floating_point_v<T>, T, double>;
-  int64 m_fixed[3] = {0, 0, 0};
+  std::array<int32, 3> m_fixed{};
   W m_w[3];
 };
 

@@ -598,9 +598,8 @@ TEST(Manipulation, WeightedRgbToGrayKnownAnswers) {
   rgba(0, 0) = PixelRGBA<uint16>(65535, 65535, 0, 1234);
   auto ga = weighted_rgb_to_gray(rgba);
   static_assert(std::is_same_v<decltype(ga)::pixel_type, PixelGrayA<uint16>>);
-  // Fixed point as OpenCV: (65535 * (4899 + 9617) + 8192) >> 14 = 58063 (the real-valued
-  // sum, 0.886 * 65535 = 58064.0, differs by one).
-  EXPECT_EQ(ga(0, 0).v(), 58063);
+  // Fixed point as OpenCV: (65535 * (9798 + 19235) + 2^14) >> 15 = 58065.
+  EXPECT_EQ(ga(0, 0).v(), 58065);
   EXPECT_EQ(ga(0, 0).a(), 1234);
   ImageView<PixelRGB<double>> d(1, 1);
   d(0, 0) = PixelRGB<double>(10, 20, 30);
@@ -611,8 +610,8 @@ TEST(Manipulation, WeightedRgbToGrayKnownAnswers) {
 }
 
 TEST(Manipulation, WeightedRgbToGrayUint8IsOpenCVsFixedPoint) {
-  // OpenCV's RGB2GRAY for 8 bits: (4899 R + 9617 G + 1868 B + 8192) >> 14. It is within one
-  // of the rounded real-valued sum, and the given default weights give the same bytes.
+  // OpenCV 4's RGB2GRAY for 8 bits: (9798 R + 19235 G + 3735 B + 2^14) >> 15. It is within
+  // one of the rounded real-valued sum, and the given default weights give the same bytes.
   ImageView<PixelRGB<uint8>> rgb(256, 64);
   std::mt19937 rng(7);
   for (auto& p : rgb) p = PixelRGB<uint8>(uint8(rng()), uint8(rng()), uint8(rng()));
@@ -624,13 +623,21 @@ TEST(Manipulation, WeightedRgbToGrayUint8IsOpenCVsFixedPoint) {
   for (int32 y = 0; y < rgb.rows(); ++y)
     for (int32 x = 0; x < rgb.cols(); ++x) {
       PixelRGB<uint8> const p = rgb(x, y);
-      unsigned const fixed = (4899u * p.r() + 9617u * p.g() + 1868u * p.b() + 8192u) >> 14;
+      unsigned const fixed = (9798u * p.r() + 19235u * p.g() + 3735u * p.b() + 16384u) >> 15;
       ASSERT_EQ(g(x, y).v(), fixed);
       double const real = 0.299 * p.r() + 0.587 * p.g() + 0.114 * p.b();
       ASSERT_LE(std::abs(double(g(x, y).v()) - std::round(real)), 1.0);
     }
   EXPECT_EQ(g(0, 0).v(), 0);
   EXPECT_EQ(g(1, 0).v(), 255);
+
+  double const defaults[3] = {0.299, 0.587, 0.114};
+  EXPECT_EQ(detail::gray_weights_15(defaults), (std::array<int32, 3>{9798, 19235, 3735}));
+  double const thirds[3] = {1.0 / 3, 1.0 / 3, 1.0 / 3};
+  auto const t = detail::gray_weights_15(thirds);
+  EXPECT_EQ(t[0] + t[1] + t[2], 32768) << "white stays white";
+  double const doubled[3] = {0.5, 1.0, 0.5};
+  EXPECT_EQ(detail::gray_weights_15(doubled), (std::array<int32, 3>{16384, 32768, 16384}));
 }
 
 } // namespace
