@@ -5,8 +5,8 @@
 //  - alpha is premultiplied: dropping it drops the channel (compositing onto black); adding
 //    it gives an opaque pixel (ChannelRange<T>::max());
 //  - RGB -> gray is 0.299 R + 0.587 G + 0.114 B, as OpenCV's cvtColor: uint8 and uint16 use
-//    its 14-bit fixed-point weights (4899, 9617, 1868) with rounding, other integers round to
-//    nearest; gray -> RGB replicates;
+//    OpenCV 4's 15-bit fixed-point weights (9798, 19235, 3735) with rounding, other integers
+//    round to nearest; gray -> RGB replicates;
 //  - HSV: h is a fraction of a full turn times the channel maximum; s and v in the range;
 //  - XYZ: CIE 1931 from linear RGB with sRGB primaries and D65 white (matrix below);
 //  - HSV, XYZ and gray convert to each other through RGB;
@@ -94,8 +94,8 @@ template <class T, class W> constexpr T from_unit(W u) {
 
 template <class T> constexpr T rgb_to_gray(T r, T g, T b) {
   if constexpr (std::is_same_v<T, uint8> || std::is_same_v<T, uint16>) {
-    uint32_t const sum = uint32_t(r) * 4899u + uint32_t(g) * 9617u + uint32_t(b) * 1868u;
-    return static_cast<T>((sum + (1u << 13)) >> 14);
+    uint32_t const sum = uint32_t(r) * 9798u + uint32_t(g) * 19235u + uint32_t(b) * 3735u;
+    return static_cast<T>((sum + (1u << 14)) >> 15);
   } else if constexpr (std::is_floating_point_v<T>) {
     using W = ColorWorkType<T>;
     return static_cast<T>(W(0.299) * r + W(0.587) * g + W(0.114) * b);

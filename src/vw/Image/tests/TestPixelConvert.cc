@@ -23,7 +23,7 @@ TEST(PixelConvert, RGBToGrayWeights) {
   EXPECT_FLOAT_EQ(PixelGray<float>(PixelRGB<float>(0, 0, 1)).v(), 0.114f);
   EXPECT_DOUBLE_EQ(PixelGray<double>(PixelRGB<double>(0.2, 0.4, 0.6)).v(),
                    0.299 * 0.2 + 0.587 * 0.4 + 0.114 * 0.6);
-  // uint8 as OpenCV's cvtColor(COLOR_RGB2GRAY): 14-bit fixed point, rounded.
+  // uint8 as OpenCV 4's cvtColor(COLOR_RGB2GRAY): 15-bit fixed point, rounded.
   EXPECT_EQ(PixelGray<uint8>(PixelRGB<uint8>(255, 0, 0)).v(), 76);
   EXPECT_EQ(PixelGray<uint8>(PixelRGB<uint8>(0, 255, 0)).v(), 150);
   EXPECT_EQ(PixelGray<uint8>(PixelRGB<uint8>(0, 0, 255)).v(), 29);
