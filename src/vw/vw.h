@@ -4,5 +4,6 @@
 
 #include <vw/Core.h>
 #include <vw/Math.h>
+#include <vw/Image.h>
 
 #endif
