@@ -12,8 +12,9 @@
 //   cache_hit_block/1  the same through block_rasterize with the cache's block size (each
 //                 block read in place from the cache: one copy)
 //   copy/1        rasterizing a plain ImageView, 1 thread (the memory-bound floor)
-// After the runs it prints ratios of the median real times (run with
-// --benchmark_repetitions=5; the machine is shared, so check the load first).
+// After the runs it prints ratios of the median and of the fastest real times (run with
+// --benchmark_repetitions=5; on a shared machine check the load first, and trust the
+// min ratio more: interference only ever slows a run down).
 #include <vw/Core/Cache.h>
 #include <vw/Image/BlockRasterize.h>
 #include <vw/Image/ImageView.h>
@@ -23,6 +24,7 @@
 
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <map>
@@ -134,6 +136,8 @@ public:
       if (auto at = name.find("/real_time"); at != std::string::npos) name.erase(at);
       if (r.run_type == Run::RT_Aggregate && r.aggregate_name == "median")
         m_median[name] = r.GetAdjustedRealTime();
+      else if (r.run_type == Run::RT_Aggregate && r.aggregate_name == "min")
+        m_min[name] = r.GetAdjustedRealTime();
       else if (r.run_type == Run::RT_Iteration)
         m_single[name] = r.GetAdjustedRealTime();
     }
@@ -143,24 +147,31 @@ public:
     if (auto it = m_single.find(name); it != m_single.end()) return it->second;
     return 0;
   }
+  double min_time(std::string const& name) const {
+    if (auto it = m_min.find(name); it != m_min.end()) return it->second;
+    return time(name);
+  }
 
 private:
-  std::map<std::string, double> m_median, m_single;
+  std::map<std::string, double> m_median, m_min, m_single;
 };
 
 } // namespace
 
 int main(int argc, char** argv) {
+  auto fastest = [](std::vector<double> const& v) {
+    return v.empty() ? 0.0 : *std::min_element(v.begin(), v.end());
+  };
   input(0);
   input(1);
-  for (int t : {1, 2}) benchmark::RegisterBenchmark("direct", direct)->Arg(t)->UseRealTime();
-  for (int t : {1, 2}) benchmark::RegisterBenchmark("block", block)->Arg(t)->UseRealTime();
-  benchmark::RegisterBenchmark("block_bands", block_bands)->Arg(1)->UseRealTime();
-  benchmark::RegisterBenchmark("ref", ref)->Arg(1)->UseRealTime();
-  benchmark::RegisterBenchmark("ref_block", ref_block)->Arg(1)->UseRealTime();
-  benchmark::RegisterBenchmark("cache_hit", cache_hit)->Arg(1)->UseRealTime();
-  benchmark::RegisterBenchmark("cache_hit_block", cache_hit_block)->Arg(1)->UseRealTime();
-  benchmark::RegisterBenchmark("copy", copy)->Arg(1)->UseRealTime();
+  for (int t : {1, 2}) benchmark::RegisterBenchmark("direct", direct)->Arg(t)->UseRealTime()->ComputeStatistics("min", fastest);
+  for (int t : {1, 2}) benchmark::RegisterBenchmark("block", block)->Arg(t)->UseRealTime()->ComputeStatistics("min", fastest);
+  benchmark::RegisterBenchmark("block_bands", block_bands)->Arg(1)->UseRealTime()->ComputeStatistics("min", fastest);
+  benchmark::RegisterBenchmark("ref", ref)->Arg(1)->UseRealTime()->ComputeStatistics("min", fastest);
+  benchmark::RegisterBenchmark("ref_block", ref_block)->Arg(1)->UseRealTime()->ComputeStatistics("min", fastest);
+  benchmark::RegisterBenchmark("cache_hit", cache_hit)->Arg(1)->UseRealTime()->ComputeStatistics("min", fastest);
+  benchmark::RegisterBenchmark("cache_hit_block", cache_hit_block)->Arg(1)->UseRealTime()->ComputeStatistics("min", fastest);
+  benchmark::RegisterBenchmark("copy", copy)->Arg(1)->UseRealTime()->ComputeStatistics("min", fastest);
   benchmark::Initialize(&argc, argv);
   if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
   RatioReporter reporter;
@@ -185,11 +196,14 @@ int main(int argc, char** argv) {
       {"block_cache hit aligned / copy", "cache_hit_block/1", "copy/1", "~1"},
       {"block_cache hit / compute", "cache_hit/1", "direct/1", "<< 1"},
   };
-  std::printf("\n%-36s %14s %14s %8s  %s\n", "ratio", "num_ms", "den_ms", "ratio", "want");
+  std::printf("\n%-36s %10s %10s %8s %10s  %s\n", "ratio (real time)", "num_ms", "den_ms", "median",
+              "min_ratio", "want");
   for (Ratio const& r : ratios) {
     double const n = reporter.time(r.num), d = reporter.time(r.den);
     if (n == 0 || d == 0) continue;
-    std::printf("%-36s %14.2f %14.2f %8.3f  %s\n", r.what, n * 1e-6, d * 1e-6, n / d, r.want);
+    double const nmin = reporter.min_time(r.num), dmin = reporter.min_time(r.den);
+    std::printf("%-36s %10.2f %10.2f %8.3f %10.3f  %s\n", r.what, n * 1e-6, d * 1e-6, n / d,
+                nmin / dmin, r.want);
   }
   return 0;
 }
