@@ -154,6 +154,8 @@ void rasterize_blocks(V const& view, Vector2i const& block_size, SinkT&& sink,
 /// copy); across blocks it assembles them into a buffer. The cached pixels are shared:
 /// writing through a prerasterized view is not allowed.
 template <class ViewT> class BlockRasterizeView : public ImageViewBase<BlockRasterizeView<ViewT>> {
+  struct State;
+
 public:
   using pixel_type = view_pixel_t<ViewT>;
   using result_type = pixel_type;
@@ -194,10 +196,10 @@ public:
   }
 
   /// Row accessor: keeps the block of the last index read and reads it through a pointer;
-  /// moving to another block costs one cache access.
+  /// moving to another block costs one cache access. Valid while a copy of the view lives.
   class Row {
   public:
-    Row(BlockRasterizeView const* view, int32 y, int32 p) : m_view(view), m_y(y), m_p(p) {}
+    Row(BlockRasterizeView const* view, int32 y, int32 p) : m_state(view->m_state.get()), m_y(y), m_p(p) {}
     pixel_type operator[](int32 x) const {
       if (x < m_x0 || x >= m_x1) [[unlikely]] load(x);
       return m_ptr[x - m_x0];
@@ -205,15 +207,15 @@ public:
 
   private:
     void load(int32 x) const {
-      BlockGrid const& g = m_view->m_state->grid;
+      BlockGrid const& g = m_state->grid;
       int32 const i = g.block_col(x), j = g.block_row(m_y);
       BBox2i const bb = g.bbox(i, j);
-      m_block = m_view->block(i, j);
+      m_block = m_state->handles[g.index(i, j)].get();
       m_ptr = &(*m_block)(0, m_y - bb.min().y(), m_p);
       m_x0 = bb.min().x();
       m_x1 = bb.max().x();
     }
-    BlockRasterizeView const* m_view;
+    State const* m_state;
     int32 m_y, m_p;
     mutable std::shared_ptr<block_type> m_block;
     mutable pixel_type const* m_ptr = nullptr;
