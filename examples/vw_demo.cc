@@ -1,6 +1,7 @@
 // The demo that `scripts/setup.sh demo` runs: a tour of what the library does so far, with
-// timings. It grows with every module (image views, file I/O and filters come next).
+// timings. It grows with every module (file I/O and filters come next).
 #include <vw/Core.h>
+#include <vw/Image.h>
 #include <vw/Math.h>
 
 #include <chrono>
@@ -112,6 +113,45 @@ void demo_cache() {
                << " MB held (checksum " << std::setprecision(3) << checksum << ")\n";
 }
 
+// A synthetic 4096x4096 colour image (a file reader comes with the FileIO module), then one
+// lazy pipeline rasterized once: crop, rotate, image math, gray conversion, threshold.
+void demo_images() {
+  using vw::int32;
+  int32 const n = 4096;
+  auto start = Clock::now();
+  vw::ImageView<vw::PixelRGB<float>> image(n, n);
+  vw::parallel_for(std::size_t(n), [&](std::size_t y) {
+    for (int32 x = 0; x < n; ++x)
+      image(x, int32(y)) = vw::PixelRGB<float>(0.5f + 0.5f * std::sin(x * 0.01f),
+                                               0.5f + 0.5f * std::cos(int32(y) * 0.013f),
+                                               float(x + int32(y)) / float(2 * n));
+  });
+  double const make_ms = ms_since(start);
+
+  start = Clock::now();
+  vw::ImageView<vw::PixelRGB<float>> background(n, n);
+  for (int frame = 0; frame < 4; ++frame) background += 0.25f * (image - background);
+  double const iir_ms = ms_since(start);
+
+  start = Clock::now();
+  auto pipeline = vw::threshold(
+      vw::weighted_rgb_to_gray(vw::rotate_90_cw(vw::crop(abs(image - background) * 4.0f, 512, 512, 2048, 1024))),
+      0.25f);
+  double const build_us = ms_since(start) * 1000;
+  start = Clock::now();
+  vw::ImageView<vw::PixelGray<float>> mask = pipeline;
+  double const raster_ms = ms_since(start);
+  std::size_t on = 0;
+  for (auto const& p : mask) on += p.v() > 0;
+
+  vw::vw_out() << "Images: made a " << n << "x" << n << " RGB float image in " << std::fixed
+               << std::setprecision(1) << make_ms << " ms; 4 in-place IIR background updates "
+               << "(background += 0.25 * (image - background)) in " << iir_ms << " ms\n"
+               << "  threshold(gray(rotate_90_cw(crop(|image - background| * 4)))) built in "
+               << build_us << " us, rasterized (" << mask.cols() << "x" << mask.rows()
+               << ") in " << raster_ms << " ms: " << on << " pixels above 0.25\n";
+}
+
 } // namespace
 
 int main() {
@@ -121,6 +161,7 @@ int main() {
     demo_math();
     demo_parallel();
     demo_cache();
+    demo_images();
     vw::vw_out() << "Done in " << std::fixed << std::setprecision(1) << ms_since(start)
                  << " ms\n";
   } catch (vw::Exception const& e) {
