@@ -47,6 +47,7 @@ install(FILES "${VW_GENERATED_INCLUDE_DIR}/vw/config.h" DESTINATION ${CMAKE_INST
 if(VW_BUILD_TESTS)
   enable_testing()
   include(GoogleTest)
+  add_custom_target(vwConcurrencyTests)  # the test programs holding *Concurrency suites
 endif()
 
 # ---- Modules -----------------------------------------------------------------------

@@ -39,7 +39,8 @@ endfunction()
 # builds and links on its own), vw<Module>_<File>, all sharing one precompiled header, and
 # the umbrella target vw<Module>Tests that builds them all. Tests are registered one by one
 # with CTest. Files holding suites whose names end in "Concurrency" also register those
-# suites as one test labelled "concurrency": the tsan preset runs just those.
+# suites as one test labelled "concurrency", built by the target vwConcurrencyTests: the
+# tsan preset builds and runs just those.
 function(vw_add_test_suite module)
   file(GLOB test_sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/tests/*.cc")
   add_custom_target(vw${module}Tests)
@@ -66,6 +67,7 @@ function(vw_add_test_suite module)
                  ENVIRONMENT "VW_CONFIG_FILE=${CMAKE_CURRENT_BINARY_DIR}/no-vwrc-in-tests")
     file(STRINGS "${source}" hits REGEX "TEST(_F)?\\([A-Za-z0-9_]*Concurrency,")
     if(hits)
+      add_dependencies(vwConcurrencyTests ${target})
       add_test(NAME ${module}.${stem}.concurrency COMMAND ${target} --gtest_filter=*Concurrency.*)
       set_tests_properties(${module}.${stem}.concurrency PROPERTIES LABELS "concurrency"
         ENVIRONMENT "VW_CONFIG_FILE=${CMAKE_CURRENT_BINARY_DIR}/no-vwrc-in-tests"
