@@ -1,0 +1,12 @@
+// The FileIO module in one include: pixel format descriptions, ImageBuffer conversion,
+// DiskImageResource and its drivers, read_image and write_image.
+#ifndef VW_FILEIO_H
+#define VW_FILEIO_H
+
+#include <vw/FileIO/PixelFormat.h>
+#include <vw/FileIO/ImageBuffer.h>
+#include <vw/FileIO/DiskImageResource.h>
+#include <vw/FileIO/DiskImageResourcePNG.h>
+#include <vw/FileIO/ReadWrite.h>
+
+#endif // VW_FILEIO_H

@@ -1,0 +1,80 @@
+// The driver registry behind DiskImageResource::open and ::create.
+#include <vw/FileIO/DiskImageResource.h>
+#include <vw/FileIO/DiskImageResourcePNG.h>
+#include <vw/Core/Exception.h>
+
+#include <cctype>
+#include <filesystem>
+#include <map>
+#include <mutex>
+
+namespace vw {
+namespace {
+
+struct Driver {
+  DiskImageResource::OpenFn open_fn;
+  DiskImageResource::CreateFn create_fn;
+};
+
+std::string normalize_extension(std::string ext) {
+  if (!ext.empty() && ext[0] != '.') ext.insert(ext.begin(), '.');
+  for (char& c : ext) c = char(std::tolower(static_cast<unsigned char>(c)));
+  return ext;
+}
+
+struct Registry {
+  std::mutex mutex;
+  std::map<std::string, Driver> drivers;
+};
+
+void register_builtin(Registry& r) {
+  r.drivers[".png"] = Driver{&DiskImageResourcePNG::construct_open, &DiskImageResourcePNG::construct_create};
+}
+
+Registry& registry() {
+  static Registry* r = [] {
+    auto* reg = new Registry;
+    register_builtin(*reg);
+    return reg;
+  }();
+  return *r;
+}
+
+Driver find_driver(std::string const& filename) {
+  std::string const ext = normalize_extension(std::filesystem::path(filename).extension().string());
+  Registry& r = registry();
+  std::lock_guard lock(r.mutex);
+  auto it = ext.size() > 1 ? r.drivers.find(ext) : r.drivers.end();
+  if (it == r.drivers.end())
+    vw_throw(IOErr() << "\"" << filename << "\": unsupported file type \""
+                     << (ext.size() > 1 ? ext : std::string("(no extension)")) << "\"");
+  return it->second;
+}
+
+} // namespace
+
+DiskImageResource::~DiskImageResource() = default;
+
+std::unique_ptr<DiskImageResource> DiskImageResource::open(std::string const& filename) {
+  return find_driver(filename).open_fn(filename);
+}
+
+std::unique_ptr<DiskImageResource> DiskImageResource::create(std::string const& filename,
+                                                             ImageFormat const& format) {
+  return find_driver(filename).create_fn(filename, format);
+}
+
+void DiskImageResource::register_file_type(std::string const& extension, OpenFn open_fn,
+                                           CreateFn create_fn) {
+  Registry& r = registry();
+  std::lock_guard lock(r.mutex);
+  r.drivers[normalize_extension(extension)] = Driver{open_fn, create_fn};
+}
+
+bool DiskImageResource::has_file_type(std::string const& extension) {
+  Registry& r = registry();
+  std::lock_guard lock(r.mutex);
+  return r.drivers.count(normalize_extension(extension)) != 0;
+}
+
+} // namespace vw

@@ -1,0 +1,320 @@
+// The PNG driver through read_image/write_image and DiskImageResource: exact round trips,
+// conversions on read, palette files, and bad input (truncated, garbage, absurd headers,
+// unknown extensions, failed writes).
+#include <vw/FileIO.h>
+#include <vw/Core/Exception.h>
+
+#include <gtest/gtest.h>
+#include <png.h>
+
+#include <csetjmp>
+#include <cstring>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <random>
+#include <string>
+#include <vector>
+
+#include <unistd.h>
+
+using namespace vw;
+namespace fs = std::filesystem;
+
+namespace {
+
+class PNGTest : public ::testing::Test {
+protected:
+  void SetUp() override {
+    auto const* info = ::testing::UnitTest::GetInstance()->current_test_info();
+    dir = fs::temp_directory_path() /
+          ("vw_png_" + std::string(info->name()) + "_" + std::to_string(::getpid()));
+    fs::remove_all(dir);
+    fs::create_directories(dir);
+  }
+  void TearDown() override { fs::remove_all(dir); }
+  std::string path(std::string const& name) const { return (dir / name).string(); }
+  fs::path dir;
+};
+
+template <class P> ImageView<P> noise_image(int cols, int rows, unsigned seed) {
+  using T = PixelChannelType_t<P>;
+  std::mt19937 rng(seed);
+  std::uniform_int_distribution<int> dist(0, std::numeric_limits<T>::max());
+  ImageView<P> img(cols, rows);
+  for (int y = 0; y < rows; ++y)
+    for (int x = 0; x < cols; ++x) {
+      P p;
+      for (std::size_t c = 0; c < PixelNumChannels_v<P>; ++c) p[c] = T(dist(rng));
+      img(x, y) = p;
+    }
+  return img;
+}
+
+template <class P> void expect_round_trip(std::string const& file) {
+  ImageView<P> img = noise_image<P>(37, 23, 7);
+  write_image(file, img);
+  auto res = DiskImageResource::open(file);
+  EXPECT_EQ(res->pixel_format(), PixelFormatID_v<P>);
+  EXPECT_EQ(res->channel_type(), ChannelTypeID_v<PixelChannelType_t<P>>);
+  EXPECT_EQ(res->cols(), 37);
+  EXPECT_EQ(res->rows(), 23);
+  ImageView<P> back;
+  read_image(back, file);
+  ASSERT_EQ(back.cols(), 37);
+  ASSERT_EQ(back.rows(), 23);
+  for (int y = 0; y < 23; ++y)
+    for (int x = 0; x < 37; ++x) ASSERT_EQ(back(x, y), img(x, y)) << x << "," << y;
+}
+
+// A palette PNG written directly with libpng; returns false on a libpng error.
+bool write_palette_png_c(std::FILE* fp, png_bytepp rows, int w, int h, png_colorp palette,
+                         int npal, png_bytep trans, int ntrans) {
+  png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, nullptr, nullptr, nullptr);
+  if (!png) return false;
+  png_infop info = png_create_info_struct(png);
+  if (!info || setjmp(png_jmpbuf(png))) {
+    png_destroy_write_struct(&png, info ? &info : nullptr);
+    return false;
+  }
+  png_init_io(png, fp);
+  png_set_IHDR(png, info, w, h, 8, PNG_COLOR_TYPE_PALETTE, PNG_INTERLACE_NONE,
+               PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
+  png_set_PLTE(png, info, palette, npal);
+  if (ntrans > 0) png_set_tRNS(png, info, trans, ntrans, nullptr);
+  png_write_info(png, info);
+  if (rows) {
+    png_write_image(png, rows);
+    png_write_end(png, nullptr);
+  }
+  png_destroy_write_struct(&png, &info);
+  return true;
+}
+
+// A PNG holding only a signature and an IHDR declaring w x h 8-bit gray.
+bool write_header_only_png_c(std::FILE* fp, png_uint_32 w, png_uint_32 h) {
+  png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, nullptr, nullptr, nullptr);
+  if (!png) return false;
+  png_infop info = png_create_info_struct(png);
+  if (!info || setjmp(png_jmpbuf(png))) {
+    png_destroy_write_struct(&png, info ? &info : nullptr);
+    return false;
+  }
+  png_init_io(png, fp);
+  png_set_IHDR(png, info, w, h, 8, PNG_COLOR_TYPE_GRAY, PNG_INTERLACE_NONE,
+               PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
+  png_write_info(png, info);
+  png_destroy_write_struct(&png, &info);
+  return true;
+}
+
+std::vector<char> slurp(std::string const& file) {
+  std::ifstream in(file, std::ios::binary);
+  return std::vector<char>(std::istreambuf_iterator<char>(in), {});
+}
+
+void spit(std::string const& file, char const* data, std::size_t n) {
+  std::ofstream out(file, std::ios::binary | std::ios::trunc);
+  out.write(data, std::streamsize(n));
+}
+
+} // namespace
+
+TEST_F(PNGTest, RoundTripGray8) { expect_round_trip<PixelGray<uint8>>(path("g8.png")); }
+TEST_F(PNGTest, RoundTripGrayA8) { expect_round_trip<PixelGrayA<uint8>>(path("ga8.png")); }
+TEST_F(PNGTest, RoundTripRGB8) { expect_round_trip<PixelRGB<uint8>>(path("rgb8.png")); }
+TEST_F(PNGTest, RoundTripRGBA8) { expect_round_trip<PixelRGBA<uint8>>(path("rgba8.png")); }
+TEST_F(PNGTest, RoundTripGray16) { expect_round_trip<PixelGray<uint16>>(path("g16.png")); }
+TEST_F(PNGTest, RoundTripGrayA16) { expect_round_trip<PixelGrayA<uint16>>(path("ga16.png")); }
+TEST_F(PNGTest, RoundTripRGB16) { expect_round_trip<PixelRGB<uint16>>(path("rgb16.png")); }
+TEST_F(PNGTest, RoundTripRGBA16) { expect_round_trip<PixelRGBA<uint16>>(path("rgba16.png")); }
+
+TEST_F(PNGTest, ExtensionIsCaseInsensitive) {
+  expect_round_trip<PixelRGB<uint8>>(path("upper.PNG"));
+}
+
+TEST_F(PNGTest, CompressionLevelsGiveTheSamePixels) {
+  auto img = noise_image<PixelGray<uint8>>(50, 40, 3);
+  for (int level : {0, 9}) {
+    ImageFormat f{50, 40, 1, VW_PIXEL_GRAY, VW_CHANNEL_UINT8};
+    DiskImageResourcePNG res(path("c.png"), f);
+    res.set_compression_level(level);
+    write_image(res, img);
+    ImageView<PixelGray<uint8>> back;
+    read_image(back, path("c.png"));
+    for (int y = 0; y < 40; ++y)
+      for (int x = 0; x < 50; ++x) ASSERT_EQ(back(x, y), img(x, y));
+  }
+  ImageFormat f{1, 1, 1, VW_PIXEL_GRAY, VW_CHANNEL_UINT8};
+  DiskImageResourcePNG res(path("d.png"), f);
+  EXPECT_THROW(res.set_compression_level(10), ArgumentErr);
+}
+
+TEST_F(PNGTest, ReadIntoFloatRescales) {
+  ImageView<PixelGray<uint8>> img(2, 1);
+  img(0, 0) = PixelGray<uint8>(255);
+  img(1, 0) = PixelGray<uint8>(51);
+  write_image(path("f.png"), img);
+  ImageView<PixelGray<float>> f;
+  read_image(f, path("f.png"));
+  EXPECT_FLOAT_EQ(f(0, 0).v(), 1.0f);
+  EXPECT_FLOAT_EQ(f(1, 0).v(), 0.2f);
+  ImageView<float> s;
+  read_image(s, path("f.png"));
+  EXPECT_FLOAT_EQ(s(0, 0), 1.0f);
+}
+
+TEST_F(PNGTest, RGBIntoGrayAFloatIsGrayWithOpaqueAlpha) {
+  ImageView<PixelRGB<uint8>> img(1, 1);
+  img(0, 0) = PixelRGB<uint8>(255, 255, 0);
+  write_image(path("rgb.png"), img);
+  ImageView<PixelGrayA<float>> ga;
+  read_image(ga, path("rgb.png"));
+  EXPECT_NEAR(ga(0, 0).v(), 0.299f + 0.587f, 1e-5);
+  EXPECT_FLOAT_EQ(ga(0, 0).a(), 1.0f);
+}
+
+TEST_F(PNGTest, FloatImageWritesAs16BitAndReadsBack) {
+  ImageView<PixelRGBA<float>> img(2, 1);
+  img(0, 0) = PixelRGBA<float>(0.0f, 0.25f, 0.5f, 1.0f);
+  img(1, 0) = PixelRGBA<float>(1.0f, 0.75f, 0.125f, 0.5f);
+  write_image(path("float.png"), img);
+  auto res = DiskImageResource::open(path("float.png"));
+  EXPECT_EQ(res->pixel_format(), VW_PIXEL_RGBA);  // PNG keeps alpha
+  EXPECT_EQ(res->channel_type(), VW_CHANNEL_UINT16);
+  ImageView<PixelRGBA<float>> back;
+  read_image(back, path("float.png"));
+  for (int x = 0; x < 2; ++x)
+    for (int c = 0; c < 4; ++c) EXPECT_NEAR(back(x, 0)[c], img(x, 0)[c], 1.0 / 65535);
+}
+
+TEST_F(PNGTest, PaletteExpandsToRGBAndRGBA) {
+  png_color palette[3] = {{255, 0, 0}, {0, 255, 0}, {0, 0, 255}};
+  png_byte idx[2][3] = {{0, 1, 2}, {2, 1, 0}};
+  png_bytep rows[2] = {idx[0], idx[1]};
+  {
+    std::FILE* fp = std::fopen(path("pal.png").c_str(), "wb");
+    ASSERT_NE(fp, nullptr);
+    ASSERT_TRUE(write_palette_png_c(fp, rows, 3, 2, palette, 3, nullptr, 0));
+    std::fclose(fp);
+  }
+  auto res = DiskImageResource::open(path("pal.png"));
+  EXPECT_EQ(res->pixel_format(), VW_PIXEL_RGB);
+  EXPECT_EQ(res->channel_type(), VW_CHANNEL_UINT8);
+  ImageView<PixelRGB<uint8>> rgb;
+  read_image(rgb, path("pal.png"));
+  EXPECT_EQ(rgb(0, 0), PixelRGB<uint8>(255, 0, 0));
+  EXPECT_EQ(rgb(1, 0), PixelRGB<uint8>(0, 255, 0));
+  EXPECT_EQ(rgb(0, 1), PixelRGB<uint8>(0, 0, 255));
+
+  png_byte trans[3] = {255, 128, 0};
+  {
+    std::FILE* fp = std::fopen(path("palt.png").c_str(), "wb");
+    ASSERT_NE(fp, nullptr);
+    ASSERT_TRUE(write_palette_png_c(fp, rows, 3, 2, palette, 3, trans, 3));
+    std::fclose(fp);
+  }
+  auto rest = DiskImageResource::open(path("palt.png"));
+  EXPECT_EQ(rest->pixel_format(), VW_PIXEL_RGBA);
+  ImageView<PixelRGBA<uint8>> rgba;
+  read_image(rgba, path("palt.png"));
+  EXPECT_EQ(rgba(0, 0), PixelRGBA<uint8>(255, 0, 0, 255));
+  EXPECT_EQ(rgba(1, 0), PixelRGBA<uint8>(0, 255, 0, 128));
+  EXPECT_EQ(rgba(2, 0), PixelRGBA<uint8>(0, 0, 255, 0));
+}
+
+TEST_F(PNGTest, PartialRead) {
+  auto img = noise_image<PixelRGB<uint8>>(10, 8, 5);
+  write_image(path("p.png"), img);
+  auto res = DiskImageResource::open(path("p.png"));
+  ImageView<PixelRGB<uint8>> part(4, 3);
+  res->read(image_buffer_of(part), BBox2i(2, 3, 4, 3));
+  for (int y = 0; y < 3; ++y)
+    for (int x = 0; x < 4; ++x) EXPECT_EQ(part(x, y), img(x + 2, y + 3));
+}
+
+TEST_F(PNGTest, TruncatedFileIsIOErrNamingTheFile) {
+  auto img = noise_image<PixelRGB<uint8>>(64, 64, 11);
+  write_image(path("full.png"), img);
+  auto bytes = slurp(path("full.png"));
+  ASSERT_GT(bytes.size(), 100u);
+  spit(path("half.png"), bytes.data(), bytes.size() / 2);
+  ImageView<PixelRGB<uint8>> back;
+  try {
+    read_image(back, path("half.png"));
+    FAIL() << "no exception";
+  } catch (IOErr const& e) {
+    EXPECT_NE(std::string(e.what()).find(path("half.png")), std::string::npos) << e.what();
+  }
+  // Cut inside the header too.
+  spit(path("tiny.png"), bytes.data(), 20);
+  EXPECT_THROW(read_image(back, path("tiny.png")), IOErr);
+}
+
+TEST_F(PNGTest, GarbageIsIOErr) {
+  std::mt19937 rng(1);
+  std::vector<char> junk(4096);
+  for (auto& c : junk) c = char(rng());
+  spit(path("junk.png"), junk.data(), junk.size());
+  ImageView<PixelRGB<uint8>> back;
+  EXPECT_THROW(read_image(back, path("junk.png")), IOErr);
+  // A PNG signature followed by garbage.
+  char const sig[8] = {char(0x89), 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
+  std::memcpy(junk.data(), sig, 8);
+  spit(path("junk2.png"), junk.data(), junk.size());
+  EXPECT_THROW(read_image(back, path("junk2.png")), IOErr);
+  spit(path("empty.png"), junk.data(), 0);
+  EXPECT_THROW(read_image(back, path("empty.png")), IOErr);
+  EXPECT_THROW(read_image(back, path("missing.png")), IOErr);
+}
+
+TEST_F(PNGTest, AbsurdHeaderIsIOErrBeforeAllocating) {
+  {
+    std::FILE* fp = std::fopen(path("huge.png").c_str(), "wb");
+    ASSERT_NE(fp, nullptr);
+    ASSERT_TRUE(write_header_only_png_c(fp, 100000, 100000));
+    std::fclose(fp);
+  }
+  EXPECT_THROW(DiskImageResource::open(path("huge.png")), IOErr);
+  ImageView<PixelGray<uint8>> back;
+  EXPECT_THROW(read_image(back, path("huge.png")), IOErr);
+  EXPECT_EQ(back.cols(), 0);
+}
+
+TEST_F(PNGTest, UnknownExtensionIsIOErr) {
+  ImageView<PixelGray<uint8>> img(2, 2);
+  try {
+    write_image(path("x.nosuchformat"), img);
+    FAIL() << "no exception";
+  } catch (IOErr const& e) {
+    std::string const what = e.what();
+    EXPECT_NE(what.find("x.nosuchformat"), std::string::npos) << what;
+    EXPECT_NE(what.find(".nosuchformat"), std::string::npos) << what;
+  }
+  EXPECT_THROW(read_image(img, path("noextension")), IOErr);
+  EXPECT_FALSE(fs::exists(path("x.nosuchformat")));
+}
+
+TEST_F(PNGTest, FailedWriteLeavesNoFile) {
+  ImageView<PixelGray<uint8>> img = noise_image<PixelGray<uint8>>(8, 8, 2);
+  // The folder does not exist.
+  std::string const missing = path("no_such_dir/out.png");
+  EXPECT_THROW(write_image(missing, img), IOErr);
+  EXPECT_FALSE(fs::exists(missing));
+  // The destination is a folder: the temporary is written, the rename fails, and the
+  // temporary is removed.
+  fs::create_directories(dir / "target.png");
+  EXPECT_THROW(write_image(path("target.png"), img), IOErr);
+  int entries = 0;
+  for (auto const& e : fs::directory_iterator(dir)) {
+    (void)e;
+    ++entries;
+  }
+  EXPECT_EQ(entries, 1);  // only target.png/
+}
+
+TEST_F(PNGTest, RegistryKnowsPNG) {
+  EXPECT_TRUE(DiskImageResource::has_file_type(".png"));
+  EXPECT_TRUE(DiskImageResource::has_file_type("PNG"));
+  EXPECT_FALSE(DiskImageResource::has_file_type(".nosuchformat"));
+}
