@@ -108,6 +108,27 @@ bool write_header_only_png_c(std::FILE* fp, png_uint_32 w, png_uint_32 h) {
   return true;
 }
 
+// Any PNG written directly with libpng: rows already packed for bit_depth and color_type.
+bool write_raw_png_c(std::FILE* fp, png_bytepp rows, int w, int h, int bit_depth, int color_type,
+                     int interlace, png_color_16p trans_color) {
+  png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, nullptr, nullptr, nullptr);
+  if (!png) return false;
+  png_infop info = png_create_info_struct(png);
+  if (!info || setjmp(png_jmpbuf(png))) {
+    png_destroy_write_struct(&png, info ? &info : nullptr);
+    return false;
+  }
+  png_init_io(png, fp);
+  png_set_IHDR(png, info, w, h, bit_depth, color_type, interlace, PNG_COMPRESSION_TYPE_DEFAULT,
+               PNG_FILTER_TYPE_DEFAULT);
+  if (trans_color) png_set_tRNS(png, info, nullptr, 0, trans_color);
+  png_write_info(png, info);
+  png_write_image(png, rows);
+  png_write_end(png, nullptr);
+  png_destroy_write_struct(&png, &info);
+  return true;
+}
+
 std::vector<char> slurp(std::string const& file) {
   std::ifstream in(file, std::ios::binary);
   return std::vector<char>(std::istreambuf_iterator<char>(in), {});
@@ -317,4 +338,92 @@ TEST_F(PNGTest, RegistryKnowsPNG) {
   EXPECT_TRUE(DiskImageResource::has_file_type(".png"));
   EXPECT_TRUE(DiskImageResource::has_file_type("PNG"));
   EXPECT_FALSE(DiskImageResource::has_file_type(".nosuchformat"));
+}
+
+namespace {
+void write_raw(std::string const& file, std::vector<std::vector<png_byte>>& data, int w,
+               int bit_depth, int color_type, int interlace = PNG_INTERLACE_NONE,
+               png_color_16p trans = nullptr) {
+  std::vector<png_bytep> rows;
+  for (auto& r : data) rows.push_back(r.data());
+  std::FILE* fp = std::fopen(file.c_str(), "wb");
+  ASSERT_NE(fp, nullptr);
+  bool const ok = write_raw_png_c(fp, rows.data(), w, int(rows.size()), bit_depth, color_type,
+                                  interlace, trans);
+  std::fclose(fp);
+  ASSERT_TRUE(ok);
+}
+} // namespace
+
+TEST_F(PNGTest, LowBitDepthGrayExpandsTo8Bits) {
+  // 1 bit: 1,0,1,1,0,0,0,1 | 1,0 (MSB first)
+  std::vector<std::vector<png_byte>> d1 = {{0xB1, 0x80}};
+  write_raw(path("g1.png"), d1, 10, 1, PNG_COLOR_TYPE_GRAY);
+  ImageView<PixelGray<uint8>> g;
+  read_image(g, path("g1.png"));
+  int const bits[10] = {1, 0, 1, 1, 0, 0, 0, 1, 1, 0};
+  ASSERT_EQ(g.cols(), 10);
+  for (int x = 0; x < 10; ++x) EXPECT_EQ(g(x, 0).v(), bits[x] * 255) << x;
+  // 2 bits: 0,1,2,3
+  std::vector<std::vector<png_byte>> d2 = {{0x1B}};
+  write_raw(path("g2.png"), d2, 4, 2, PNG_COLOR_TYPE_GRAY);
+  read_image(g, path("g2.png"));
+  for (int x = 0; x < 4; ++x) EXPECT_EQ(g(x, 0).v(), x * 85) << x;
+  // 4 bits: 0, 15, 7
+  std::vector<std::vector<png_byte>> d4 = {{0x0F, 0x70}};
+  write_raw(path("g4.png"), d4, 3, 4, PNG_COLOR_TYPE_GRAY);
+  read_image(g, path("g4.png"));
+  EXPECT_EQ(g(0, 0).v(), 0);
+  EXPECT_EQ(g(1, 0).v(), 255);
+  EXPECT_EQ(g(2, 0).v(), 7 * 17);
+}
+
+TEST_F(PNGTest, GrayWithTransparentColorReadsAsGrayA) {
+  std::vector<std::vector<png_byte>> d = {{0, 100, 200}};
+  png_color_16 trans{};
+  trans.gray = 100;
+  write_raw(path("gt.png"), d, 3, 8, PNG_COLOR_TYPE_GRAY, PNG_INTERLACE_NONE, &trans);
+  auto res = DiskImageResource::open(path("gt.png"));
+  EXPECT_EQ(res->pixel_format(), VW_PIXEL_GRAYA);
+  ImageView<PixelGrayA<uint8>> ga;
+  read_image(ga, path("gt.png"));
+  EXPECT_EQ(ga(0, 0), PixelGrayA<uint8>(0, 255));
+  EXPECT_EQ(ga(1, 0).a(), 0);
+  EXPECT_EQ(ga(2, 0), PixelGrayA<uint8>(200, 255));
+}
+
+TEST_F(PNGTest, InterlacedRGBAnd16BitGray) {
+  int const w = 9, h = 7;
+  std::vector<std::vector<png_byte>> rgb(h, std::vector<png_byte>(w * 3));
+  std::vector<std::vector<png_byte>> g16(h, std::vector<png_byte>(w * 2));
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x) {
+      for (int c = 0; c < 3; ++c) rgb[y][x * 3 + c] = png_byte(x * 20 + y * 7 + c * 50);
+      int const v = x * 7000 + y * 300;  // big-endian on disk
+      g16[y][x * 2] = png_byte(v >> 8);
+      g16[y][x * 2 + 1] = png_byte(v & 0xff);
+    }
+  write_raw(path("i.png"), rgb, w, 8, PNG_COLOR_TYPE_RGB, PNG_INTERLACE_ADAM7);
+  ImageView<PixelRGB<uint8>> img;
+  read_image(img, path("i.png"));
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x)
+      ASSERT_EQ(img(x, y), PixelRGB<uint8>(rgb[y][x * 3], rgb[y][x * 3 + 1], rgb[y][x * 3 + 2]));
+  write_raw(path("g16.png"), g16, w, 16, PNG_COLOR_TYPE_GRAY, PNG_INTERLACE_ADAM7);
+  ImageView<PixelGray<uint16>> gray;
+  read_image(gray, path("g16.png"));
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x) ASSERT_EQ(gray(x, y).v(), x * 7000 + y * 300);
+}
+
+TEST_F(PNGTest, RGBAWrittenAsGrayCompositesOntoBlack) {
+  // A GrayA resource fed RGBA keeps alpha; a gray one drops it (premultiplied: no change).
+  ImageView<PixelRGBA<uint8>> img(1, 1);
+  img(0, 0) = PixelRGBA<uint8>(100, 100, 100, 128);
+  ImageFormat f{1, 1, 1, VW_PIXEL_GRAY, VW_CHANNEL_UINT8};
+  DiskImageResourcePNG res(path("gray.png"), f);
+  write_image(res, img);
+  ImageView<PixelGrayA<uint8>> back;
+  read_image(back, path("gray.png"));
+  EXPECT_EQ(back(0, 0), PixelGrayA<uint8>(100, 255));
 }
