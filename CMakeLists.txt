@@ -29,7 +29,7 @@ set(VW_SANITIZE "" CACHE STRING "Sanitizers: empty, 'address,undefined' or 'thre
 set(VW_DEBUG_LEVEL "" CACHE STRING "VW_DEBUG_LEVEL; empty means 0 with NDEBUG, else 1")
 
 # Module switches (chapter 2.4's --enable-module-foo), bottom-up.
-set(VW_ALL_MODULES Core Math Image)
+set(VW_ALL_MODULES Core Math Image FileIO)
 foreach(module IN LISTS VW_ALL_MODULES)
   string(TOUPPER "${module}" upper)
   option(VW_ENABLE_MODULE_${upper} "Build the ${module} module" ON)

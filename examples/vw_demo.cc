@@ -1,6 +1,7 @@
 // The demo that `scripts/setup.sh demo` runs: a tour of what the library does so far, with
 // timings. It grows with every module (file I/O and filters come next).
 #include <vw/Core.h>
+#include <vw/FileIO.h>
 #include <vw/Image.h>
 #include <vw/Math.h>
 
@@ -143,13 +144,20 @@ void demo_images() {
   double const raster_ms = ms_since(start);
   std::size_t on = 0;
   for (auto const& p : mask) on += p.v() > 0;
+  start = Clock::now();
+  vw::write_image("vw_demo_mask.png", vw::channel_cast_rescale<vw::uint8>(mask));
+  vw::write_image("vw_demo_input.png",
+                  vw::channel_cast_rescale<vw::uint8>(vw::subsample(image, 4)));
+  double const write_ms = ms_since(start);
 
   vw::vw_out() << "Images: made a " << n << "x" << n << " RGB float image in " << std::fixed
                << std::setprecision(1) << make_ms << " ms; 4 in-place IIR background updates "
                << "(background += 0.25 * (image - background)) in " << iir_ms << " ms\n"
                << "  threshold(gray(rotate_90_cw(crop(|image - background| * 4)))) built in "
                << build_us << " us, rasterized (" << mask.cols() << "x" << mask.rows()
-               << ") in " << raster_ms << " ms: " << on << " pixels above 0.25\n";
+               << ") in " << raster_ms << " ms: " << on << " pixels above 0.25\n"
+               << "  wrote vw_demo_mask.png and vw_demo_input.png (1024x1024) in " << write_ms
+               << " ms\n";
 }
 
 } // namespace

@@ -15,6 +15,7 @@ packages=(
   libgtest-dev libgmock-dev             # GoogleTest (tests)
   libbenchmark-dev libeigen3-dev        # Google Benchmark, Eigen (benchmark peer only)
   liblapack-dev libopenblas-dev         # LAPACK on OpenBLAS (Math/LinearAlgebra)
+  libpng-dev                            # PNG files (FileIO)
   libboost-program-options-dev          # command-line tools
   clang libclang-rt-14-dev              # libFuzzer and sanitizer runtimes
 )
@@ -49,7 +50,7 @@ fi
 case "$mode" in
   demo)
     build release
-    ./build/release/examples/vw_demo
+    (cd build/release && ./examples/vw_demo)   # writes its PNGs into build/release/
     ;;
   test)
     build asan

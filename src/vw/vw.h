@@ -5,5 +5,6 @@
 #include <vw/Core.h>
 #include <vw/Math.h>
 #include <vw/Image.h>
+#include <vw/FileIO.h>
 
 #endif
