@@ -1,0 +1,53 @@
+// Fuzz target: any bytes, as a .jpg file opened through DiskImageResource::open and read
+// whole, either decode or give a vw::Exception; anything else (a crash, another exception,
+// a sanitizer report) is a finding. Images over 4096x4096 are only opened, not read.
+#include <vw/FileIO/DiskImageResource.h>
+#include <vw/Core/Exception.h>
+
+#include <cstddef>
+#include <cstdint>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include <unistd.h>
+
+namespace {
+
+std::string const& temp_file() {
+  static std::string const name = (std::filesystem::temp_directory_path() /
+                                   ("vw_fuzz_" + std::to_string(::getpid()) + ".jpg")).string();
+  return name;
+}
+
+struct RemoveAtExit {
+  ~RemoveAtExit() { std::remove(temp_file().c_str()); }
+};
+
+} // namespace
+
+extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
+  static RemoveAtExit cleanup;
+  std::string const& file = temp_file();
+  std::FILE* fp = std::fopen(file.c_str(), "wb");
+  if (!fp) std::abort();
+  if (size && std::fwrite(data, 1, size, fp) != size) std::abort();
+  if (std::fclose(fp) != 0) std::abort();
+  try {
+    auto res = vw::DiskImageResource::open(file);
+    if (res->cols() <= 0 || res->rows() <= 0 || res->planes() <= 0) std::abort();
+    if (res->cols() > 4096 || res->rows() > 4096 ||
+        int64_t(res->cols()) * res->rows() > int64_t(4096) * 4096)
+      return 0;
+    vw::ImageFormat f = res->format();
+    std::size_t const bytes = std::size_t(f.cols) * std::size_t(f.rows) * std::size_t(f.planes) *
+                              vw::channel_size(f.channel_type) *
+                              std::size_t(vw::num_channels(f.pixel_format));
+    std::vector<unsigned char> pixels(bytes);
+    res->read(vw::ImageBuffer::contiguous(pixels.data(), f), vw::BBox2i(0, 0, f.cols, f.rows));
+  } catch (vw::Exception const&) {
+  }
+  return 0;
+}

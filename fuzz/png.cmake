@@ -1,0 +1,3 @@
+# Fuzz target of the PNG driver (src/vw/FileIO/DiskImageResourcePNG.h).
+vw_add_fuzzer(fuzz_png ${CMAKE_CURRENT_LIST_DIR}/FuzzPNG.cc
+  CORPUS ${VW_FUZZ_CORPUS}/png LIBRARIES vwFileIO)
