@@ -15,7 +15,7 @@ packages=(
   libgtest-dev libgmock-dev             # GoogleTest (tests)
   libbenchmark-dev libeigen3-dev        # Google Benchmark, Eigen (benchmark peer only)
   liblapack-dev libopenblas-dev         # LAPACK on OpenBLAS (Math/LinearAlgebra)
-  libpng-dev                            # PNG files (FileIO)
+  libpng-dev libjpeg62-turbo-dev        # PNG and JPEG files (FileIO)
   libboost-program-options-dev          # command-line tools
   clang libclang-rt-14-dev              # libFuzzer and sanitizer runtimes
 )

@@ -4,6 +4,7 @@
 // owns. A premature end of file or data (libjpeg warnings: it would pad the image) and too many
 // scans are errors too. Errors become IOErr naming the file.
 #include <vw/FileIO/DiskImageResourceJPEG.h>
+#include <vw/FileIO/AtomicFile.h>
 #include <vw/Core/Exception.h>
 
 #include <cerrno>
@@ -271,53 +272,20 @@ void DiskImageResourceJPEG::write(ImageBuffer const& src, BBox2i const& bbox) {
   std::vector<unsigned char> pixels(rowbytes * std::size_t(rows()));
   convert(ImageBuffer::contiguous(pixels.data(), m_format), src, true);
 
-  namespace fs = std::filesystem;
-  fs::path const dest(m_filename);
-  fs::path dir = dest.parent_path();
-  if (dir.empty()) dir = ".";
-  std::string tmpl = (dir / ("." + dest.filename().string() + ".tmpXXXXXX")).string();
-  std::vector<char> tmpname(tmpl.begin(), tmpl.end());
-  tmpname.push_back('\0');
-  int const fd = ::mkstemp(tmpname.data());
-  if (fd < 0)
-    vw_throw(IOErr() << "Unable to write JPEG file \"" << m_filename << "\": cannot create a file in \""
-                     << dir.string() << "\": " << std::strerror(errno));
-  std::string const tmp(tmpname.data());
-
+  AtomicFileWriter out(m_filename, "JPEG");
   JpegOwner w;
-  w.st.fp = ::fdopen(fd, "wb");
-  if (!w.st.fp) {
-    int const e = errno;
-    ::close(fd);
-    ::unlink(tmp.c_str());
-    vw_throw(IOErr() << "Unable to write JPEG file \"" << m_filename << "\": " << std::strerror(e));
-  }
+  w.st.fp = out.file();
   w.st.width = JDIMENSION(cols());
   w.st.height = JDIMENSION(rows());
-  bool ok = jpeg_write_c(&w.st, pixels.data(), components, m_quality);
-  std::string message = w.st.err.message;
+  bool const ok = jpeg_write_c(&w.st, pixels.data(), components, m_quality);
+  w.st.fp = nullptr;  // the AtomicFileWriter owns and closes it
+  std::string const message = w.st.err.message;
   if (w.st.c_created) {
     jpeg_destroy_compress(&w.st.c);
     w.st.c_created = false;
   }
-  if (ok && std::fflush(w.st.fp) != 0) {
-    ok = false;
-    message = std::strerror(errno);
-  }
-  std::FILE* fp = w.st.fp;
-  w.st.fp = nullptr;
-  if (std::fclose(fp) != 0 && ok) {
-    ok = false;
-    message = std::strerror(errno);
-  }
-  if (ok && std::rename(tmp.c_str(), m_filename.c_str()) != 0) {
-    ok = false;
-    message = std::string("rename failed: ") + std::strerror(errno);
-  }
-  if (!ok) {
-    ::unlink(tmp.c_str());
-    vw_throw(IOErr() << "Error writing JPEG file \"" << m_filename << "\": " << message);
-  }
+  if (!ok) out.fail(message);
+  out.commit();
 }
 
 std::unique_ptr<DiskImageResource> DiskImageResourceJPEG::construct_open(std::string const& filename) {

@@ -2,6 +2,7 @@
 // plain C-style code whose locals have no destructors, and all state that must survive the
 // jump lives in a PngState the caller owns. Errors become IOErr naming the file.
 #include <vw/FileIO/DiskImageResourcePNG.h>
+#include <vw/FileIO/AtomicFile.h>
 #include <vw/Core/Exception.h>
 
 #include <png.h>
@@ -216,27 +217,9 @@ void DiskImageResourcePNG::write(ImageBuffer const& src, BBox2i const& bbox) {
   std::vector<png_bytep> rows_ptr(static_cast<std::size_t>(rows()));
   for (int32 y = 0; y < rows(); ++y) rows_ptr[y] = pixels.data() + std::size_t(y) * rowbytes;
 
-  namespace fs = std::filesystem;
-  fs::path const dest(m_filename);
-  fs::path dir = dest.parent_path();
-  if (dir.empty()) dir = ".";
-  std::string tmpl = (dir / ("." + dest.filename().string() + ".tmpXXXXXX")).string();
-  std::vector<char> tmpname(tmpl.begin(), tmpl.end());
-  tmpname.push_back('\0');
-  int const fd = ::mkstemp(tmpname.data());
-  if (fd < 0)
-    vw_throw(IOErr() << "Unable to write PNG file \"" << m_filename << "\": cannot create a file in \""
-                     << dir.string() << "\": " << std::strerror(errno));
-  std::string const tmp(tmpname.data());
-
+  AtomicFileWriter out(m_filename, "PNG");
   PngState st;
-  st.fp = ::fdopen(fd, "wb");
-  if (!st.fp) {
-    int const e = errno;
-    ::close(fd);
-    ::unlink(tmp.c_str());
-    vw_throw(IOErr() << "Unable to write PNG file \"" << m_filename << "\": " << std::strerror(e));
-  }
+  st.fp = out.file();
   st.width = png_uint_32(cols());
   st.height = png_uint_32(rows());
   st.bit_depth = channel_type() == VW_CHANNEL_UINT8 ? 8 : 16;
@@ -247,24 +230,10 @@ void DiskImageResourcePNG::write(ImageBuffer const& src, BBox2i const& bbox) {
     case VW_PIXEL_RGBA: color = PNG_COLOR_TYPE_RGBA; break;
     default: break;
   }
-  bool ok = png_write_c(&st, rows_ptr.data(), color, m_compression_level);
+  bool const ok = png_write_c(&st, rows_ptr.data(), color, m_compression_level);
   if (st.png) png_destroy_write_struct(&st.png, st.info ? &st.info : nullptr);
-  if (ok && std::fflush(st.fp) != 0) {
-    ok = false;
-    std::snprintf(st.message, sizeof(st.message), "%s", std::strerror(errno));
-  }
-  if (std::fclose(st.fp) != 0 && ok) {
-    ok = false;
-    std::snprintf(st.message, sizeof(st.message), "%s", std::strerror(errno));
-  }
-  if (ok && std::rename(tmp.c_str(), m_filename.c_str()) != 0) {
-    ok = false;
-    std::snprintf(st.message, sizeof(st.message), "rename failed: %s", std::strerror(errno));
-  }
-  if (!ok) {
-    ::unlink(tmp.c_str());
-    vw_throw(IOErr() << "Error writing PNG file \"" << m_filename << "\": " << st.message);
-  }
+  if (!ok) out.fail(st.message);
+  out.commit();
 }
 
 std::unique_ptr<DiskImageResource> DiskImageResourcePNG::construct_open(std::string const& filename) {
