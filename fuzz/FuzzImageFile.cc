@@ -1,6 +1,8 @@
-// Fuzz target: any bytes, as a .png file opened through DiskImageResource::open and read
-// whole, either decode or give a vw::Exception; anything else (a crash, another exception,
-// a sanitizer report) is a finding. Images over 4096x4096 are only opened, not read.
+// Fuzz target of an image file driver: any bytes, saved as a file with the extension
+// VW_FUZZ_EXTENSION (".png", ".jpg": set per target in fuzz/<format>.cmake), opened through
+// DiskImageResource::open and read whole, either decode or give a vw::Exception; anything
+// else (a crash, another exception, a sanitizer report) is a finding. Images over 4096x4096
+// are only opened, not read.
 #include <vw/FileIO/DiskImageResource.h>
 #include <vw/Core/Exception.h>
 
@@ -18,7 +20,7 @@ namespace {
 
 std::string const& temp_file() {
   static std::string const name = (std::filesystem::temp_directory_path() /
-                                   ("vw_fuzz_" + std::to_string(::getpid()) + ".png")).string();
+                                   ("vw_fuzz_" + std::to_string(::getpid()) + VW_FUZZ_EXTENSION)).string();
   return name;
 }
 
