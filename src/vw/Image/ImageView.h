@@ -101,7 +101,8 @@ public:
   int32 rows() const { return m_rows; }
   int32 planes() const { return m_planes; }
 
-  /// Destructive resize: the pixels become zero, in new memory unless the size is unchanged.
+  /// Destructive resize to new zeroed memory; when the size is unchanged nothing happens (the
+  /// pixels stay as they are, so a reused destination is not reallocated).
   void set_size(int32 cols, int32 rows, int32 planes = 1) {
     if (cols == m_cols && rows == m_rows && planes == m_planes) return;
     if (cols < 0 || rows < 0 || planes < 0)
