@@ -100,6 +100,7 @@ function(vw_add_benchmark name)
   cmake_parse_arguments(ARG "" "" "LIBRARIES" ${ARGN})
   add_executable(${name} ${ARG_UNPARSED_ARGUMENTS})
   target_link_libraries(${name} PRIVATE benchmark::benchmark ${ARG_LIBRARIES})
+  target_include_directories(${name} PRIVATE "${PROJECT_SOURCE_DIR}/bench")  # BenchRatio.h
   target_compile_options(${name} PRIVATE -O3)
 endfunction()
 

@@ -25,6 +25,7 @@
 #include <opencv2/core.hpp>
 #include <opencv2/imgproc.hpp>
 #endif
+#include <BenchRatio.h>
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
@@ -371,32 +372,6 @@ void e_full_copy(benchmark::State& s, int) {
   s.SetItemsProcessed(int64_t(s.iterations()) * int64_t(kPixels));
 }
 
-// Console output as usual, and the real time per benchmark name for the ratio table.
-class RatioReporter : public benchmark::ConsoleReporter {
-public:
-  void ReportRuns(std::vector<Run> const& runs) override {
-    ConsoleReporter::ReportRuns(runs);
-    for (auto const& r : runs) {
-      std::string const name = r.run_name.function_name;
-      if (r.run_type == Run::RT_Aggregate && r.aggregate_name == "median")
-        median[name] = r.GetAdjustedRealTime();
-      else if (r.run_type == Run::RT_Aggregate && r.aggregate_name == "min")
-        fastest[name] = r.GetAdjustedRealTime();
-      else if (r.run_type == Run::RT_Iteration)
-        single[name] = r.GetAdjustedRealTime();
-    }
-  }
-  double time(std::string const& n) const { return find(median, n); }
-  double min_time(std::string const& n) const { return find(fastest, n); }
-
-private:
-  double find(std::map<std::string, double> const& m, std::string const& n) const {
-    if (auto it = m.find(n); it != m.end()) return it->second;
-    if (auto it = single.find(n); it != single.end()) return it->second;
-    return 0;
-  }
-  std::map<std::string, double> median, fastest, single;
-};
 
 using BenchFn = void (*)(benchmark::State&, int);
 std::string name_of(char const* base, int threads) {
@@ -406,9 +381,6 @@ std::string name_of(char const* base, int threads) {
 } // namespace
 
 int main(int argc, char** argv) {
-  auto fastest = [](std::vector<double> const& v) {
-    return v.empty() ? 0.0 : *std::min_element(v.begin(), v.end());
-  };
   struct Entry { char const* name; BenchFn fn; bool threaded; bool cold; };
   std::vector<Entry> const entries = {
       {"a/vw", a_vw, true, false},
@@ -448,14 +420,14 @@ int main(int argc, char** argv) {
       if (!e.threaded && threads == 2) continue;
       auto* b = benchmark::RegisterBenchmark(name_of(e.name, threads).c_str(),
                                              [fn = e.fn, threads](benchmark::State& s) { fn(s, threads); });
-      b->UseRealTime()->Unit(benchmark::kMillisecond)->ComputeStatistics("min", fastest);
+      b->UseRealTime()->Unit(benchmark::kMillisecond)->ComputeStatistics("min", vw::bench::fastest_run);
       if (e.cold) b->Iterations(3);
       if (e.name[0] == 'e') b->Unit(benchmark::kMicrosecond);
     }
   benchmark::Initialize(&argc, argv);
   if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
   inputs();  // allocate and fill before any timing
-  RatioReporter rep;
+  vw::bench::RatioReporter rep;
   benchmark::RunSpecifiedBenchmarks(&rep);
   benchmark::Shutdown();
 

@@ -7,6 +7,7 @@
 #include <vw/Math/Vector.h>
 
 #include <Eigen/Dense>
+#include <BenchRatio.h>
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
@@ -126,33 +127,6 @@ void eigen_normalize(benchmark::State& s) {
   run(s, out, [&](std::size_t i) -> Eigen::Vector3d { return in.ev[i].normalized(); });
 }
 
-// Console output as usual, and the real time per benchmark name kept for the ratio table:
-// the median aggregate when repetitions are on, else the single run.
-class RatioReporter : public benchmark::ConsoleReporter {
-public:
-  void ReportRuns(std::vector<Run> const& runs) override {
-    ConsoleReporter::ReportRuns(runs);
-    for (auto const& r : runs) {
-      const std::string name = r.run_name.function_name;
-      if (r.run_type == Run::RT_Aggregate && r.aggregate_name == "median")
-        median[name] = r.GetAdjustedRealTime();
-      else if (r.run_type == Run::RT_Aggregate && r.aggregate_name == "min")
-        fastest[name] = r.GetAdjustedRealTime();
-      else if (r.run_type == Run::RT_Iteration)
-        single[name] = r.GetAdjustedRealTime();
-    }
-  }
-  double time(std::string const& name) const { return find(median, name); }
-  double min_time(std::string const& name) const { return find(fastest, name); }
-  std::map<std::string, double> median, fastest, single;
-
-private:
-  double find(std::map<std::string, double> const& m, std::string const& name) const {
-    if (auto it = m.find(name); it != m.end()) return it->second;
-    if (auto it = single.find(name); it != single.end()) return it->second;
-    return 0;
-  }
-};
 
 } // namespace
 
@@ -161,18 +135,15 @@ int main(int argc, char** argv) {
   void (*vw_fns[])(benchmark::State&) = {vw_mat_vec, vw_mat_mat, vw_cross, vw_dot, vw_normalize};
   void (*eigen_fns[])(benchmark::State&) = {eigen_mat_vec, eigen_mat_mat, eigen_cross, eigen_dot,
                                             eigen_normalize};
-  auto fastest = [](std::vector<double> const& v) {
-    return v.empty() ? 0.0 : *std::min_element(v.begin(), v.end());
-  };
   for (int k = 0; k < 5; ++k) {
     benchmark::RegisterBenchmark((std::string("vw/") + ops[k]).c_str(), vw_fns[k])
-        ->ComputeStatistics("min", fastest);
+        ->ComputeStatistics("min", vw::bench::fastest_run);
     benchmark::RegisterBenchmark((std::string("eigen/") + ops[k]).c_str(), eigen_fns[k])
-        ->ComputeStatistics("min", fastest);
+        ->ComputeStatistics("min", vw::bench::fastest_run);
   }
   benchmark::Initialize(&argc, argv);
   if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
-  RatioReporter reporter;
+  vw::bench::RatioReporter reporter;
   benchmark::RunSpecifiedBenchmarks(&reporter);
   benchmark::Shutdown();
 

@@ -22,6 +22,7 @@
 #include <vw/Image/PerPixelViews.h>
 #include <vw/Image/Rasterize.h>
 
+#include <BenchRatio.h>
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
@@ -127,54 +128,23 @@ void copy(benchmark::State& state) {
   finish(state);
 }
 
-class RatioReporter : public benchmark::ConsoleReporter {
-public:
-  void ReportRuns(std::vector<Run> const& runs) override {
-    ConsoleReporter::ReportRuns(runs);
-    for (Run const& r : runs) {
-      std::string name = r.run_name.str();
-      if (auto at = name.find("/real_time"); at != std::string::npos) name.erase(at);
-      if (r.run_type == Run::RT_Aggregate && r.aggregate_name == "median")
-        m_median[name] = r.GetAdjustedRealTime();
-      else if (r.run_type == Run::RT_Aggregate && r.aggregate_name == "min")
-        m_min[name] = r.GetAdjustedRealTime();
-      else if (r.run_type == Run::RT_Iteration)
-        m_single[name] = r.GetAdjustedRealTime();
-    }
-  }
-  double time(std::string const& name) const {
-    if (auto it = m_median.find(name); it != m_median.end()) return it->second;
-    if (auto it = m_single.find(name); it != m_single.end()) return it->second;
-    return 0;
-  }
-  double min_time(std::string const& name) const {
-    if (auto it = m_min.find(name); it != m_min.end()) return it->second;
-    return time(name);
-  }
-
-private:
-  std::map<std::string, double> m_median, m_min, m_single;
-};
 
 } // namespace
 
 int main(int argc, char** argv) {
-  auto fastest = [](std::vector<double> const& v) {
-    return v.empty() ? 0.0 : *std::min_element(v.begin(), v.end());
-  };
   input(0);
   input(1);
-  for (int t : {1, 2}) benchmark::RegisterBenchmark("direct", direct)->Arg(t)->UseRealTime()->ComputeStatistics("min", fastest);
-  for (int t : {1, 2}) benchmark::RegisterBenchmark("block", block)->Arg(t)->UseRealTime()->ComputeStatistics("min", fastest);
-  benchmark::RegisterBenchmark("block_bands", block_bands)->Arg(1)->UseRealTime()->ComputeStatistics("min", fastest);
-  benchmark::RegisterBenchmark("ref", ref)->Arg(1)->UseRealTime()->ComputeStatistics("min", fastest);
-  benchmark::RegisterBenchmark("ref_block", ref_block)->Arg(1)->UseRealTime()->ComputeStatistics("min", fastest);
-  benchmark::RegisterBenchmark("cache_hit", cache_hit)->Arg(1)->UseRealTime()->ComputeStatistics("min", fastest);
-  benchmark::RegisterBenchmark("cache_hit_block", cache_hit_block)->Arg(1)->UseRealTime()->ComputeStatistics("min", fastest);
-  benchmark::RegisterBenchmark("copy", copy)->Arg(1)->UseRealTime()->ComputeStatistics("min", fastest);
+  for (int t : {1, 2}) benchmark::RegisterBenchmark("direct", direct)->Arg(t)->UseRealTime()->ComputeStatistics("min", vw::bench::fastest_run);
+  for (int t : {1, 2}) benchmark::RegisterBenchmark("block", block)->Arg(t)->UseRealTime()->ComputeStatistics("min", vw::bench::fastest_run);
+  benchmark::RegisterBenchmark("block_bands", block_bands)->Arg(1)->UseRealTime()->ComputeStatistics("min", vw::bench::fastest_run);
+  benchmark::RegisterBenchmark("ref", ref)->Arg(1)->UseRealTime()->ComputeStatistics("min", vw::bench::fastest_run);
+  benchmark::RegisterBenchmark("ref_block", ref_block)->Arg(1)->UseRealTime()->ComputeStatistics("min", vw::bench::fastest_run);
+  benchmark::RegisterBenchmark("cache_hit", cache_hit)->Arg(1)->UseRealTime()->ComputeStatistics("min", vw::bench::fastest_run);
+  benchmark::RegisterBenchmark("cache_hit_block", cache_hit_block)->Arg(1)->UseRealTime()->ComputeStatistics("min", vw::bench::fastest_run);
+  benchmark::RegisterBenchmark("copy", copy)->Arg(1)->UseRealTime()->ComputeStatistics("min", vw::bench::fastest_run);
   benchmark::Initialize(&argc, argv);
   if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
-  RatioReporter reporter;
+  vw::bench::RatioReporter reporter;
   benchmark::RunSpecifiedBenchmarks(&reporter);
   benchmark::Shutdown();
 
