@@ -53,7 +53,8 @@ function(vw_add_test_suite module)
     target_link_libraries(${target} PRIVATE vw${module} GTest::gtest GTest::gtest_main GTest::gmock)
     target_compile_definitions(${target} PRIVATE
       VW_TEST_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/tests"
-      VW_TEST_BINARY_DIR="${CMAKE_CURRENT_BINARY_DIR}")
+      VW_TEST_BINARY_DIR="${CMAKE_CURRENT_BINARY_DIR}"
+      VW_TEST_DATA_DIR="${VW_TEST_DATA_DIR}")
     if(pch_owner)
       target_precompile_headers(${target} REUSE_FROM ${pch_owner})
     else()

@@ -16,11 +16,16 @@ packages=(
   libbenchmark-dev libeigen3-dev        # Google Benchmark, Eigen (benchmark peer only)
   liblapack-dev libopenblas-dev         # LAPACK on OpenBLAS (Math/LinearAlgebra)
   libpng-dev libjpeg62-turbo-dev        # PNG and JPEG files (FileIO)
+  libtiff-dev libopenexr-dev libgdal-dev  # TIFF, OpenEXR, GDAL files (FileIO)
+  gdal-bin                              # gdal_translate: peer the FileIO tests compare with
   libboost-program-options-dev          # command-line tools
   clang libclang-rt-14-dev              # libFuzzer and sanitizer runtimes
 )
 # Peers that only the benchmarks compare against (never linked into the library).
-bench_packages=(libopencv-dev)
+bench_packages=(libopencv-dev libvips-dev libvips-tools)
+
+sudo_cmd=""
+[ "$(id -u)" -ne 0 ] && sudo_cmd=sudo
 
 install_dependencies() {  # install_dependencies <package>...
   local missing=()
@@ -28,11 +33,26 @@ install_dependencies() {  # install_dependencies <package>...
     dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
   done
   [ ${#missing[@]} -eq 0 ] && return 0
-  local sudo=""
-  [ "$(id -u)" -ne 0 ] && sudo=sudo
+  local sudo=$sudo_cmd
   echo "== installing: ${missing[*]}"
   $sudo apt-get update -qq
   DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq --no-install-recommends "${missing[@]}"
+}
+
+# Real images made by other software, for the tests and the demo: the data folders of
+# Debian packages, downloaded with apt-get and unpacked (not installed) into testdata/debian.
+fetch_test_data() {
+  local dir=testdata/debian
+  [ -f "$dir/.complete" ] && return 0
+  echo "== fetching test images from Debian packages into $dir"
+  rm -rf "$dir" && mkdir -p "$dir/deb"
+  (cd "$dir/deb" && apt-get download -qq opencv-doc python3-skimage 2>/dev/null ||
+     { $sudo_cmd apt-get update -qq && apt-get download -qq opencv-doc python3-skimage; })
+  for deb in "$dir"/deb/*.deb; do dpkg -x "$deb" "$dir/unpacked"; done
+  mv "$dir/unpacked/usr/share/doc/opencv-doc/examples/data" "$dir/opencv"
+  mv "$(find "$dir/unpacked" -type d -path '*skimage/data' | head -1)" "$dir/skimage"
+  rm -rf "$dir/deb" "$dir/unpacked"
+  touch "$dir/.complete"
 }
 
 build() {  # build <preset>
@@ -47,6 +67,7 @@ if [ "$mode" = bench ]; then
 else
   install_dependencies "${packages[@]}"
 fi
+[ "$mode" = fuzz ] || fetch_test_data
 case "$mode" in
   demo)
     build release

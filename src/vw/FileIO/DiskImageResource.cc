@@ -62,8 +62,9 @@ std::unique_ptr<DiskImageResource> DiskImageResource::open(std::string const& fi
 }
 
 std::unique_ptr<DiskImageResource> DiskImageResource::create(std::string const& filename,
-                                                             ImageFormat const& format) {
-  return find_driver(filename).create_fn(filename, format);
+                                                             ImageFormat const& format,
+                                                             ImageWriteOptions const& options) {
+  return find_driver(filename).create_fn(filename, format, options);
 }
 
 void DiskImageResource::register_file_type(std::string const& extension, OpenFn open_fn,

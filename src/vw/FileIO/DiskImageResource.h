@@ -5,6 +5,7 @@
 #define VW_FILEIO_DISKIMAGERESOURCE_H
 
 #include <vw/FileIO/ImageBuffer.h>
+#include <vw/FileIO/WriteOptions.h>
 #include <vw/Math/BBox.h>
 #include <vw/Math/Vector.h>
 
@@ -13,11 +14,17 @@
 
 namespace vw {
 
+/// The hints create() takes about a new file (the spec's name for ImageFormat).
+using GenericImageFormat = ImageFormat;
+
+/// An open image file. read() may be called from several threads at once (drivers whose
+/// library cannot do that serialize internally); write() is called by one thread at a time.
 class DiskImageResource {
 public:
   using OpenFn = std::unique_ptr<DiskImageResource> (*)(std::string const& filename);
   using CreateFn = std::unique_ptr<DiskImageResource> (*)(std::string const& filename,
-                                                          ImageFormat const& format);
+                                                          ImageFormat const& format,
+                                                          ImageWriteOptions const& options);
 
   virtual ~DiskImageResource();
   DiskImageResource(DiskImageResource const&) = delete;
@@ -32,6 +39,10 @@ public:
   std::string const& filename() const { return m_filename; }
   /// The block size the file is best read in (the whole image unless the driver says less).
   virtual Vector2i native_block_size() const { return Vector2i(cols(), rows()); }
+  /// The blocks write() takes: write_image calls write() once for each block of the grid of
+  /// this size (BlockGrid), in any order, one call at a time. The whole image (the default)
+  /// means a single write() of all of it.
+  virtual Vector2i block_write_size() const { return Vector2i(cols(), rows()); }
 
   /// The pixels of bbox into dst (sized bbox.width() x bbox.height() x planes()), converted
   /// to dst's format with rescaling. IOErr when the file cannot be read.
@@ -43,7 +54,8 @@ public:
   /// The driver registered for filename's extension opens it / creates it.
   static std::unique_ptr<DiskImageResource> open(std::string const& filename);
   static std::unique_ptr<DiskImageResource> create(std::string const& filename,
-                                                   ImageFormat const& format);
+                                                   ImageFormat const& format,
+                                                   ImageWriteOptions const& options = {});
   /// Registers (or replaces) the driver for extension (".png" or "png", any case).
   static void register_file_type(std::string const& extension, OpenFn open_fn, CreateFn create_fn);
   static bool has_file_type(std::string const& extension);

@@ -198,7 +198,8 @@ DiskImageResourceJPEG::DiskImageResourceJPEG(std::string const& filename)
   m_format.channel_type = VW_CHANNEL_UINT8;
 }
 
-DiskImageResourceJPEG::DiskImageResourceJPEG(std::string const& filename, ImageFormat const& format)
+DiskImageResourceJPEG::DiskImageResourceJPEG(std::string const& filename, ImageFormat const& format,
+                                             ImageWriteOptions const& options)
     : DiskImageResource(filename) {
   if (format.cols <= 0 || format.rows <= 0 || format.cols > JPEG_MAX_DIMENSION ||
       format.rows > JPEG_MAX_DIMENSION)
@@ -217,6 +218,7 @@ DiskImageResourceJPEG::DiskImageResourceJPEG(std::string const& filename, ImageF
                              << pixel_format_name(format.pixel_format));
   }
   m_format.channel_type = VW_CHANNEL_UINT8;
+  set_quality(options.jpeg_quality);
 }
 
 void DiskImageResourceJPEG::set_quality(int quality) {
@@ -293,8 +295,9 @@ std::unique_ptr<DiskImageResource> DiskImageResourceJPEG::construct_open(std::st
 }
 
 std::unique_ptr<DiskImageResource> DiskImageResourceJPEG::construct_create(std::string const& filename,
-                                                                           ImageFormat const& format) {
-  return std::make_unique<DiskImageResourceJPEG>(filename, format);
+                                                                           ImageFormat const& format,
+                                                                           ImageWriteOptions const& options) {
+  return std::make_unique<DiskImageResourceJPEG>(filename, format, options);
 }
 
 } // namespace vw

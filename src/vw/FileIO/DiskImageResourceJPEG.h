@@ -24,7 +24,8 @@ public:
   explicit DiskImageResourceJPEG(std::string const& filename);
   /// Prepares a new 8-bit JPEG file: gray for scalar, gray and gray+alpha; RGB for RGB and
   /// RGBA. Nothing is written until write().
-  DiskImageResourceJPEG(std::string const& filename, ImageFormat const& format);
+  DiskImageResourceJPEG(std::string const& filename, ImageFormat const& format,
+                        ImageWriteOptions const& options = {});
 
   /// Decodes the file and converts the pixels of bbox into dst.
   void read(ImageBuffer const& dst, BBox2i const& bbox) const override;
@@ -38,7 +39,8 @@ public:
 
   static std::unique_ptr<DiskImageResource> construct_open(std::string const& filename);
   static std::unique_ptr<DiskImageResource> construct_create(std::string const& filename,
-                                                             ImageFormat const& format);
+                                                             ImageFormat const& format,
+                                                             ImageWriteOptions const& options = {});
 
 private:
   int m_quality = 95;

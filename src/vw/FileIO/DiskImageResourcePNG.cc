@@ -154,7 +154,8 @@ DiskImageResourcePNG::DiskImageResourcePNG(std::string const& filename) : DiskIm
                      << r.st.channels << " channels of " << r.st.bit_depth << " bits)");
 }
 
-DiskImageResourcePNG::DiskImageResourcePNG(std::string const& filename, ImageFormat const& format)
+DiskImageResourcePNG::DiskImageResourcePNG(std::string const& filename, ImageFormat const& format,
+                                           ImageWriteOptions const& options)
     : DiskImageResource(filename) {
   if (format.cols <= 0 || format.rows <= 0 ||
       uint64(format.cols) * uint64(format.rows) > max_pixels)
@@ -174,6 +175,7 @@ DiskImageResourcePNG::DiskImageResourcePNG(std::string const& filename, ImageFor
   }
   m_format.channel_type = (format.channel_type == VW_CHANNEL_UINT8 || format.channel_type == VW_CHANNEL_INT8)
                               ? VW_CHANNEL_UINT8 : VW_CHANNEL_UINT16;
+  if (options.compression_level >= 0) set_compression_level(options.compression_level);
 }
 
 void DiskImageResourcePNG::set_compression_level(int level) {
@@ -241,8 +243,9 @@ std::unique_ptr<DiskImageResource> DiskImageResourcePNG::construct_open(std::str
 }
 
 std::unique_ptr<DiskImageResource> DiskImageResourcePNG::construct_create(std::string const& filename,
-                                                                          ImageFormat const& format) {
-  return std::make_unique<DiskImageResourcePNG>(filename, format);
+                                                                          ImageFormat const& format,
+                                                                          ImageWriteOptions const& options) {
+  return std::make_unique<DiskImageResourcePNG>(filename, format, options);
 }
 
 } // namespace vw

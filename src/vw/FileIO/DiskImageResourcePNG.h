@@ -22,7 +22,8 @@ public:
   /// Prepares a new PNG file of the closest format PNG has to `format`: gray (for scalar
   /// and gray), gray+alpha, RGB (for RGB and other three-channel formats) or RGBA; 8 bits for
   /// 8-bit channels, 16 bits otherwise. Nothing is written until write().
-  DiskImageResourcePNG(std::string const& filename, ImageFormat const& format);
+  DiskImageResourcePNG(std::string const& filename, ImageFormat const& format,
+                       ImageWriteOptions const& options = {});
 
   /// Decodes the file and converts the pixels of bbox into dst.
   void read(ImageBuffer const& dst, BBox2i const& bbox) const override;
@@ -36,7 +37,8 @@ public:
 
   static std::unique_ptr<DiskImageResource> construct_open(std::string const& filename);
   static std::unique_ptr<DiskImageResource> construct_create(std::string const& filename,
-                                                             ImageFormat const& format);
+                                                             ImageFormat const& format,
+                                                             ImageWriteOptions const& options = {});
 
 private:
   int m_compression_level = 6;
