@@ -21,6 +21,9 @@ public:
 
   /// Where to write; owned by this object (commit() closes it).
   std::FILE* file() const { return m_file; }
+  /// The temporary file's path, for libraries that write by name or by descriptor (the
+  /// descriptor, fileno(file()), is open for reading and writing).
+  std::string const& temporary_path() const { return m_temporary; }
 
   /// Flushes and closes the file, gives it the permissions a new file would get (0666 less
   /// the umask), and renames it over the destination. IOErr naming the destination on error.
