@@ -1,5 +1,5 @@
 // The FileIO module in one include: pixel format descriptions, ImageBuffer conversion,
-// DiskImageResource and its drivers, read_image and write_image.
+// DiskImageResource and its drivers, read_image and write_image, DiskImageView.
 #ifndef VW_FILEIO_H
 #define VW_FILEIO_H
 
@@ -8,6 +8,8 @@
 #include <vw/FileIO/DiskImageResource.h>
 #include <vw/FileIO/DiskImageResourcePNG.h>
 #include <vw/FileIO/DiskImageResourceJPEG.h>
+#include <vw/FileIO/WriteOptions.h>
 #include <vw/FileIO/ReadWrite.h>
+#include <vw/FileIO/DiskImageView.h>
 
 #endif // VW_FILEIO_H

@@ -1,21 +1,33 @@
 // read_image(image, filename) and write_image(filename, view): whole images to and from
 // files, the file type chosen by the extension (case-insensitive), pixels converted with
-// rescaling between the file's format and the view's pixel type.
+// rescaling between the file's format and the view's pixel type. write_image streams any
+// view, lazy ones included, block by block into formats stored in tiles or strips.
 #ifndef VW_FILEIO_READWRITE_H
 #define VW_FILEIO_READWRITE_H
 
+#include <vw/Core/Exception.h>
+#include <vw/Core/Progress.h>
 #include <vw/FileIO/DiskImageResource.h>
+#include <vw/FileIO/WriteOptions.h>
+#include <vw/Image/BlockRasterize.h>
 #include <vw/Image/ImageView.h>
 #include <vw/Image/ImageViewBase.h>
+#include <vw/Image/Rasterize.h>
 
+#include <mutex>
 #include <string>
 
 namespace vw {
 
-/// Reads the whole of resource into image (resized to it), converting to PixelT.
-template <class PixelT> void read_image(ImageView<PixelT>& image, DiskImageResource const& resource) {
+/// Reads all of src into dst (its size), converting, in parallel by the native blocks of src.
+void read_resource(ImageBuffer const& dst, DiskImageResource const& src, RasterizeOptions const& options = {});
+
+/// Reads the whole of resource into image (resized to it), converting to PixelT; blocks of
+/// files stored in tiles or strips are decoded in parallel.
+template <class PixelT>
+void read_image(ImageView<PixelT>& image, DiskImageResource const& resource, RasterizeOptions const& options = {}) {
   image.set_size(resource.cols(), resource.rows(), resource.planes());
-  resource.read(image_buffer_of(image), BBox2i(0, 0, resource.cols(), resource.rows()));
+  read_resource(image_buffer_of(image), resource, options);
 }
 
 /// Reads the image file into image, e.g. an RGB file into PixelGrayA<float>: gray values in
@@ -25,17 +37,46 @@ template <class PixelT> void read_image(ImageView<PixelT>& image, std::string co
   read_image(image, *resource);
 }
 
-/// Writes the view (rasterized first) into the resource, which must be its size.
-template <class ViewT> void write_image(DiskImageResource& resource, ImageViewBase<ViewT> const& view) {
+/// Writes the view into the resource, which must be its size, then flushes it. The view is
+/// computed in parallel (options.num_threads) and handed to the resource in the blocks it
+/// takes (block_write_size()), so a resource that writes in tiles or strips never needs the
+/// whole image in memory: DiskImageView -> lazy operations -> write_image runs in bounded
+/// memory. options.progress hears the fraction of blocks written.
+template <class ViewT>
+void write_image(DiskImageResource& resource, ImageViewBase<ViewT> const& view,
+                 RasterizeOptions const& options = {}) {
   using P = typename ViewT::pixel_type;
-  ImageView<P> image = view.impl();
-  resource.write(image_buffer_of(image), BBox2i(0, 0, image.cols(), image.rows()));
+  ViewT const& v = view.impl();
+  if (v.cols() != resource.cols() || v.rows() != resource.rows() || v.planes() != resource.planes())
+    vw_throw(ArgumentErr() << "write_image: a " << v.cols() << "x" << v.rows() << "x" << v.planes()
+                           << " view does not fit \"" << resource.filename() << "\" ("
+                           << resource.cols() << "x" << resource.rows() << "x" << resource.planes() << ")");
+  BBox2i const whole(0, 0, v.cols(), v.rows());
+  Vector2i const block = resource.block_write_size();
+  if (block.x() >= v.cols() && block.y() >= v.rows()) {
+    if constexpr (IsMemoryView<ViewT>::value) {
+      resource.write(image_buffer_of(v), whole);
+    } else {
+      ImageView<P> image(v.cols(), v.rows(), v.planes());
+      rasterize_parallel(v, image, options);
+      resource.write(image_buffer_of(image), whole);
+    }
+  } else {
+    std::mutex one_writer;
+    rasterize_blocks(v, block, [&](ImageView<P> const& pixels, BBox2i const& where) {
+      std::lock_guard lock(one_writer);
+      resource.write(image_buffer_of(pixels), where);
+    }, options);
+  }
   resource.flush();
 }
 
 /// Writes the view to the file, in the format the driver has closest to the view's pixel
-/// type (alpha composited onto black when the format has none).
-template <class ViewT> void write_image(std::string const& filename, ImageViewBase<ViewT> const& view) {
+/// type (alpha composited onto black when the format has none), laid out and compressed as
+/// `write_options` say, streaming as above. The file appears only once it is complete.
+template <class ViewT>
+void write_image(std::string const& filename, ImageViewBase<ViewT> const& view,
+                 ImageWriteOptions const& write_options, RasterizeOptions const& options = {}) {
   using P = typename ViewT::pixel_type;
   ViewT const& v = view.impl();
   ImageFormat f;
@@ -44,9 +85,28 @@ template <class ViewT> void write_image(std::string const& filename, ImageViewBa
   f.planes = v.planes();
   f.pixel_format = PixelFormatID_v<P>;
   f.channel_type = ChannelTypeID_v<PixelChannelType_t<P>>;
-  auto resource = DiskImageResource::create(filename, f);
-  write_image(*resource, view);
+  auto resource = DiskImageResource::create(filename, f, write_options);
+  write_image(*resource, view, options);
 }
+
+/// write_image with the driver's default layout and compression.
+template <class ViewT> void write_image(std::string const& filename, ImageViewBase<ViewT> const& view) {
+  write_image(filename, view, ImageWriteOptions{});
+}
+
+/// write_image with a progress callback (e.g. a TerminalProgressCallback).
+template <class ViewT>
+void write_image(std::string const& filename, ImageViewBase<ViewT> const& view,
+                 ImageWriteOptions const& write_options, ProgressCallback const& progress) {
+  RasterizeOptions options;
+  options.progress = &progress;
+  write_image(filename, view, write_options, options);
+}
+
+/// Copies the pixels of src into dst (same size), converting with rescaling to dst's pixel
+/// format and channel type, in the blocks dst takes, read in parallel: a file-to-file
+/// conversion in bounded memory without choosing a pixel type at compile time.
+void copy_resource(DiskImageResource& dst, DiskImageResource const& src, RasterizeOptions const& options = {});
 
 } // namespace vw
 
