@@ -1,0 +1,131 @@
+// The TIFF resource (see DiskImageResourceTIFF.h): a thin front over tiff::Reader (reading,
+// TIFFReader.cc) or tiff::Writer (writing, TIFFWriter.cc), and the helpers they share.
+#include <vw/FileIO/DiskImageResourceTIFF.h>
+#include <vw/FileIO/TIFFDriver.h>
+#include <vw/Core/Exception.h>
+
+#define TIFF_DISABLE_DEPRECATED  // libtiff's int32 etc. would clash with vw's
+#include <tiffio.h>
+
+#include <cstdarg>
+#include <cstdio>
+#include <cstring>
+
+namespace vw {
+namespace tiff {
+namespace {
+
+int on_error(TIFF*, void* user_data, char const* module, char const* fmt, va_list ap) {
+  auto* sink = static_cast<MessageSink*>(user_data);
+  if (sink && sink->first_error.empty()) {
+    char text[512];
+    std::vsnprintf(text, sizeof text, fmt, ap);
+    sink->first_error = (module && *module) ? std::string(module) + ": " + text : std::string(text);
+  }
+  return 1;  // handled: libtiff's global handler (stderr) is not called
+}
+
+int on_warning(TIFF*, void*, char const*, char const*, va_list) { return 1; }
+
+} // namespace
+
+TIFF* open_tiff(std::string const& name, char const* mode, int fd, MessageSink* sink) {
+  TIFFOpenOptions* opts = TIFFOpenOptionsAlloc();
+  if (!opts) {
+    sink->first_error = "out of memory";
+    return nullptr;
+  }
+  TIFFOpenOptionsSetMaxSingleMemAlloc(opts, tmsize_t(DiskImageResourceTIFF::max_block_bytes));
+  TIFFOpenOptionsSetErrorHandlerExtR(opts, &on_error, sink);
+  TIFFOpenOptionsSetWarningHandlerExtR(opts, &on_warning, sink);
+  TIFF* tif = fd < 0 ? TIFFOpenExt(name.c_str(), mode, opts)
+                     : TIFFFdOpenExt(fd, name.c_str(), mode, opts);
+  TIFFOpenOptionsFree(opts);
+  return tif;
+}
+
+ImageBuffer crop(ImageBuffer const& b, int32 x, int32 y, int32 w, int32 h) {
+  ImageBuffer out = b;
+  out.data = static_cast<unsigned char*>(b.data) + x * b.cstride + y * b.rstride;
+  out.format.cols = w;
+  out.format.rows = h;
+  return out;
+}
+
+void copy_pixels(ImageBuffer const& dst, ImageBuffer const& src) {
+  ImageFormat const& d = dst.format;
+  ImageFormat const& s = src.format;
+  std::ptrdiff_t const px = std::ptrdiff_t(channel_size(s.channel_type)) * num_channels(s.pixel_format);
+  if (d.pixel_format != s.pixel_format || d.channel_type != s.channel_type || d.cols != s.cols ||
+      d.rows != s.rows || d.planes != s.planes || px == 0 || dst.cstride != px || src.cstride != px) {
+    convert(dst, src, true);
+    return;
+  }
+  std::size_t const bytes = std::size_t(px) * std::size_t(s.cols);
+  for (int32 p = 0; p < s.planes; ++p)
+    for (int32 y = 0; y < s.rows; ++y)
+      std::memcpy(static_cast<unsigned char*>(dst.data) + p * dst.pstride + y * dst.rstride,
+                  static_cast<unsigned char const*>(src.data) + p * src.pstride + y * src.rstride,
+                  bytes);
+}
+
+} // namespace tiff
+
+DiskImageResourceTIFF::DiskImageResourceTIFF(std::string const& filename)
+    : DiskImageResource(filename), m_reader(std::make_unique<tiff::Reader>(filename)) {
+  m_format = m_reader->format();
+}
+
+DiskImageResourceTIFF::DiskImageResourceTIFF(std::string const& filename, ImageFormat const& format,
+                                             ImageWriteOptions const& options)
+    : DiskImageResource(filename), m_writer(std::make_unique<tiff::Writer>(filename, format, options)) {
+  m_format = m_writer->format();
+}
+
+DiskImageResourceTIFF::~DiskImageResourceTIFF() = default;
+
+Vector2i DiskImageResourceTIFF::native_block_size() const {
+  return m_reader ? m_reader->preferred_read_size() : m_writer->block_size();
+}
+
+Vector2i DiskImageResourceTIFF::block_write_size() const {
+  return m_writer ? m_writer->block_size() : Vector2i(cols(), rows());
+}
+
+bool DiskImageResourceTIFF::is_tiled() const {
+  return m_reader ? m_reader->tiled() : m_writer->tiled();
+}
+
+void DiskImageResourceTIFF::read(ImageBuffer const& dst, BBox2i const& bbox) const {
+  if (!m_reader)
+    vw_throw(ArgumentErr() << "TIFF file \"" << m_filename << "\" was opened for writing, not reading");
+  m_reader->read(dst, bbox);
+}
+
+void DiskImageResourceTIFF::write(ImageBuffer const& src, BBox2i const& bbox) {
+  if (!m_writer)
+    vw_throw(ArgumentErr() << "TIFF file \"" << m_filename << "\" was opened for reading, not writing");
+  m_writer->write(src, bbox);
+}
+
+void DiskImageResourceTIFF::flush() {
+  if (m_writer) m_writer->flush();
+}
+
+void DiskImageResourceTIFF::set_bigtiff(bool force) {
+  if (!m_writer)
+    vw_throw(ArgumentErr() << "TIFF file \"" << m_filename << "\": set_bigtiff on a file opened for reading");
+  m_writer->set_bigtiff(force);
+}
+
+std::unique_ptr<DiskImageResource> DiskImageResourceTIFF::construct_open(std::string const& filename) {
+  return std::make_unique<DiskImageResourceTIFF>(filename);
+}
+
+std::unique_ptr<DiskImageResource> DiskImageResourceTIFF::construct_create(std::string const& filename,
+                                                                           ImageFormat const& format,
+                                                                           ImageWriteOptions const& options) {
+  return std::make_unique<DiskImageResourceTIFF>(filename, format, options);
+}
+
+} // namespace vw

@@ -1,0 +1,91 @@
+// DiskImageResourceTIFF: TIFF and BigTIFF files through libtiff, read and written block by
+// block (strips or tiles).
+//
+// Reading: strips or tiles, pixel-interleaved or planar; 1/2/4-bit gray and palette
+// (expanded to 8-bit gray / RGB), 8/16/32/64-bit signed and unsigned integers, 32/64-bit
+// floats; MINISWHITE is inverted to MINISBLACK; any compression the system libtiff decodes
+// (JPEG YCbCr is read as RGB); either byte order. 1 sample is gray, 2 gray+alpha (unless
+// EXTRASAMPLES marks the second sample unspecified), 3 (photometric RGB) RGB, 4 RGBA when
+// EXTRASAMPLES says alpha or the photometric is RGB; any other layout is VW_PIXEL_SCALAR
+// with planes = samples. Only the first image of a multi-page file is read. read(bbox)
+// decodes only the strips/tiles that meet bbox, and may run on several threads at once: the
+// resource keeps a small pool of libtiff handles so concurrent reads decode in parallel.
+//
+// Writing: any channel type; gray, gray+alpha (associated alpha), RGB, RGBA, and scalar with
+// any number of planes (one TIFF sample per plane, planar). Strips of block_size.y() rows,
+// or with ImageWriteOptions::tiled tiles of block_size (multiples of 16); compression
+// "none" (default), "lzw", "deflate" (compression_level) or "packbits", with the horizontal
+// (integer) or floating-point predictor for LZW and deflate. BigTIFF is chosen when the data
+// may not fit in 4 GB, or forced with set_bigtiff(true).
+//
+// When the file appears: write() takes any block-aligned region (blocks of
+// block_write_size(), in any order); the data goes to a temporary file in the destination's
+// folder. flush() finishes the file and renames it into place, and only once every block
+// has been written (IOErr naming the missing count otherwise; the resource stays usable).
+// Destroying a resource that was not flushed successfully removes the temporary: the
+// destination is complete or untouched. write_image() calls write() then flush().
+#ifndef VW_FILEIO_DISKIMAGERESOURCETIFF_H
+#define VW_FILEIO_DISKIMAGERESOURCETIFF_H
+
+#include <vw/FileIO/DiskImageResource.h>
+
+#include <memory>
+#include <string>
+
+namespace vw {
+
+namespace tiff {
+class Reader;  // TIFFDriver.h
+class Writer;
+} // namespace tiff
+
+class DiskImageResourceTIFF : public DiskImageResource {
+public:
+  /// The largest image, in pixels, a TIFF header may declare.
+  static constexpr uint64 max_pixels = uint64(1) << 40;
+  /// The most samples per pixel a file may declare.
+  static constexpr int32 max_samples = 1024;
+  /// The largest decoded strip or tile (and libtiff's largest single allocation).
+  static constexpr uint64 max_block_bytes = uint64(1) << 30;
+
+  /// Opens an existing TIFF file and reads its first directory (IOErr if it is not a TIFF
+  /// this driver reads).
+  explicit DiskImageResourceTIFF(std::string const& filename);
+  /// Prepares a new TIFF file of `format` laid out and compressed as `options` say
+  /// (ArgumentErr for what TIFF or this driver cannot do). Nothing is written until write().
+  DiskImageResourceTIFF(std::string const& filename, ImageFormat const& format,
+                        ImageWriteOptions const& options = {});
+  ~DiskImageResourceTIFF() override;
+
+  /// Tile size, or the full width by whole strips (several when strips are under 64 KB).
+  Vector2i native_block_size() const override;
+  /// Tile size, or the full width by the strip height.
+  Vector2i block_write_size() const override;
+
+  /// The pixels of bbox, decoded from the strips/tiles it meets, converted into dst.
+  void read(ImageBuffer const& dst, BBox2i const& bbox) const override;
+  /// Encodes the blocks covering bbox, which must be aligned to the block_write_size()
+  /// grid (its far edges on the grid or at the image's edges). ArgumentErr otherwise;
+  /// IOErr if writing fails, after which the resource is dead and no file appears.
+  void write(ImageBuffer const& src, BBox2i const& bbox) override;
+  /// Completes and commits the file once every block has been written (see above).
+  void flush() override;
+
+  /// Forces BigTIFF (true) or lets the size decide (false, the default). ArgumentErr after
+  /// the first write() or on a resource opened for reading.
+  void set_bigtiff(bool force);
+  bool is_tiled() const;
+
+  static std::unique_ptr<DiskImageResource> construct_open(std::string const& filename);
+  static std::unique_ptr<DiskImageResource> construct_create(std::string const& filename,
+                                                             ImageFormat const& format,
+                                                             ImageWriteOptions const& options = {});
+
+private:
+  std::unique_ptr<tiff::Reader> m_reader;  // one of the two is set
+  std::unique_ptr<tiff::Writer> m_writer;
+};
+
+} // namespace vw
+
+#endif // VW_FILEIO_DISKIMAGERESOURCETIFF_H

@@ -1,0 +1,122 @@
+// Internals of the TIFF driver (DiskImageResourceTIFF.h), shared by its source files and not
+// meant for users: libtiff handles whose messages are captured instead of printed, the
+// decoder (a pool of read handles over one file's first directory) and the block encoder.
+#ifndef VW_FILEIO_TIFFDRIVER_H
+#define VW_FILEIO_TIFFDRIVER_H
+
+#include <vw/FileIO/AtomicFile.h>
+#include <vw/FileIO/ImageBuffer.h>
+#include <vw/FileIO/WriteOptions.h>
+#include <vw/Math/BBox.h>
+
+#include <condition_variable>
+#include <cstddef>
+#include <memory>
+#include <mutex>
+#include <string>
+#include <vector>
+
+typedef struct tiff TIFF;  // as tiffio.h declares it
+
+namespace vw::tiff {
+
+/// Where one libtiff handle's errors go: the first error since clear() is kept for the
+/// exception message; warnings are dropped. Nothing reaches stderr.
+struct MessageSink {
+  std::string first_error;
+  void clear() { first_error.clear(); }
+  std::string text(char const* fallback) const { return first_error.empty() ? fallback : first_error; }
+};
+
+/// Opens a TIFF by name (fd < 0) or on fd, with libtiff's allocations capped and its messages
+/// sent to *sink (which must outlive the handle). nullptr on failure, the reason in *sink.
+TIFF* open_tiff(std::string const& name, char const* mode, int fd, MessageSink* sink);
+
+/// dst = src (same size): row copies when the formats match and pixels are packed, else
+/// convert() with rescaling.
+void copy_pixels(ImageBuffer const& dst, ImageBuffer const& src);
+/// The w x h region of b starting at pixel (x, y).
+ImageBuffer crop(ImageBuffer const& b, int32 x, int32 y, int32 w, int32 h);
+
+/// The first directory of a TIFF file, decoded block by block on a pool of handles.
+class Reader {
+public:
+  explicit Reader(std::string filename);
+  ~Reader();
+
+  ImageFormat const& format() const { return m_format; }
+  Vector2i block_size() const { return Vector2i(int32(m_bw), int32(m_bh)); }
+  bool tiled() const { return m_tiled; }
+  /// Rows per strip times the strips that make about 64 KB (tiles: the tile).
+  Vector2i preferred_read_size() const;
+  void read(ImageBuffer const& dst, BBox2i const& bbox) const;
+
+private:
+  struct Handle;
+  class Lease;
+  std::unique_ptr<Handle> open_handle() const;
+  void inspect(TIFF* tif);
+  [[noreturn]] void fail(std::string const& reason) const;
+  uint32 rows_in(uint32 by) const;
+  void decode(Handle& h, uint32 bx, uint32 by, uint16 plane, unsigned char* dest) const;
+  ImageBuffer load_block(Handle& h, uint32 bx, uint32 by) const;
+
+  std::string m_filename;
+  ImageFormat m_format;
+  uint32 m_width = 0, m_height = 0;
+  uint16 m_samples = 1, m_bits = 8, m_compression = 1;
+  bool m_tiled = false, m_separate = false, m_palette = false, m_invert = false, m_jpeg_rgb = false;
+  int32 m_color_samples = 1;               // the samples MINISWHITE inverts
+  uint32 m_bw = 0, m_bh = 0, m_across = 0, m_down = 0;
+  std::size_t m_row_bytes = 0, m_plane_bytes = 0;  // of one TIFF plane of a full block
+  std::vector<uint16> m_colormap;          // palette: r, g, b runs of 2^bits entries
+  bool m_colormap_8bit = false;
+  uint64 m_file_size = 0;
+
+  mutable std::mutex m_mutex;
+  mutable std::condition_variable m_idle_cv;
+  mutable std::vector<std::unique_ptr<Handle>> m_idle;
+  mutable int m_open = 0;
+  int m_max_handles = 2;
+};
+
+/// A new TIFF file written block by block into an AtomicFileWriter's temporary.
+class Writer {
+public:
+  Writer(std::string filename, ImageFormat const& format, ImageWriteOptions const& options);
+  ~Writer();
+
+  ImageFormat const& format() const { return m_format; }
+  Vector2i block_size() const { return Vector2i(int32(m_bw), int32(m_bh)); }
+  bool tiled() const { return m_tiled; }
+  void set_bigtiff(bool force);
+  void write(ImageBuffer const& src, BBox2i const& bbox);
+  void flush();
+
+private:
+  void open_file();
+  void write_block(ImageBuffer const& src, BBox2i const& bbox, uint32 bx, uint32 by);
+  [[noreturn]] void fail(std::string const& reason);
+
+  std::string m_filename;
+  ImageFormat m_format;
+  uint16 m_samples = 1, m_bits = 8, m_sample_format = 1, m_photometric = 1, m_compression = 1;
+  uint16 m_predictor = 1;
+  int m_level = -1;
+  std::vector<uint16> m_extra;  // EXTRASAMPLES
+  bool m_tiled = false, m_separate = false, m_force_bigtiff = false;
+  uint32 m_bw = 0, m_bh = 0, m_across = 0, m_down = 0;
+  std::size_t m_row_bytes = 0, m_plane_bytes = 0;
+
+  std::unique_ptr<AtomicFileWriter> m_out;
+  TIFF* m_tif = nullptr;
+  std::unique_ptr<MessageSink> m_sink = std::make_unique<MessageSink>();
+  std::vector<bool> m_written;
+  std::size_t m_remaining = 0;
+  bool m_committed = false, m_failed = false;
+  std::vector<unsigned char> m_buffer;
+};
+
+} // namespace vw::tiff
+
+#endif // VW_FILEIO_TIFFDRIVER_H

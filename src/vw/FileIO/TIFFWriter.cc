@@ -1,0 +1,259 @@
+// Writing TIFF files (tiff::Writer, TIFFDriver.h). The libtiff handle is opened at the first
+// write() on a duplicate of the AtomicFileWriter temporary's descriptor (TIFFClose closes
+// the duplicate; the writer still owns its file for commit()). Each block is encoded by its
+// index as soon as it arrives, straight from the caller's memory when it already has the
+// file's layout; flush() writes the directory and commits once every block is in.
+#include <vw/FileIO/TIFFDriver.h>
+#include <vw/FileIO/DiskImageResourceTIFF.h>
+#include <vw/Core/Exception.h>
+
+#define TIFF_DISABLE_DEPRECATED  // libtiff's int32 etc. would clash with vw's
+#include <tiffio.h>
+
+#include <unistd.h>
+
+#include <algorithm>
+#include <cctype>
+#include <cerrno>
+#include <cstring>
+
+namespace vw::tiff {
+namespace {
+
+std::string lower(std::string s) {
+  for (char& c : s) c = char(std::tolower(static_cast<unsigned char>(c)));
+  return s;
+}
+
+uint16 sample_format_of(ChannelTypeEnum t) {
+  if (channel_type_is_float(t)) return SAMPLEFORMAT_IEEEFP;
+  switch (t) {
+    case VW_CHANNEL_INT8: case VW_CHANNEL_INT16: case VW_CHANNEL_INT32: case VW_CHANNEL_INT64:
+      return SAMPLEFORMAT_INT;
+    default: return SAMPLEFORMAT_UINT;
+  }
+}
+
+} // namespace
+
+Writer::Writer(std::string filename, ImageFormat const& format, ImageWriteOptions const& options)
+    : m_filename(std::move(filename)) {
+  auto bad = [&](auto const&... what) {
+    ArgumentErr e;
+    e << "TIFF file \"" << m_filename << "\": ";
+    (e << ... << what);
+    vw_throw(e);
+  };
+  if (format.cols <= 0 || format.rows <= 0 ||
+      uint64(format.cols) * uint64(format.rows) > DiskImageResourceTIFF::max_pixels)
+    bad("cannot create a ", format.cols, "x", format.rows, " image");
+  if (channel_size(format.channel_type) == 0) bad("unsupported channel type");
+  m_format = format;
+  switch (format.pixel_format) {
+    case VW_PIXEL_SCALAR:
+      if (format.planes < 1 || format.planes > DiskImageResourceTIFF::max_samples)
+        bad("cannot hold ", format.planes, " planes");
+      m_samples = uint16(format.planes);
+      m_photometric = PHOTOMETRIC_MINISBLACK;
+      m_extra.assign(m_samples - 1, EXTRASAMPLE_UNSPECIFIED);
+      break;
+    case VW_PIXEL_GRAY: m_samples = 1; m_photometric = PHOTOMETRIC_MINISBLACK; break;
+    case VW_PIXEL_GRAYA:
+      m_samples = 2;
+      m_photometric = PHOTOMETRIC_MINISBLACK;
+      m_extra = {EXTRASAMPLE_ASSOCALPHA};  // convert() premultiplies alpha
+      break;
+    case VW_PIXEL_RGB: case VW_PIXEL_HSV: case VW_PIXEL_XYZ:
+      m_format.pixel_format = VW_PIXEL_RGB;
+      m_samples = 3;
+      m_photometric = PHOTOMETRIC_RGB;
+      break;
+    case VW_PIXEL_RGBA:
+      m_samples = 4;
+      m_photometric = PHOTOMETRIC_RGB;
+      m_extra = {EXTRASAMPLE_ASSOCALPHA};
+      break;
+    default: bad("unsupported pixel format ", pixel_format_name(format.pixel_format));
+  }
+  if (m_format.pixel_format != VW_PIXEL_SCALAR && format.planes != 1)
+    bad("cannot hold ", format.planes, " planes of ", pixel_format_name(format.pixel_format),
+        " (use scalar pixels for multi-plane images)");
+  m_separate = m_samples > 1 && m_format.pixel_format == VW_PIXEL_SCALAR;
+  m_bits = uint16(8 * channel_size(format.channel_type));
+  m_sample_format = sample_format_of(format.channel_type);
+
+  std::string const name = lower(options.compression);
+  if (name.empty() || name == "none") m_compression = COMPRESSION_NONE;
+  else if (name == "lzw") m_compression = COMPRESSION_LZW;
+  else if (name == "deflate" || name == "zip") m_compression = COMPRESSION_ADOBE_DEFLATE;
+  else if (name == "packbits") m_compression = COMPRESSION_PACKBITS;
+  else bad("unknown compression \"", options.compression, "\" (none, lzw, deflate, packbits)");
+  if (options.compression_level < -1 || options.compression_level > 9)
+    bad("compression level ", options.compression_level, " is not in 0..9");
+  m_level = options.compression_level;
+  if (m_compression == COMPRESSION_LZW || m_compression == COMPRESSION_ADOBE_DEFLATE)
+    m_predictor = channel_type_is_float(format.channel_type) ? PREDICTOR_FLOATINGPOINT : PREDICTOR_HORIZONTAL;
+
+  m_tiled = options.tiled;
+  int32 const bw = options.block_size(0), bh = options.block_size(1);
+  if (m_tiled) {
+    if (bw <= 0 || bh <= 0 || bw % 16 != 0 || bh % 16 != 0)
+      bad("tile size ", bw, "x", bh, " is not a positive multiple of 16");
+    m_bw = uint32(bw);
+    m_bh = uint32(bh);
+  } else {
+    if (bh <= 0) bad("strip height ", bh, " is not positive");
+    m_bw = uint32(format.cols);
+    m_bh = uint32(std::min(bh, format.rows));
+  }
+  std::size_t const sz = m_bits / 8;
+  m_row_bytes = std::size_t(m_bw) * (m_separate ? 1 : m_samples) * sz;
+  m_plane_bytes = m_row_bytes * m_bh;
+  if (uint64(m_plane_bytes) * (m_separate ? m_samples : 1) > DiskImageResourceTIFF::max_block_bytes)
+    bad("blocks of ", m_bw, "x", m_bh, " pixels are too large");
+  m_across = uint32((uint64(format.cols) + m_bw - 1) / m_bw);
+  m_down = uint32((uint64(format.rows) + m_bh - 1) / m_bh);
+  m_written.assign(std::size_t(m_across) * m_down, false);
+  m_remaining = m_written.size();
+}
+
+Writer::~Writer() {
+  if (m_tif) TIFFClose(m_tif);  // the temporary is then removed by m_out, uncommitted
+}
+
+void Writer::set_bigtiff(bool force) {
+  if (m_tif || m_failed || m_committed)
+    vw_throw(ArgumentErr() << "TIFF file \"" << m_filename << "\": set_bigtiff after the first write");
+  m_force_bigtiff = force;
+}
+
+void Writer::fail(std::string const& reason) {
+  m_failed = true;
+  if (m_tif) TIFFClose(m_tif);
+  m_tif = nullptr;
+  if (m_out) m_out->fail(reason);  // removes the temporary and throws
+  vw_throw(IOErr() << "Error writing TIFF file \"" << m_filename << "\": " << reason);
+}
+
+void Writer::open_file() {
+  m_out = std::make_unique<AtomicFileWriter>(m_filename, "TIFF");
+  int const fd = ::dup(::fileno(m_out->file()));
+  if (fd < 0) fail(std::strerror(errno));
+  // Classic TIFF offsets are 32-bit: leave room for compression that does not shrink and for
+  // the directory and its offset tables.
+  uint64 const data = uint64(m_format.cols) * uint64(m_format.rows) * m_samples * (m_bits / 8);
+  uint64 const estimate = data + data / 64 + uint64(m_written.size()) * m_samples * 16 + (uint64(1) << 20);
+  bool const big = m_force_bigtiff || estimate >= (uint64(1) << 32);
+  m_tif = open_tiff(m_filename, big ? "w8" : "w", fd, m_sink.get());
+  if (!m_tif) {
+    ::close(fd);
+    fail(m_sink->text("cannot start the file"));
+  }
+  bool ok = TIFFSetField(m_tif, TIFFTAG_IMAGEWIDTH, uint32(m_format.cols)) &&
+            TIFFSetField(m_tif, TIFFTAG_IMAGELENGTH, uint32(m_format.rows)) &&
+            TIFFSetField(m_tif, TIFFTAG_SAMPLESPERPIXEL, m_samples) &&
+            TIFFSetField(m_tif, TIFFTAG_BITSPERSAMPLE, m_bits) &&
+            TIFFSetField(m_tif, TIFFTAG_SAMPLEFORMAT, m_sample_format) &&
+            TIFFSetField(m_tif, TIFFTAG_PLANARCONFIG, m_separate ? PLANARCONFIG_SEPARATE : PLANARCONFIG_CONTIG) &&
+            TIFFSetField(m_tif, TIFFTAG_PHOTOMETRIC, m_photometric) &&
+            TIFFSetField(m_tif, TIFFTAG_ORIENTATION, ORIENTATION_TOPLEFT) &&
+            TIFFSetField(m_tif, TIFFTAG_SOFTWARE, "Vision Workbench") &&
+            TIFFSetField(m_tif, TIFFTAG_COMPRESSION, m_compression);
+  if (ok && !m_extra.empty())
+    ok = TIFFSetField(m_tif, TIFFTAG_EXTRASAMPLES, uint16(m_extra.size()), m_extra.data());
+  if (ok && m_predictor != PREDICTOR_NONE) ok = TIFFSetField(m_tif, TIFFTAG_PREDICTOR, m_predictor);
+  if (ok && m_compression == COMPRESSION_ADOBE_DEFLATE && m_level >= 0)
+    ok = TIFFSetField(m_tif, TIFFTAG_ZIPQUALITY, m_level);
+  if (ok && m_tiled)
+    ok = TIFFSetField(m_tif, TIFFTAG_TILEWIDTH, m_bw) && TIFFSetField(m_tif, TIFFTAG_TILELENGTH, m_bh);
+  else if (ok)
+    ok = TIFFSetField(m_tif, TIFFTAG_ROWSPERSTRIP, m_bh);
+  if (!ok) fail(m_sink->text("cannot set the TIFF tags"));
+}
+
+void Writer::write(ImageBuffer const& src, BBox2i const& bbox) {
+  if (m_committed)
+    vw_throw(ArgumentErr() << "TIFF file \"" << m_filename << "\": write after the file was completed");
+  if (m_failed)
+    vw_throw(IOErr() << "Error writing TIFF file \"" << m_filename << "\": an earlier write failed");
+  int32 const x0 = bbox.min()(0), y0 = bbox.min()(1), x1 = bbox.max()(0), y1 = bbox.max()(1);
+  if (x0 < 0 || y0 < 0 || x1 > m_format.cols || y1 > m_format.rows || x1 <= x0 || y1 <= y0 ||
+      x0 % int32(m_bw) != 0 || y0 % int32(m_bh) != 0 ||
+      (x1 % int32(m_bw) != 0 && x1 != m_format.cols) || (y1 % int32(m_bh) != 0 && y1 != m_format.rows))
+    vw_throw(ArgumentErr() << "TIFF file \"" << m_filename << "\": write region (" << x0 << "," << y0
+                           << ") " << bbox.width() << "x" << bbox.height()
+                           << " is not made of whole blocks of " << m_bw << "x" << m_bh << " in the "
+                           << m_format.cols << "x" << m_format.rows << " image");
+  if (src.cols() != bbox.width() || src.rows() != bbox.height() || src.planes() != m_format.planes)
+    vw_throw(ArgumentErr() << "TIFF file \"" << m_filename << "\": source is " << src.cols() << "x"
+                           << src.rows() << "x" << src.planes() << " for a " << bbox.width() << "x"
+                           << bbox.height() << "x" << m_format.planes << " region");
+  if (!m_tif) open_file();
+  for (uint32 by = uint32(y0) / m_bh; by * m_bh < uint32(y1); ++by)
+    for (uint32 bx = uint32(x0) / m_bw; bx * m_bw < uint32(x1); ++bx) write_block(src, bbox, bx, by);
+}
+
+void Writer::write_block(ImageBuffer const& src, BBox2i const& bbox, uint32 bx, uint32 by) {
+  int32 const bx0 = int32(bx * m_bw), by0 = int32(by * m_bh);
+  int32 const cols = std::min(int32(m_bw), m_format.cols - bx0);
+  int32 const rows = std::min(int32(m_bh), m_format.rows - by0);
+  std::size_t const sz = m_bits / 8;
+  std::size_t const tplanes = m_separate ? m_samples : 1;
+  std::size_t const encoded = m_row_bytes * (m_tiled ? m_bh : uint32(rows));
+  ImageBuffer const part = crop(src, bx0 - bbox.min()(0), by0 - bbox.min()(1), cols, rows);
+  bool const whole = !m_tiled || (cols == int32(m_bw) && rows == int32(m_bh));
+  unsigned char* data = nullptr;
+  if (whole && tplanes == 1 && src.format.pixel_format == m_format.pixel_format &&
+      src.format.channel_type == m_format.channel_type &&
+      src.cstride == std::ptrdiff_t(m_samples * sz) && src.rstride == std::ptrdiff_t(m_row_bytes)) {
+    // The caller's rows are the block: libtiff encodes from them (with the native byte order
+    // it writes, it does not modify them; the predictor works on a copy).
+    data = static_cast<unsigned char*>(part.data);
+  } else {
+    if (m_buffer.size() < m_plane_bytes * tplanes) m_buffer.resize(m_plane_bytes * tplanes);
+    if (!whole) std::memset(m_buffer.data(), 0, m_plane_bytes * tplanes);  // padding of edge tiles
+    ImageFormat f = m_format;
+    f.cols = cols;
+    f.rows = rows;
+    ImageBuffer const block(m_buffer.data(), f, std::ptrdiff_t((m_separate ? 1 : m_samples) * sz),
+                            std::ptrdiff_t(m_row_bytes), m_separate ? std::ptrdiff_t(m_plane_bytes) : 0);
+    copy_pixels(block, part);
+    data = m_buffer.data();
+  }
+  for (std::size_t p = 0; p < tplanes; ++p) {
+    uint32 const index = m_tiled ? TIFFComputeTile(m_tif, uint32(bx0), uint32(by0), 0, uint16(p))
+                                 : TIFFComputeStrip(m_tif, uint32(by0), uint16(p));
+    m_sink->clear();
+    unsigned char* plane = data + p * m_plane_bytes;
+    tmsize_t const n = m_tiled ? TIFFWriteEncodedTile(m_tif, index, plane, tmsize_t(encoded))
+                               : TIFFWriteEncodedStrip(m_tif, index, plane, tmsize_t(encoded));
+    if (n < 0) fail(m_sink->text("cannot encode a block"));
+  }
+  std::size_t const i = std::size_t(by) * m_across + bx;
+  if (!m_written[i]) {
+    m_written[i] = true;
+    --m_remaining;
+  }
+}
+
+void Writer::flush() {
+  if (m_committed) return;
+  if (m_failed)
+    vw_throw(IOErr() << "Error writing TIFF file \"" << m_filename << "\": an earlier write failed");
+  if (!m_tif || m_remaining > 0)
+    vw_throw(IOErr() << "TIFF file \"" << m_filename << "\" is not complete: " << m_remaining << " of "
+                     << m_written.size() << " blocks not written");
+  m_sink->clear();
+  if (!TIFFFlush(m_tif)) fail(m_sink->text("cannot write the directory"));
+  TIFFClose(m_tif);
+  m_tif = nullptr;
+  try {
+    m_out->commit();
+  } catch (...) {
+    m_failed = true;
+    throw;
+  }
+  m_committed = true;
+}
+
+} // namespace vw::tiff
