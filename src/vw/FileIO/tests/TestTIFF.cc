@@ -1021,3 +1021,55 @@ TEST_F(TIFFTest, GDALReadsWhatWeWrite) {
     expect_same_as_gdal(file, file + ".envi");
   }
 }
+
+// Writes the fuzz corpus (fuzz/corpus/tiff/): tiny files of each layout this driver reads.
+// Run by hand: VW_TIFF_CORPUS=fuzz/corpus/tiff vwFileIO_TestTIFF --gtest_also_run_disabled_tests
+//   --gtest_filter=*WriteFuzzCorpus
+TEST(TIFFCorpus, DISABLED_WriteFuzzCorpus) {
+  char const* out = std::getenv("VW_TIFF_CORPUS");
+  if (!out) GTEST_SKIP() << "set VW_TIFF_CORPUS to the corpus folder";
+  fs::path const dir(out);
+  fs::create_directories(dir);
+  auto file = [&](char const* name) { return (dir / name).string(); };
+  struct Ours { char const* name; ImageFormat f; char const* compression; bool tiled; bool big; };
+  for (Ours const& o : {Ours{"gray8_strips.tif", {9, 7, 1, VW_PIXEL_GRAY, VW_CHANNEL_UINT8}, "none", false, false},
+                        Ours{"rgb8_tiles_lzw.tif", {20, 18, 1, VW_PIXEL_RGB, VW_CHANNEL_UINT8}, "lzw", true, false},
+                        Ours{"rgba16_deflate.tif", {11, 9, 1, VW_PIXEL_RGBA, VW_CHANNEL_UINT16}, "deflate", false, false},
+                        Ours{"graya_i16_packbits.tif", {10, 6, 1, VW_PIXEL_GRAYA, VW_CHANNEL_INT16}, "packbits", false, false},
+                        Ours{"scalar3_f32_planar_lzw.tif", {8, 8, 3, VW_PIXEL_SCALAR, VW_CHANNEL_FLOAT32}, "lzw", true, false},
+                        Ours{"f64_deflate.tif", {5, 5, 1, VW_PIXEL_GRAY, VW_CHANNEL_FLOAT64}, "deflate", false, false},
+                        Ours{"bigtiff_tiles.tif", {17, 17, 1, VW_PIXEL_GRAY, VW_CHANNEL_UINT32}, "deflate", true, true}}) {
+    ImageWriteOptions opt;
+    opt.compression = o.compression;
+    opt.tiled = o.tiled;
+    opt.block_size = Vector2i(16, 4);
+    if (o.tiled) opt.block_size = Vector2i(16, 16);
+    DiskImageResourceTIFF res(file(o.name), o.f, opt);
+    res.set_bigtiff(o.big);
+    Raw src = noise(o.f, 1);
+    for (std::size_t i = 0; i < src.bytes.size(); i += 3) src.bytes[i] = 0;
+    write_blocks(res, src.buffer(), 1);
+  }
+  auto bit = [](uint32 x, uint32 y, uint16) { return uint64((x + y) % 3 == 0); };
+  make_tiff(file("bilevel.tif"), Spec{.w = 19, .h = 5, .bps = 1, .rps = 2}, bit);
+  make_tiff(file("miniswhite_tiles.tif"), Spec{.w = 19, .h = 5, .bps = 1, .photometric = PHOTOMETRIC_MINISWHITE, .tile = 16}, bit);
+  std::vector<uint16> map(48);
+  for (int i = 0; i < 48; ++i) map[i] = uint16(i * 1000);
+  make_tiff(file("palette4.tif"), Spec{.w = 7, .h = 3, .bps = 4, .photometric = PHOTOMETRIC_PALETTE, .rps = 3, .colormap = map},
+            [](uint32 x, uint32 y, uint16) { return (x + y) % 16; });
+  make_tiff(file("rgb_planar_be.tif"), Spec{.w = 6, .h = 5, .spp = 3, .bps = 16, .photometric = PHOTOMETRIC_RGB,
+                                            .planar = PLANARCONFIG_SEPARATE, .rps = 2, .mode = "wb"},
+            [](uint32 x, uint32 y, uint16 s) { return x * 100 + y + s; });
+  make_tiff(file("five_samples.tif"), Spec{.w = 4, .h = 4, .spp = 5, .bps = 8, .sf = SAMPLEFORMAT_INT, .rps = 4,
+                                           .extra = {0, 0, 0, 0}},
+            [](uint32 x, uint32 y, uint16 s) { return x + y + s; });
+  if (have_gdal()) {
+    std::string const png = (dir / "src.png").string();
+    ImageView<PixelRGB<uint8>> img(16, 16);
+    for (int y = 0; y < 16; ++y)
+      for (int x = 0; x < 16; ++x) img(x, y) = PixelRGB<uint8>(uint8(x * 16), uint8(y * 16), 128);
+    write_image(png, img);
+    run("gdal_translate -co COMPRESS=JPEG -co PHOTOMETRIC=YCBCR '" + png + "' '" + file("jpeg_ycbcr.tif") + "'");
+    fs::remove(png);
+  }
+}
