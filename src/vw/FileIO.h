@@ -8,6 +8,7 @@
 #include <vw/FileIO/DiskImageResource.h>
 #include <vw/FileIO/DiskImageResourcePNG.h>
 #include <vw/FileIO/DiskImageResourceJPEG.h>
+#include <vw/FileIO/DiskImageResourceTIFF.h>
 #include <vw/FileIO/WriteOptions.h>
 #include <vw/FileIO/ReadWrite.h>
 #include <vw/FileIO/DiskImageView.h>
