@@ -1,16 +1,20 @@
 // The demo that `scripts/setup.sh demo` runs: a tour of what the library does so far, with
-// timings. It grows with every module (file I/O and filters come next).
+// timings. It grows with every module (filters and transforms come next). Its one optional
+// argument is the folder of real images (default: the one scripts/setup.sh fills).
 #include <vw/Core.h>
 #include <vw/FileIO.h>
 #include <vw/Image.h>
 #include <vw/Math.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <filesystem>
 #include <iomanip>
 #include <iostream>
 #include <memory>
 #include <random>
+#include <string>
 #include <vector>
 
 namespace {
@@ -114,7 +118,7 @@ void demo_cache() {
                << " MB held (checksum " << std::setprecision(3) << checksum << ")\n";
 }
 
-// A synthetic 4096x4096 colour image (a file reader comes with the FileIO module), then one
+// A generated 4096x4096 colour image, then one
 // lazy pipeline rasterized once: crop, rotate, image math, gray conversion, threshold.
 void demo_images() {
   using vw::int32;
@@ -160,9 +164,53 @@ void demo_images() {
                << " ms\n";
 }
 
+// A real photograph from a Debian package (scripts/setup.sh fetches them): read lazily
+// through DiskImageView, a lazy expression streamed block by block into a tiled,
+// deflate-compressed TIFF, read back and checked, then converted file to file into a PNG.
+void demo_files(std::string const& data_dir) {
+  std::string const photo = data_dir + "/opencv/fruits.jpg";
+  if (!std::filesystem::exists(photo)) {
+    vw::vw_out() << "Files: skipped, no photograph at " << photo << " (scripts/setup.sh fetches it)\n";
+    return;
+  }
+  auto start = Clock::now();
+  vw::DiskImageView<vw::PixelRGB<float>> input(photo);
+  auto const expression = 0.5f * input + 0.25f;
+  vw::ImageWriteOptions tiled_deflate;
+  tiled_deflate.tiled = true;
+  tiled_deflate.block_size = vw::Vector2i(64, 64);
+  tiled_deflate.compression = "deflate";
+  vw::write_image("vw_demo_photo.tif", vw::channel_cast_rescale<vw::uint8>(expression), tiled_deflate);
+  double const write_ms = ms_since(start);
+
+  start = Clock::now();
+  vw::DiskImageView<vw::PixelRGB<float>> written("vw_demo_photo.tif");
+  vw::ImageView<vw::PixelRGB<float>> expected = expression;
+  float worst = 0;
+  for (vw::int32 y = 0; y < written.rows(); ++y)
+    for (vw::int32 x = 0; x < written.cols(); ++x)
+      for (int c = 0; c < 3; ++c) worst = std::max(worst, std::abs(written(x, y)[c] - expected(x, y)[c]));
+  double const check_ms = ms_since(start);
+
+  start = Clock::now();
+  auto tif = vw::DiskImageResource::open("vw_demo_photo.tif");
+  auto png = vw::DiskImageResource::create("vw_demo_photo.png", tif->format());
+  vw::copy_resource(*png, *tif);
+  double const copy_ms = ms_since(start);
+
+  vw::vw_out() << "Files: " << photo << " (" << input.cols() << "x" << input.rows() << " JPEG)\n"
+               << "  0.5 * image + 0.25 streamed into vw_demo_photo.tif (tiled 64x64, deflate, "
+               << tif->native_block_size().x() << "x" << tif->native_block_size().y() << " blocks) in "
+               << std::fixed << std::setprecision(1) << write_ms << " ms\n"
+               << "  read back through DiskImageView in " << check_ms << " ms: largest difference "
+               << std::setprecision(4) << worst << " (uint8 rounding is 0.002)\n"
+               << "  converted to vw_demo_photo.png with copy_resource in " << std::setprecision(1)
+               << copy_ms << " ms\n";
+}
+
 } // namespace
 
-int main() {
+int main(int argc, char** argv) {
   try {
     auto start = Clock::now();
     demo_settings();
@@ -170,6 +218,7 @@ int main() {
     demo_parallel();
     demo_cache();
     demo_images();
+    demo_files(argc > 1 ? argv[1] : VW_EXAMPLE_DATA_DIR);
     vw::vw_out() << "Done in " << std::fixed << std::setprecision(1) << ms_since(start)
                  << " ms\n";
   } catch (vw::Exception const& e) {
