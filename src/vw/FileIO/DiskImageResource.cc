@@ -1,6 +1,7 @@
 // The driver registry behind DiskImageResource::open and ::create.
 #include <vw/FileIO/DiskImageResource.h>
 #include <vw/FileIO/DiskImageResourceJPEG.h>
+#include <vw/FileIO/DiskImageResourceOpenEXR.h>
 #include <vw/FileIO/DiskImageResourcePNG.h>
 #include <vw/Core/Exception.h>
 
@@ -31,6 +32,7 @@ struct Registry {
 void register_builtin(Registry& r) {
   r.drivers[".png"] = Driver{&DiskImageResourcePNG::construct_open, &DiskImageResourcePNG::construct_create};
   r.drivers[".jpg"] = r.drivers[".jpeg"] = Driver{&DiskImageResourceJPEG::construct_open, &DiskImageResourceJPEG::construct_create};
+  r.drivers[".exr"] = Driver{&DiskImageResourceOpenEXR::construct_open, &DiskImageResourceOpenEXR::construct_create};
 }
 
 Registry& registry() {
