@@ -684,7 +684,13 @@ void DiskImageResourceOpenEXR::finish_writing() {
   Writer& w = *m_writer;
   w.close_library();  // writes the chunk offset table
   if (!w.stream.error().empty()) fail_writing(w.stream.error());
-  w.out.commit();
+  try {
+    w.out.commit();
+  } catch (...) {
+    m_writer.reset();
+    m_writer_failed = true;
+    throw;
+  }
   m_writer.reset();
   m_committed = true;
 }

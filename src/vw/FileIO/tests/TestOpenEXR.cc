@@ -679,12 +679,14 @@ TEST_F(OpenEXRTest, RealFilesMatchLibvips) {
   fs::path const data = fs::path(VW_TEST_DATA_DIR) / "blender";
   if (!fs::is_directory(data)) GTEST_SKIP() << "no " << data << " (scripts/setup.sh fetches blender-data)";
   if (std::system("vips --version > /dev/null 2>&1") != 0) GTEST_SKIP() << "vips is not installed";
-  std::vector<fs::path> files;
+  // The first three files of each folder (matcap/, world/): enough under the sanitizers.
+  std::vector<fs::path> all, files;
   for (auto const& e : fs::recursive_directory_iterator(data))
-    if (e.path().extension() == ".exr") files.push_back(e.path());
-  std::sort(files.begin(), files.end());
+    if (e.path().extension() == ".exr") all.push_back(e.path());
+  std::sort(all.begin(), all.end());
+  for (std::size_t i = 0; i < all.size(); ++i)
+    if (i < 3 || all[i].parent_path() != all[i - 3].parent_path()) files.push_back(all[i]);
   ASSERT_FALSE(files.empty());
-  if (files.size() > 6) files.resize(6);  // a few of each folder is enough under the sanitizers
   for (auto const& file : files) {
     DiskImageResourceOpenEXR res(file.string());
     ASSERT_TRUE(res.pixel_format() == VW_PIXEL_RGB || res.pixel_format() == VW_PIXEL_RGBA) << file;
