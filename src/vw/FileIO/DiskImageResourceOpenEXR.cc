@@ -244,7 +244,7 @@ void check_part(ExrPart const& p, bool tiled, bool deep, std::string const& file
   if (p.xmax < p.xmin || p.ymax < p.ymin)
     bad_file(filename, "empty or inverted data window");
   uint64 const w = uint64(p.xmax - p.xmin + 1), h = uint64(p.ymax - p.ymin + 1);
-  if (w * h > DiskImageResourceOpenEXR::max_pixels)
+  if (w > uint64(INT32_MAX) || h > uint64(INT32_MAX) || w * h > DiskImageResourceOpenEXR::max_pixels)
     bad_file(filename, "data window of " + std::to_string(w) + "x" + std::to_string(h) +
                            " pixels is over the limit of " +
                            std::to_string(DiskImageResourceOpenEXR::max_pixels));

@@ -641,6 +641,7 @@ TEST_F(OpenEXRTest, LyingHeadersAreIOErrBeforeAllocating) {
     };
     patched("huge", [&](auto& b) { put32(b, dw + 8, 999999999); put32(b, dw + 12, 999999999); });
     patched("overflow", [&](auto& b) { put32(b, dw, INT32_MIN); put32(b, dw + 8, INT32_MAX); });
+    patched("wide", [&](auto& b) { put32(b, dw, -1); put32(b, dw + 8, INT32_MAX - 1); put32(b, dw + 12, 0); });  // 2^31 x 1
     patched("inverted", [&](auto& b) { put32(b, dw, 5); put32(b, dw + 8, 2); });
     patched("tall", [&](auto& b) { put32(b, dw + 12, 20000000); });  // 8 x 2*10^7: no room for its offsets
     std::size_t const ch = attribute_value(good, "channels", "chlist");
