@@ -529,6 +529,19 @@ TEST_F(OpenEXRTest, TiledBlocksInAnyOrderThenCommitted) {
   expect_equal(back, img, "tiles in random order");
 }
 
+TEST_F(OpenEXRTest, DiskImageViewStreamsIntoATiledFile) {
+  auto img = half_exact_image<PixelRGB<float>>(300, 200, 1, 12);
+  write_image(path("src.exr"), img, options("piz", false));
+  DiskImageView<PixelRGB<float>> view(path("src.exr"));
+  write_image(path("dst.exr"), view, options("zip", true, Vector2i(64, 64)));
+  DiskImageResourceOpenEXR dst(path("dst.exr"));
+  EXPECT_TRUE(dst.is_tiled());
+  ImageView<PixelRGB<float>> back;
+  read_image(back, dst);
+  expect_equal(back, img, "streamed");
+  EXPECT_EQ(entries(), 2);
+}
+
 TEST_F(OpenEXRTest, ScanlineBandsTopDown) {
   auto img = half_exact_image<PixelGray<float>>(30, 40, 1, 8);
   ImageFormat f{30, 40, 1, VW_PIXEL_GRAY, VW_CHANNEL_FLOAT32};
