@@ -46,11 +46,12 @@ fetch_test_data() {
   [ -f "$dir/.complete" ] && return 0
   echo "== fetching test images from Debian packages into $dir"
   rm -rf "$dir" && mkdir -p "$dir/deb"
-  (cd "$dir/deb" && apt-get download -qq opencv-doc python3-skimage 2>/dev/null ||
-     { $sudo_cmd apt-get update -qq && apt-get download -qq opencv-doc python3-skimage; })
+  (cd "$dir/deb" && apt-get download -qq opencv-doc python3-skimage blender-data 2>/dev/null ||
+     { $sudo_cmd apt-get update -qq && apt-get download -qq opencv-doc python3-skimage blender-data; })
   for deb in "$dir"/deb/*.deb; do dpkg -x "$deb" "$dir/unpacked"; done
   mv "$dir/unpacked/usr/share/doc/opencv-doc/examples/data" "$dir/opencv"
   mv "$(find "$dir/unpacked" -type d -path '*skimage/data' | head -1)" "$dir/skimage"
+  mv "$dir/unpacked/usr/share/blender/datafiles/studiolights" "$dir/blender"   # float EXR
   rm -rf "$dir/deb" "$dir/unpacked"
   touch "$dir/.complete"
 }
