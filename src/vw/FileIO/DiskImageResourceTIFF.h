@@ -3,11 +3,12 @@
 //
 // Reading: strips or tiles, pixel-interleaved or planar; 1/2/4-bit gray and palette
 // (expanded to 8-bit gray / RGB), 8/16/32/64-bit signed and unsigned integers, 32/64-bit
-// floats; MINISWHITE is inverted to MINISBLACK; any compression the system libtiff decodes
+// floats; MINISWHITE integer samples are inverted to MINISBLACK; any compression the system libtiff decodes
 // (JPEG YCbCr is read as RGB); either byte order. 1 sample is gray, 2 gray+alpha (unless
 // EXTRASAMPLES marks the second sample unspecified), 3 (photometric RGB) RGB, 4 RGBA when
 // EXTRASAMPLES says alpha or the photometric is RGB; any other layout is VW_PIXEL_SCALAR
-// with planes = samples. Only the first image of a multi-page file is read. read(bbox)
+// with planes = samples. Only the first image of a multi-page file is read; a strip or tile
+// with neither offset nor byte count (GDAL's sparse files) reads as zeros. read(bbox)
 // decodes only the strips/tiles that meet bbox, and may run on several threads at once: the
 // resource keeps a small pool of libtiff handles so concurrent reads decode in parallel.
 //
