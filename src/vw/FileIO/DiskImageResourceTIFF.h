@@ -3,8 +3,8 @@
 //
 // Reading: strips or tiles, pixel-interleaved or planar; 1/2/4-bit gray and palette
 // (expanded to 8-bit gray / RGB), 8/16/32/64-bit signed and unsigned integers, 32/64-bit
-// floats; MINISWHITE integer samples are inverted to MINISBLACK; any compression the system libtiff decodes
-// (JPEG YCbCr is read as RGB); either byte order. 1 sample is gray, 2 gray+alpha (unless
+// floats; MINISWHITE integer samples are inverted to MINISBLACK; any compression the
+// system libtiff decodes (JPEG YCbCr is read as RGB); either byte order. 1 sample is gray, 2 gray+alpha (unless
 // EXTRASAMPLES marks the second sample unspecified), 3 (photometric RGB) RGB, 4 RGBA when
 // EXTRASAMPLES says alpha or the photometric is RGB; any other layout is VW_PIXEL_SCALAR
 // with planes = samples. Only the first image of a multi-page file is read; a strip or tile
