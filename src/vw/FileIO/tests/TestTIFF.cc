@@ -373,6 +373,20 @@ TEST_F(TIFFTest, StripsReportBlocksOfAtLeast64KB) {
   EXPECT_EQ(res->native_block_size(), Vector2i(100, 656));  // ceil(65536 / 100) one-row strips
   Raw all = read_all(*res);
   EXPECT_EQ(all.bytes[1999 * 100 + 7], (7 + 1999) & 0xff);
+  // One big uncompressed strip (which libtiff may present as many smaller ones).
+  auto v = [](uint32 x, uint32 y, uint16 s) { return (x * 3 + y * 5 + s) & 0xff; };
+  make_tiff(path("one.tif"), Spec{.w = 300, .h = 280, .spp = 3, .photometric = PHOTOMETRIC_RGB, .rps = 280}, v);
+  auto one = DiskImageResource::open(path("one.tif"));
+  EXPECT_GE(int64(one->native_block_size()(0)) * one->native_block_size()(1) * 3, 65536);
+  ImageView<PixelRGB<uint8>> img;
+  read_image(img, *one);
+  ImageView<PixelRGB<uint8>> part(20, 30);
+  one->read(image_buffer_of(part), BBox2i(250, 240, 20, 30));
+  for (uint32 y = 0; y < 280; ++y)
+    for (uint32 x = 0; x < 300; ++x)
+      ASSERT_EQ(img(x, y), PixelRGB<uint8>(uint8(v(x, y, 0)), uint8(v(x, y, 1)), uint8(v(x, y, 2))));
+  for (int y = 0; y < 30; ++y)
+    for (int x = 0; x < 20; ++x) ASSERT_EQ(part(x, y), img(x + 250, y + 240));
 }
 
 // ---- Files made with libtiff -------------------------------------------------------------
