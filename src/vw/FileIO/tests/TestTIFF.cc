@@ -572,6 +572,53 @@ TEST_F(TIFFTest, BigTIFFForcedOnASmallImage) {
   }
 }
 
+TEST_F(TIFFTest, CompressionTagsPredictorAndLevel) {
+  ImageFormat f{128, 96, 1, VW_PIXEL_RGB, VW_CHANNEL_UINT16};
+  Raw src(f);
+  for (std::size_t i = 0; i < src.bytes.size() / 2; ++i) {
+    uint16 const v = uint16((i % 384) * 50 + (i / 384) * 7);
+    std::memcpy(&src.bytes[2 * i], &v, 2);
+  }
+  struct C { std::string name; int level; uint16 tag, predictor; };
+  std::map<std::string, std::uintmax_t> sizes;
+  for (C const& c : {C{"", -1, COMPRESSION_NONE, PREDICTOR_NONE}, C{"LZW", -1, COMPRESSION_LZW, PREDICTOR_HORIZONTAL},
+                     C{"deflate", 1, COMPRESSION_ADOBE_DEFLATE, PREDICTOR_HORIZONTAL},
+                     C{"deflate", 9, COMPRESSION_ADOBE_DEFLATE, PREDICTOR_HORIZONTAL},
+                     C{"packbits", -1, COMPRESSION_PACKBITS, PREDICTOR_NONE}}) {
+    std::string const file = path(c.name + std::to_string(c.level) + ".tif");
+    ImageWriteOptions opt;
+    opt.compression = c.name;
+    opt.compression_level = c.level;
+    auto w = DiskImageResource::create(file, f, opt);
+    write_blocks(*w, src.buffer(), 1);
+    TIFF* t = TIFFOpen(file.c_str(), "r");
+    ASSERT_NE(t, nullptr);
+    uint16 tag = 0, predictor = PREDICTOR_NONE;
+    TIFFGetField(t, TIFFTAG_COMPRESSION, &tag);
+    if (tag == COMPRESSION_LZW || tag == COMPRESSION_ADOBE_DEFLATE)  // the codecs that have it
+      TIFFGetFieldDefaulted(t, TIFFTAG_PREDICTOR, &predictor);
+    TIFFClose(t);
+    EXPECT_EQ(tag, c.tag) << file;
+    EXPECT_EQ(predictor, c.predictor) << file;
+    EXPECT_TRUE(read_all(*DiskImageResource::open(file)).bytes == src.bytes) << file;
+    sizes[c.name + std::to_string(c.level)] = fs::file_size(file);
+  }
+  EXPECT_LT(sizes["deflate9"], sizes["deflate1"]);
+  EXPECT_LT(sizes["deflate1"], sizes["-1"] / 4);  // smooth data: the predictor pays
+  EXPECT_LT(sizes["LZW-1"], sizes["-1"] / 2);
+  // Floating-point data gets the floating-point predictor.
+  ImageWriteOptions opt;
+  opt.compression = "deflate";
+  auto w = DiskImageResource::create(path("f.tif"), ImageFormat{8, 8, 1, VW_PIXEL_GRAY, VW_CHANNEL_FLOAT32}, opt);
+  write_blocks(*w, noise(ImageFormat{8, 8, 1, VW_PIXEL_GRAY, VW_CHANNEL_FLOAT32}, 1).buffer(), 1);
+  TIFF* t = TIFFOpen(path("f.tif").c_str(), "r");
+  ASSERT_NE(t, nullptr);
+  uint16 predictor = 0;
+  TIFFGetFieldDefaulted(t, TIFFTAG_PREDICTOR, &predictor);
+  TIFFClose(t);
+  EXPECT_EQ(predictor, PREDICTOR_FLOATINGPOINT);
+}
+
 TEST_F(TIFFTest, BadOptionsAreArgumentErrNamingTheFile) {
   ImageFormat f{64, 64, 1, VW_PIXEL_GRAY, VW_CHANNEL_UINT8};
   ImageWriteOptions opt;
