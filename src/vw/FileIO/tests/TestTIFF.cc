@@ -373,6 +373,20 @@ TEST_F(TIFFTest, StripsReportBlocksOfAtLeast64KB) {
   EXPECT_EQ(res->native_block_size(), Vector2i(100, 656));  // ceil(65536 / 100) one-row strips
   Raw all = read_all(*res);
   EXPECT_EQ(all.bytes[1999 * 100 + 7], (7 + 1999) & 0xff);
+  // One big uncompressed strip (which libtiff may present as many smaller ones).
+  auto v = [](uint32 x, uint32 y, uint16 s) { return (x * 3 + y * 5 + s) & 0xff; };
+  make_tiff(path("one.tif"), Spec{.w = 300, .h = 280, .spp = 3, .photometric = PHOTOMETRIC_RGB, .rps = 280}, v);
+  auto one = DiskImageResource::open(path("one.tif"));
+  EXPECT_GE(int64(one->native_block_size()(0)) * one->native_block_size()(1) * 3, 65536);
+  ImageView<PixelRGB<uint8>> img;
+  read_image(img, *one);
+  ImageView<PixelRGB<uint8>> part(20, 30);
+  one->read(image_buffer_of(part), BBox2i(250, 240, 20, 30));
+  for (uint32 y = 0; y < 280; ++y)
+    for (uint32 x = 0; x < 300; ++x)
+      ASSERT_EQ(img(x, y), PixelRGB<uint8>(uint8(v(x, y, 0)), uint8(v(x, y, 1)), uint8(v(x, y, 2))));
+  for (int y = 0; y < 30; ++y)
+    for (int x = 0; x < 20; ++x) ASSERT_EQ(part(x, y), img(x + 250, y + 240));
 }
 
 // ---- Files made with libtiff -------------------------------------------------------------
@@ -556,6 +570,53 @@ TEST_F(TIFFTest, BigTIFFForcedOnASmallImage) {
     EXPECT_EQ(int(bytes[2]), big ? 43 : 42);
     EXPECT_TRUE(read_all(*DiskImageResource::open(path("b.tif"))).bytes == src.bytes);
   }
+}
+
+TEST_F(TIFFTest, CompressionTagsPredictorAndLevel) {
+  ImageFormat f{128, 96, 1, VW_PIXEL_RGB, VW_CHANNEL_UINT16};
+  Raw src(f);
+  for (std::size_t i = 0; i < src.bytes.size() / 2; ++i) {
+    uint16 const v = uint16((i % 384) * 50 + (i / 384) * 7);
+    std::memcpy(&src.bytes[2 * i], &v, 2);
+  }
+  struct C { std::string name; int level; uint16 tag, predictor; };
+  std::map<std::string, std::uintmax_t> sizes;
+  for (C const& c : {C{"", -1, COMPRESSION_NONE, PREDICTOR_NONE}, C{"LZW", -1, COMPRESSION_LZW, PREDICTOR_HORIZONTAL},
+                     C{"deflate", 1, COMPRESSION_ADOBE_DEFLATE, PREDICTOR_HORIZONTAL},
+                     C{"deflate", 9, COMPRESSION_ADOBE_DEFLATE, PREDICTOR_HORIZONTAL},
+                     C{"packbits", -1, COMPRESSION_PACKBITS, PREDICTOR_NONE}}) {
+    std::string const file = path(c.name + std::to_string(c.level) + ".tif");
+    ImageWriteOptions opt;
+    opt.compression = c.name;
+    opt.compression_level = c.level;
+    auto w = DiskImageResource::create(file, f, opt);
+    write_blocks(*w, src.buffer(), 1);
+    TIFF* t = TIFFOpen(file.c_str(), "r");
+    ASSERT_NE(t, nullptr);
+    uint16 tag = 0, predictor = PREDICTOR_NONE;
+    TIFFGetField(t, TIFFTAG_COMPRESSION, &tag);
+    if (tag == COMPRESSION_LZW || tag == COMPRESSION_ADOBE_DEFLATE)  // the codecs that have it
+      TIFFGetFieldDefaulted(t, TIFFTAG_PREDICTOR, &predictor);
+    TIFFClose(t);
+    EXPECT_EQ(tag, c.tag) << file;
+    EXPECT_EQ(predictor, c.predictor) << file;
+    EXPECT_TRUE(read_all(*DiskImageResource::open(file)).bytes == src.bytes) << file;
+    sizes[c.name + std::to_string(c.level)] = fs::file_size(file);
+  }
+  EXPECT_LT(sizes["deflate9"], sizes["deflate1"]);
+  EXPECT_LT(sizes["deflate1"], sizes["-1"] / 4);  // smooth data: the predictor pays
+  EXPECT_LT(sizes["LZW-1"], sizes["-1"] / 2);
+  // Floating-point data gets the floating-point predictor.
+  ImageWriteOptions opt;
+  opt.compression = "deflate";
+  auto w = DiskImageResource::create(path("f.tif"), ImageFormat{8, 8, 1, VW_PIXEL_GRAY, VW_CHANNEL_FLOAT32}, opt);
+  write_blocks(*w, noise(ImageFormat{8, 8, 1, VW_PIXEL_GRAY, VW_CHANNEL_FLOAT32}, 1).buffer(), 1);
+  TIFF* t = TIFFOpen(path("f.tif").c_str(), "r");
+  ASSERT_NE(t, nullptr);
+  uint16 predictor = 0;
+  TIFFGetFieldDefaulted(t, TIFFTAG_PREDICTOR, &predictor);
+  TIFFClose(t);
+  EXPECT_EQ(predictor, PREDICTOR_FLOATINGPOINT);
 }
 
 TEST_F(TIFFTest, BadOptionsAreArgumentErrNamingTheFile) {
