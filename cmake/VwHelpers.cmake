@@ -48,9 +48,17 @@ function(vw_add_test_suite module)
   foreach(source IN LISTS test_sources)
     get_filename_component(stem "${source}" NAME_WE)
     set(target vw${module}_${stem})
+    # Test<Name>OpenCV.cc compares with OpenCV, the peer: built only when it is installed.
+    if(stem MATCHES "OpenCV$" AND NOT OpenCV_FOUND)
+      continue()
+    endif()
     add_executable(${target} ${source})
     add_dependencies(vw${module}Tests ${target})
     target_link_libraries(${target} PRIVATE vw${module} GTest::gtest GTest::gtest_main GTest::gmock)
+    if(stem MATCHES "OpenCV$")
+      target_link_libraries(${target} PRIVATE ${OpenCV_LIBS})
+      target_include_directories(${target} SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
+    endif()
     target_compile_definitions(${target} PRIVATE
       VW_TEST_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/tests"
       VW_TEST_BINARY_DIR="${CMAKE_CURRENT_BINARY_DIR}"

@@ -20,7 +20,7 @@ foreach(module IN LISTS VW_ALL_MODULES)
 endforeach()
 message(STATUS "Dependencies:")
 foreach(pair "LAPACK;LAPACK_FOUND" "GoogleTest;GTest_FOUND" "Google Benchmark;benchmark_FOUND"
-             "Eigen (benchmark peer);Eigen3_FOUND" "Boost program_options;Boost_FOUND")
+             "Eigen (benchmark peer);Eigen3_FOUND" "OpenCV (test and benchmark peer);OpenCV_FOUND" "Boost program_options;Boost_FOUND")
   list(GET pair 0 label)
   list(GET pair 1 var)
   _vw_yes_no(${var} found)

@@ -18,11 +18,12 @@ packages=(
   libpng-dev libjpeg62-turbo-dev        # PNG and JPEG files (FileIO)
   libtiff-dev libopenexr-dev libgdal-dev  # TIFF, OpenEXR, GDAL files (FileIO)
   gdal-bin                              # gdal_translate: peer the FileIO tests compare with
+  libopencv-dev                         # OpenCV: peer the Test*OpenCV.cc comparisons run against
   libboost-program-options-dev          # command-line tools
   clang libclang-rt-14-dev              # libFuzzer and sanitizer runtimes
 )
-# Peers that only the benchmarks compare against (never linked into the library).
-bench_packages=(libopencv-dev libvips-dev libvips-tools)
+# Peers only the benchmarks compare against (never linked into the library).
+bench_packages=(libvips-dev libvips-tools)
 
 sudo_cmd=""
 [ "$(id -u)" -ne 0 ] && sudo_cmd=sudo
