@@ -1,0 +1,170 @@
+// Linear image filters (section 4.1, table 4.1), as lazy views: nothing is computed until the
+// result is rasterized, and then only the region asked for (a crop of a filter filters the
+// crop's padded region; tiles run in parallel; a DiskImageView child is read tile by tile).
+//
+//   ImageView<float> blurred = gaussian_filter(image, 3.0);
+//   ImageView<float> dx = derivative_filter(image, 1, 0);                  // cv::Sobel, ksize 3
+//   ImageView<float> lap = laplacian_filter(image, ReflectEdgeExtension());
+//   ImageView<float> k(5, 5);  /* weights */
+//   ImageView<float> out = convolution_filter(image, k);                    // origin (2, 2)
+//   ImageView<float> sep = separable_convolution_filter(image, std::vector{1.f, 2.f, 1.f},
+//                                                       std::vector{1.f, 0.f, -1.f});
+//
+// Conventions
+// - Every function takes an edge extension (EdgeExtension.h) as its last argument;
+//   ConstantEdgeExtension (nearest edge pixel, OpenCV's BORDER_REPLICATE) by default.
+// - Pixel type: the input's with floating channels: float for every channel type but double,
+//   which stays double (uint8 -> float, PixelRGB<uint16> -> PixelRGB<float>). Sums are
+//   accumulated in that type. Filtered integer images are thus neither rounded nor saturated
+//   (derivatives are signed); pixel_cast the result to go back.
+// - convolution_filter and separable_convolution_filter convolve: the kernel is the filter's
+//   impulse response, out(x, y) = sum_{u,v} K(u, v) in(x + ox - u, y + oy - v), so the x
+//   derivative kernel is [1 0 -1] with origin 1. (OpenCV's filter2D and sepFilter2D correlate:
+//   they equal these with the kernel flipped and the anchor at (cols-1-ox, rows-1-oy).) The
+//   origin defaults to (cols / 2, rows / 2).
+// - gaussian_filter: kernels sampled at pixel centres and normalized to sum 1; size 0 (or
+//   omitted) is gaussian_kernel_size(sigma) = round(8 sigma + 1) | 1 (OpenCV's choice for
+//   float images); sigma 0 does not filter that axis; sizes must be odd.
+// - derivative_filter(im, xderiv, yderiv, xsize, ysize): the Sobel kernels of
+//   cv::getDerivKernels (derivative_kernel in FilterKernels.h), equal to cv::Sobel with the
+//   same ksize: positive on increasing functions, unnormalized; a ramp of slope s in x gives
+//   s * 2^(xsize - 2) * 2^(ysize - 1) for (1, 0). Default sizes: derivative_kernel_size
+//   (3 for orders up to 2). A size must be odd and greater than its order (ArgumentErr).
+// - laplacian_filter: the 3x3 kernel [0 1 0; 1 -4 1; 0 1 0] (cv::Laplacian with ksize 1).
+#ifndef VW_IMAGE_FILTER_H
+#define VW_IMAGE_FILTER_H
+
+#include <vw/Core/Exception.h>
+#include <vw/Image/EdgeExtension.h>
+#include <vw/Image/FilterKernels.h>
+#include <vw/Image/FilterViews.h>
+#include <vw/Image/ImageView.h>
+#include <vw/Math/Vector.h>
+
+#include <algorithm>
+#include <concepts>
+#include <type_traits>
+#include <vector>
+
+namespace vw {
+
+namespace detail {
+
+template <class V> using FilterChannel_t = PixelChannelType_t<FilterPixel_t<view_pixel_t<V>>>;
+
+/// The weights of a kernel image (one plane, scalar pixels), row-major.
+template <ImageViewConcept K> std::vector<double> kernel_image_values(K const& kernel) {
+  static_assert(std::is_arithmetic_v<view_pixel_t<K>>, "a kernel image has scalar pixels");
+  if (kernel.planes() != 1) vw_throw(ArgumentErr() << "filter: a kernel image has one plane, not " << kernel.planes());
+  ImageView<view_pixel_t<K>> k = kernel;
+  return std::vector<double>(k.begin(), k.end());
+}
+
+template <class T> std::vector<double> kernel_values(std::vector<T> const& k) { return {k.begin(), k.end()}; }
+template <class T, std::size_t N> std::vector<double> kernel_values(math::Vector<T, N> const& k) {
+  return std::vector<double>(k.begin(), k.end());
+}
+/// A 1-D kernel as an image: all its pixels in row-major order (a row or a column).
+template <ImageViewConcept K> std::vector<double> kernel_values(K const& k) { return kernel_image_values(k); }
+
+/// Flips a convolution kernel into correlation order.
+inline std::vector<double> reversed(std::vector<double> v) {
+  std::reverse(v.begin(), v.end());
+  return v;
+}
+
+} // namespace detail
+
+/// What separable_convolution_filter accepts as a 1-D kernel.
+template <class K>
+concept FilterKernel1D = requires(K const& k) { detail::kernel_values(k); };
+
+// ---- Gaussian ---------------------------------------------------------------------------
+
+template <ImageViewConcept V, EdgeExtensionMode EdgeT = ConstantEdgeExtension>
+SeparableFilterView<V, EdgeT> gaussian_filter(V const& im, double xsigma, double ysigma, int32 xsize,
+                                              int32 ysize, EdgeT = EdgeT()) {
+  using F = detail::FilterChannel_t<V>;
+  std::vector<double> const kx = gaussian_kernel(xsigma, xsize), ky = gaussian_kernel(ysigma, ysize);
+  return SeparableFilterView<V, EdgeT>(im, detail::Kernel1D<F>(kx, int32(kx.size()) / 2),
+                                       detail::Kernel1D<F>(ky, int32(ky.size()) / 2));
+}
+template <ImageViewConcept V, EdgeExtensionMode EdgeT = ConstantEdgeExtension>
+SeparableFilterView<V, EdgeT> gaussian_filter(V const& im, double xsigma, double ysigma, EdgeT edge = EdgeT()) {
+  return gaussian_filter(im, xsigma, ysigma, 0, 0, edge);
+}
+template <ImageViewConcept V, EdgeExtensionMode EdgeT = ConstantEdgeExtension>
+SeparableFilterView<V, EdgeT> gaussian_filter(V const& im, double sigma, EdgeT edge = EdgeT()) {
+  return gaussian_filter(im, sigma, sigma, 0, 0, edge);
+}
+
+// ---- Derivatives and Laplacian ------------------------------------------------------------
+
+template <ImageViewConcept V, EdgeExtensionMode EdgeT = ConstantEdgeExtension>
+SeparableFilterView<V, EdgeT> derivative_filter(V const& im, int32 xderiv, int32 yderiv, int32 xsize,
+                                                int32 ysize, EdgeT = EdgeT()) {
+  using F = detail::FilterChannel_t<V>;
+  std::vector<double> const kx = derivative_kernel(xderiv, xsize), ky = derivative_kernel(yderiv, ysize);
+  return SeparableFilterView<V, EdgeT>(im, detail::Kernel1D<F>(kx, xsize / 2), detail::Kernel1D<F>(ky, ysize / 2));
+}
+template <ImageViewConcept V, EdgeExtensionMode EdgeT = ConstantEdgeExtension>
+SeparableFilterView<V, EdgeT> derivative_filter(V const& im, int32 xderiv, int32 yderiv, EdgeT edge = EdgeT()) {
+  if (xderiv < 0 || yderiv < 0)
+    vw_throw(ArgumentErr() << "derivative filter: negative derivative order (" << xderiv << ", " << yderiv << ")");
+  int32 const size = derivative_kernel_size(xderiv, yderiv);
+  return derivative_filter(im, xderiv, yderiv, size, size, edge);
+}
+
+template <ImageViewConcept V, EdgeExtensionMode EdgeT = ConstantEdgeExtension>
+FilterView2D<V, EdgeT> laplacian_filter(V const& im, EdgeT = EdgeT()) {
+  using F = detail::FilterChannel_t<V>;
+  std::vector<double> const k{0, 1, 0, 1, -4, 1, 0, 1, 0};
+  return FilterView2D<V, EdgeT>(im, detail::Kernel2D<F>(k, 3, 3, 1, 1));
+}
+
+// ---- General convolution ------------------------------------------------------------------
+
+/// Convolution with an image kernel whose pixel (ox, oy) is the origin.
+template <ImageViewConcept V, ImageViewConcept K, EdgeExtensionMode EdgeT = ConstantEdgeExtension>
+FilterView2D<V, EdgeT> convolution_filter(V const& im, K const& kernel, int32 ox, int32 oy, EdgeT = EdgeT()) {
+  using F = detail::FilterChannel_t<V>;
+  int32 const kc = kernel.cols(), kr = kernel.rows();
+  if (kc == 0 || kr == 0) vw_throw(ArgumentErr() << "convolution_filter: empty kernel");
+  if (ox < 0 || ox >= kc || oy < 0 || oy >= kr)
+    vw_throw(ArgumentErr() << "convolution_filter: origin (" << ox << ", " << oy << ") outside the "
+                           << kc << "x" << kr << " kernel");
+  // Reversing the row-major weights flips both axes; the origin moves with them.
+  return FilterView2D<V, EdgeT>(
+      im, detail::Kernel2D<F>(detail::reversed(detail::kernel_image_values(kernel)), kc, kr, kc - 1 - ox, kr - 1 - oy));
+}
+/// Convolution with an image kernel whose centre pixel (cols / 2, rows / 2) is the origin.
+template <ImageViewConcept V, ImageViewConcept K, EdgeExtensionMode EdgeT = ConstantEdgeExtension>
+FilterView2D<V, EdgeT> convolution_filter(V const& im, K const& kernel, EdgeT edge = EdgeT()) {
+  return convolution_filter(im, kernel, kernel.cols() / 2, kernel.rows() / 2, edge);
+}
+
+/// Convolution with the separable kernel K(u, v) = xkernel(u) ykernel(v), origin (ox, oy).
+template <ImageViewConcept V, FilterKernel1D KX, FilterKernel1D KY, EdgeExtensionMode EdgeT = ConstantEdgeExtension>
+SeparableFilterView<V, EdgeT> separable_convolution_filter(V const& im, KX const& xkernel, KY const& ykernel,
+                                                           int32 ox, int32 oy, EdgeT = EdgeT()) {
+  using F = detail::FilterChannel_t<V>;
+  std::vector<double> const kx = detail::kernel_values(xkernel), ky = detail::kernel_values(ykernel);
+  if (kx.empty() || ky.empty()) vw_throw(ArgumentErr() << "separable_convolution_filter: empty kernel");
+  int32 const nx = int32(kx.size()), ny = int32(ky.size());
+  if (ox < 0 || ox >= nx || oy < 0 || oy >= ny)
+    vw_throw(ArgumentErr() << "separable_convolution_filter: origin (" << ox << ", " << oy
+                           << ") outside the " << nx << "x" << ny << " kernel");
+  return SeparableFilterView<V, EdgeT>(im, detail::Kernel1D<F>(detail::reversed(kx), nx - 1 - ox),
+                                       detail::Kernel1D<F>(detail::reversed(ky), ny - 1 - oy));
+}
+/// The same with the origin at the kernels' centres (size / 2).
+template <ImageViewConcept V, FilterKernel1D KX, FilterKernel1D KY, EdgeExtensionMode EdgeT = ConstantEdgeExtension>
+SeparableFilterView<V, EdgeT> separable_convolution_filter(V const& im, KX const& xkernel, KY const& ykernel,
+                                                           EdgeT edge = EdgeT()) {
+  int32 const nx = int32(detail::kernel_values(xkernel).size()), ny = int32(detail::kernel_values(ykernel).size());
+  return separable_convolution_filter(im, xkernel, ykernel, nx / 2, ny / 2, edge);
+}
+
+} // namespace vw
+
+#endif // VW_IMAGE_FILTER_H

@@ -1,0 +1,329 @@
+// Tests of <vw/Image/Filter.h>: known answers (impulse responses, constants, ramps,
+// quadratics), the edge modes at the borders, composition with crops, tiled versus whole
+// rasterization, non-float inputs, and argument errors.
+#include <vw/Image/Filter.h>
+#include <vw/Image/Algorithms.h>
+#include <vw/Image/ImageMath.h>
+#include <vw/Image/ImageView.h>
+#include <vw/Image/Manipulation.h>
+#include <vw/Image/PixelTypes.h>
+#include <vw/Image/Rasterize.h>
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+#include <vector>
+
+namespace {
+using namespace vw;
+
+ImageView<float> random_image(int32 cols, int32 rows, unsigned seed = 1) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<float> u(0.0f, 1.0f);
+  ImageView<float> im(cols, rows);
+  for (float& v : im) v = u(rng);
+  return im;
+}
+
+template <class A, class B> double max_abs_diff(A const& a, B const& b) {
+  ImageView<float> x = a, y = b;
+  EXPECT_EQ(x.cols(), y.cols());
+  EXPECT_EQ(x.rows(), y.rows());
+  double m = 0;
+  for (int32 j = 0; j < x.rows(); ++j)
+    for (int32 i = 0; i < x.cols(); ++i) m = std::max(m, double(std::abs(x(i, j) - y(i, j))));
+  return m;
+}
+
+TEST(FilterKernels, GaussianAndDerivativeKernels) {
+  EXPECT_EQ(gaussian_kernel_size(3.0), 25);
+  EXPECT_EQ(gaussian_kernel_size(1.0), 9);
+  EXPECT_EQ(gaussian_kernel_size(0.5), 5);
+  EXPECT_EQ(gaussian_kernel_size(0.0), 1);
+  std::vector<double> g = gaussian_kernel(1.5);
+  ASSERT_EQ(g.size(), 13u);
+  double sum = 0;
+  for (double v : g) sum += v;
+  EXPECT_NEAR(sum, 1.0, 1e-12);
+  EXPECT_NEAR(g[6] / g[7], std::exp(1 / (2 * 1.5 * 1.5)), 1e-12);
+  EXPECT_EQ(derivative_kernel(1, 3), (std::vector<double>{-1, 0, 1}));
+  EXPECT_EQ(derivative_kernel(0, 3), (std::vector<double>{1, 2, 1}));
+  EXPECT_EQ(derivative_kernel(2, 3), (std::vector<double>{1, -2, 1}));
+  EXPECT_EQ(derivative_kernel(1, 5), (std::vector<double>{-1, -2, 0, 2, 1}));
+  EXPECT_EQ(derivative_kernel(2, 5), (std::vector<double>{1, 0, -2, 0, 1}));
+  EXPECT_EQ(derivative_kernel(0, 1), (std::vector<double>{1}));
+  EXPECT_EQ(derivative_kernel_size(1, 0), 3);
+  EXPECT_EQ(derivative_kernel_size(2, 1), 3);
+  EXPECT_EQ(derivative_kernel_size(3, 0), 5);
+  EXPECT_EQ(derivative_kernel_size(4, 4), 5);
+}
+
+TEST(Filter, ImpulseResponseIsTheKernel) {
+  ImageView<float> impulse(11, 9);
+  impulse(5, 4) = 1;
+  ImageView<float> k(3, 2);  // asymmetric, origin at the centre (1, 1)
+  float const w[6] = {1, 2, 3, 4, 5, 6};
+  for (int32 i = 0; i < 6; ++i) k(i % 3, i / 3) = w[i];
+  ImageView<float> out = convolution_filter(impulse, k, ZeroEdgeExtension());
+  for (int32 y = 0; y < 9; ++y)
+    for (int32 x = 0; x < 11; ++x) {
+      int32 const u = x - 5 + 1, v = y - 4 + 1;  // the kernel pixel seen at (x, y)
+      float const expect = (u >= 0 && u < 3 && v >= 0 && v < 2) ? k(u, v) : 0.0f;
+      EXPECT_EQ(out(x, y), expect) << x << "," << y;
+    }
+  // Explicit origin (0, 0): the kernel lands with its top-left on the impulse.
+  ImageView<float> out0 = convolution_filter(impulse, k, 0, 0);
+  EXPECT_EQ(out0(5, 4), 1.0f);
+  EXPECT_EQ(out0(7, 5), 6.0f);
+  EXPECT_EQ(out0(4, 4), 0.0f);
+  // Separable: the outer product of the kernels, same convention.
+  std::vector<float> kx{1, 2, 4, 8};
+  math::Vector<double, 3> ky(1, 10, 100);
+  ImageView<float> sep = separable_convolution_filter(impulse, kx, ky);  // origin (2, 1)
+  for (int32 y = 0; y < 9; ++y)
+    for (int32 x = 0; x < 11; ++x) {
+      int32 const u = x - 5 + 2, v = y - 4 + 1;
+      float const expect = (u >= 0 && u < 4 && v >= 0 && v < 3) ? kx[u] * float(ky[v]) : 0.0f;
+      EXPECT_EQ(sep(x, y), expect) << x << "," << y;
+    }
+  // Kernels as images (a row and a column) give the same.
+  ImageView<float> kxi(4, 1), kyi(1, 3);
+  for (int32 i = 0; i < 4; ++i) kxi(i, 0) = kx[i];
+  for (int32 i = 0; i < 3; ++i) kyi(0, i) = float(ky[i]);
+  EXPECT_EQ(max_abs_diff(separable_convolution_filter(impulse, kxi, kyi), sep), 0.0);
+  // The derivative kernel of the spec's example, [1 0 -1], is a positive x derivative.
+  ImageView<float> ramp(6, 3);
+  for (int32 y = 0; y < 3; ++y)
+    for (int32 x = 0; x < 6; ++x) ramp(x, y) = 2.0f * x;
+  ImageView<float> d = separable_convolution_filter(ramp, std::vector<float>{1, 0, -1}, std::vector<float>{1});
+  EXPECT_EQ(d(2, 1), 4.0f);
+}
+
+TEST(Filter, NormalizedFiltersKeepConstants) {
+  ImageView<float> c(37, 23);
+  for (float& v : c) v = 0.625f;
+  ImageView<float> g = gaussian_filter(c, 2.5);
+  ImageView<float> g2 = gaussian_filter(c, 1.0, 3.0, 5, 11, ReflectEdgeExtension());
+  ImageView<float> g3 = gaussian_filter(c, 0.7, PeriodicEdgeExtension());
+  for (int32 y = 0; y < c.rows(); ++y)
+    for (int32 x = 0; x < c.cols(); ++x) {
+      EXPECT_NEAR(g(x, y), 0.625f, 1e-6);
+      EXPECT_NEAR(g2(x, y), 0.625f, 1e-6);
+      EXPECT_NEAR(g3(x, y), 0.625f, 1e-6);
+    }
+  // Derivatives and the Laplacian of a constant are zero.
+  ImageView<float> dx = derivative_filter(c, 1, 0), lap = laplacian_filter(c);
+  for (float v : dx) EXPECT_EQ(v, 0.0f);
+  for (float v : lap) EXPECT_EQ(v, 0.0f);
+}
+
+TEST(Filter, SigmaZeroDoesNotFilterThatAxis) {
+  ImageView<float> im = random_image(20, 15);
+  EXPECT_EQ(max_abs_diff(gaussian_filter(im, 0.0), im), 0.0);
+  // Only y filtered: every column is filtered alone, so a column of zeros stays zero.
+  ImageView<float> im2 = copy(im);
+  for (int32 y = 0; y < 15; ++y) im2(7, y) = 0;
+  ImageView<float> gy = gaussian_filter(im2, 0.0, 2.0);
+  for (int32 y = 0; y < 15; ++y) EXPECT_EQ(gy(7, y), 0.0f);
+  EXPECT_GT(std::abs(gy(3, 3) - im2(3, 3)), 1e-4);
+}
+
+TEST(Filter, DerivativeOfRampIsScaledSlope) {
+  ImageView<float> ramp(30, 20);
+  for (int32 y = 0; y < 20; ++y)
+    for (int32 x = 0; x < 30; ++x) ramp(x, y) = 0.5f * x - 0.25f * y;
+  // Sobel scale: 2^(xsize-2) for the difference, 2^(ysize-1) for the smoothing.
+  ImageView<float> dx3 = derivative_filter(ramp, 1, 0);
+  ImageView<float> dy3 = derivative_filter(ramp, 0, 1);
+  ImageView<float> dx5 = derivative_filter(ramp, 1, 0, 5, 5);
+  ImageView<float> dxx = derivative_filter(ramp, 2, 0);
+  for (int32 y = 3; y < 17; ++y)
+    for (int32 x = 3; x < 27; ++x) {
+      EXPECT_FLOAT_EQ(dx3(x, y), 0.5f * 2 * 4);
+      EXPECT_FLOAT_EQ(dy3(x, y), -0.25f * 2 * 4);
+      EXPECT_FLOAT_EQ(dx5(x, y), 0.5f * 8 * 16);
+      EXPECT_NEAR(dxx(x, y), 0.0f, 1e-5);
+    }
+}
+
+TEST(Filter, LaplacianOfParaboloidIsFour) {
+  ImageView<double> q(16, 12);
+  for (int32 y = 0; y < 12; ++y)
+    for (int32 x = 0; x < 16; ++x) q(x, y) = double(x * x + y * y);
+  ImageView<double> lap = laplacian_filter(q);  // double in, double out
+  for (int32 y = 1; y < 11; ++y)
+    for (int32 x = 1; x < 15; ++x) EXPECT_EQ(lap(x, y), 4.0);
+  // The second derivatives sum to 4 too (times the 3x3 smoothing scale 4).
+  ImageView<double> dxx = derivative_filter(q, 2, 0), dyy = derivative_filter(q, 0, 2);
+  EXPECT_EQ(dxx(5, 5) + dyy(5, 5), 16.0);
+}
+
+// A direct reference: sum over the kernel of the extended image, with the extension written
+// from its table (constant / zero / reflect / periodic).
+template <class EdgeT>
+float reference_convolution(ImageView<float> const& im, ImageView<float> const& k, int32 x, int32 y, int32 ox,
+                            int32 oy) {
+  double s = 0;
+  for (int32 v = 0; v < k.rows(); ++v)
+    for (int32 u = 0; u < k.cols(); ++u) {
+      int32 const sx = EdgeT::map(x + ox - u, im.cols()), sy = EdgeT::map(y + oy - v, im.rows());
+      if (sx < 0 || sy < 0) continue;
+      s += double(k(u, v)) * im(sx, sy);
+    }
+  return float(s);
+}
+
+template <class EdgeT> void check_edges(EdgeT edge) {
+  ImageView<float> im = random_image(13, 9, 3);
+  ImageView<float> k = random_image(5, 4, 4);
+  ImageView<float> out = convolution_filter(im, k, edge);
+  ImageView<float> out2 = convolution_filter(im, k, 4, 0, edge);
+  // Separable with a rank-one kernel built from the two vectors.
+  std::vector<float> kx{0.5f, -1.0f, 2.0f, 0.25f, 1.5f}, ky{1.0f, 0.3f, -0.7f};
+  ImageView<float> kk(5, 3);
+  for (int32 v = 0; v < 3; ++v)
+    for (int32 u = 0; u < 5; ++u) kk(u, v) = kx[u] * ky[v];
+  ImageView<float> sep = separable_convolution_filter(im, kx, ky, 1, 2, edge);
+  for (int32 y = 0; y < im.rows(); ++y)
+    for (int32 x = 0; x < im.cols(); ++x) {
+      EXPECT_NEAR(out(x, y), reference_convolution<EdgeT>(im, k, x, y, 2, 2), 1e-5) << x << "," << y;
+      EXPECT_NEAR(out2(x, y), reference_convolution<EdgeT>(im, k, x, y, 4, 0), 1e-5) << x << "," << y;
+      EXPECT_NEAR(sep(x, y), reference_convolution<EdgeT>(im, kk, x, y, 1, 2), 1e-5) << x << "," << y;
+      // operator() of the view computes the same pixel on its own.
+      EXPECT_NEAR(convolution_filter(im, k, edge)(x, y), out(x, y), 1e-5);
+      EXPECT_NEAR(separable_convolution_filter(im, kx, ky, 1, 2, edge)(x, y), sep(x, y), 1e-5);
+    }
+}
+
+TEST(Filter, EdgeModesAtTheBorders) {
+  check_edges(ConstantEdgeExtension());
+  check_edges(ZeroEdgeExtension());
+  check_edges(ReflectEdgeExtension());
+  check_edges(SymmetricEdgeExtension());
+  check_edges(PeriodicEdgeExtension());
+  // A known border value: constant extension repeats the edge pixel.
+  ImageView<float> step(4, 1);
+  step(0, 0) = 1;
+  std::vector<float> box{1, 1, 1};
+  ImageView<float> c = separable_convolution_filter(step, box, std::vector<float>{1});
+  ImageView<float> z = separable_convolution_filter(step, box, std::vector<float>{1}, ZeroEdgeExtension());
+  ImageView<float> r = separable_convolution_filter(step, box, std::vector<float>{1}, ReflectEdgeExtension());
+  ImageView<float> p = separable_convolution_filter(step, box, std::vector<float>{1}, PeriodicEdgeExtension());
+  EXPECT_EQ(c(0, 0), 2.0f);  // 1 1 | 1 0
+  EXPECT_EQ(z(0, 0), 1.0f);  // 0 | 1 0
+  EXPECT_EQ(r(0, 0), 1.0f);  // 0 | 1 0 (mirrored about the edge pixel)
+  EXPECT_EQ(p(3, 0), 1.0f);  // 0 0 | 1 (wraps)
+  EXPECT_EQ(c(3, 0), 0.0f);
+}
+
+TEST(Filter, CropOfFilterComputesTheSamePixels) {
+  ImageView<float> im = random_image(61, 47, 5);
+  auto g = gaussian_filter(im, 2.0, ReflectEdgeExtension());
+  ImageView<float> whole = g;
+  ImageView<float> k = random_image(5, 5, 6);
+  auto c2 = convolution_filter(im, k, PeriodicEdgeExtension());
+  ImageView<float> whole2 = c2;
+  for (BBox2i const& b : {BBox2i(0, 0, 10, 7), BBox2i(20, 13, 17, 21), BBox2i(50, 40, 11, 7), BBox2i(3, 30, 1, 1)}) {
+    ImageView<float> part = crop(g, b);
+    ImageView<float> part2 = crop(c2, b);
+    EXPECT_EQ(max_abs_diff(part, crop(whole, b)), 0.0);
+    EXPECT_EQ(max_abs_diff(part2, crop(whole2, b)), 0.0);
+  }
+  // A crop reaching outside the image reads the filter of the extended image there.
+  ImageView<float> outside = crop(g, BBox2i(-5, -4, 12, 9));
+  EXPECT_NEAR(outside(5, 4), whole(0, 0), 0.0);
+  EXPECT_NEAR(outside(0, 0), g(-5, -4), 1e-6);
+}
+
+TEST(Filter, TiledEqualsWhole) {
+  ImageView<PixelRGB<float>> im(83, 71);
+  std::mt19937 rng(9);
+  std::uniform_real_distribution<float> u(0.0f, 1.0f);
+  for (auto& p : im) p = PixelRGB<float>(u(rng), u(rng), u(rng));
+  auto g = gaussian_filter(im, 1.7, ConstantEdgeExtension());
+  auto d = derivative_filter(im, 1, 1, 5, 3, SymmetricEdgeExtension());
+  auto l = laplacian_filter(im, ZeroEdgeExtension());
+  ImageView<PixelRGB<float>> g1(83, 71), gt(83, 71), d1(83, 71), dt(83, 71), l1(83, 71), lt(83, 71);
+  rasterize_parallel(g, g1, {1, 0});
+  rasterize_parallel(g, gt, {3, 3});
+  rasterize_parallel(d, d1, {1, 0});
+  rasterize_parallel(d, dt, {3, 5});
+  rasterize_parallel(l, l1, {1, 0});
+  rasterize_parallel(l, lt, {3, 1});
+  for (int32 y = 0; y < 71; ++y)
+    for (int32 x = 0; x < 83; ++x)
+      for (int c = 0; c < 3; ++c) {
+        EXPECT_EQ(g1(x, y)[c], gt(x, y)[c]);
+        EXPECT_EQ(d1(x, y)[c], dt(x, y)[c]);
+        EXPECT_EQ(l1(x, y)[c], lt(x, y)[c]);
+      }
+  // Channels are filtered independently: channel 1 equals the filter of channel 1.
+  ImageView<float> ch1 = select_channel(im, 1);
+  ImageView<float> gch = gaussian_filter(ch1, 1.7);
+  for (int32 y = 0; y < 71; ++y)
+    for (int32 x = 0; x < 83; ++x) EXPECT_NEAR(g1(x, y)[1], gch(x, y), 1e-6);
+}
+
+TEST(Filter, FilterOfACropAndOfALazyView) {
+  ImageView<float> big = random_image(50, 40, 11);
+  BBox2i const b(7, 5, 30, 25);
+  ImageView<float> window = crop(big, b);  // a copy: edges are the window's own
+  ImageView<float> a = gaussian_filter(crop(big, b), 1.2);  // filter of a strided crop
+  ImageView<float> e = gaussian_filter(window, 1.2);
+  EXPECT_EQ(max_abs_diff(a, e), 0.0);
+  // Of a lazy view (copied into a buffer first) and of a transposed (strided) one.
+  ImageView<float> lazy = gaussian_filter(window * 2.0f, 1.2);
+  EXPECT_NEAR(max_abs_diff(lazy, e * 2.0f), 0.0, 1e-6);
+  ImageView<float> t = gaussian_filter(transpose(window), 1.2, 0.5);
+  ImageView<float> t2 = transpose(gaussian_filter(window, 0.5, 1.2));
+  EXPECT_NEAR(max_abs_diff(t, t2), 0.0, 1e-6);
+  // A filter of a filter.
+  ImageView<float> gg = gaussian_filter(gaussian_filter(window, 1.0), 1.0);
+  ImageView<float> g1 = gaussian_filter(window, 1.0);
+  ImageView<float> gg2 = gaussian_filter(g1, 1.0);
+  EXPECT_EQ(max_abs_diff(gg, gg2), 0.0);
+}
+
+TEST(Filter, IntegerImagesGiveFloatPixels) {
+  ImageView<uint8> im(8, 6);
+  for (int32 y = 0; y < 6; ++y)
+    for (int32 x = 0; x < 8; ++x) im(x, y) = uint8(x * 30);
+  auto d = derivative_filter(im, 1, 0);
+  static_assert(std::is_same_v<decltype(d)::pixel_type, float>);
+  ImageView<float> out = d;
+  EXPECT_EQ(out(3, 2), 240.0f);   // 60 per 2 pixels, times 4
+  EXPECT_EQ(out(7, 2), 120.0f);   // constant extension on the right
+  ImageView<float> neg = derivative_filter(ImageView<uint8>(copy(flip_horizontal(im))), 1, 0);
+  EXPECT_EQ(neg(3, 2), -240.0f);  // signed, not saturated
+  static_assert(std::is_same_v<decltype(gaussian_filter(ImageView<PixelRGB<uint16>>(), 1.0))::pixel_type,
+                               PixelRGB<float>>);
+}
+
+TEST(Filter, ArgumentErrors) {
+  ImageView<float> im(10, 10);
+  EXPECT_THROW(gaussian_filter(im, -1.0), ArgumentErr);
+  EXPECT_THROW(gaussian_filter(im, std::nan("")), ArgumentErr);
+  EXPECT_THROW(gaussian_filter(im, 1.0, 1.0, 4, 5), ArgumentErr);   // even size
+  EXPECT_THROW(gaussian_filter(im, 1.0, 1.0, 5, -3), ArgumentErr);
+  EXPECT_THROW(derivative_filter(im, 1, 0, 1, 3), ArgumentErr);     // size must exceed order
+  EXPECT_THROW(derivative_filter(im, 2, 0, 2, 3), ArgumentErr);
+  EXPECT_THROW(derivative_filter(im, 3, 0, 3, 3), ArgumentErr);
+  EXPECT_THROW(derivative_filter(im, 0, 1, 3, 4), ArgumentErr);     // even
+  EXPECT_THROW(derivative_filter(im, -1, 0), ArgumentErr);
+  EXPECT_NO_THROW(derivative_filter(im, 3, 0, 5, 1));
+  EXPECT_THROW(convolution_filter(im, ImageView<float>()), ArgumentErr);
+  EXPECT_THROW(convolution_filter(im, ImageView<float>(3, 3), 3, 0), ArgumentErr);
+  EXPECT_THROW(convolution_filter(im, ImageView<float>(3, 3, 2)), ArgumentErr);
+  EXPECT_THROW(separable_convolution_filter(im, std::vector<float>{}, std::vector<float>{1}), ArgumentErr);
+  EXPECT_THROW(separable_convolution_filter(im, std::vector<float>{1}, std::vector<float>{1, 2}, 0, 2), ArgumentErr);
+  // Empty images filter to empty images; reading one outside its bounds needs zero extension.
+  ImageView<float> empty;
+  ImageView<float> e = gaussian_filter(empty, 2.0);
+  EXPECT_EQ(e.cols(), 0);
+  EXPECT_THROW(gaussian_filter(empty, 2.0).prerasterize(BBox2i(0, 0, 2, 2)), ArgumentErr);
+  auto z = gaussian_filter(empty, 2.0, ZeroEdgeExtension()).prerasterize(BBox2i(0, 0, 2, 2));
+  EXPECT_EQ(z(1, 1), 0.0f);
+}
+
+} // namespace
