@@ -9,3 +9,12 @@ else()
   message(STATUS "OpenCV not found: bench_image_math runs without the OpenCV peer")
   vw_add_benchmark(bench_image_math BenchImageMath.cc LIBRARIES vwImage)
 endif()
+
+# Filters (Filter.h) against cv::GaussianBlur, filter2D and sepFilter2D.
+if(OpenCV_FOUND)
+  vw_add_benchmark(bench_filter BenchFilter.cc LIBRARIES vwImage ${OpenCV_LIBS})
+  target_include_directories(bench_filter SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
+  target_compile_definitions(bench_filter PRIVATE VW_BENCH_HAVE_OPENCV=1)
+else()
+  vw_add_benchmark(bench_filter BenchFilter.cc LIBRARIES vwImage)
+endif()

@@ -1,5 +1,5 @@
 // Umbrella header of the Image module: pixel types, image views in memory and lazy views,
-// manipulation, algorithms, image math, masks, and the (block) rasterizer.
+// manipulation, algorithms, image math, masks, filters, and the (block) rasterizer.
 #ifndef VW_IMAGE_H
 #define VW_IMAGE_H
 
@@ -14,5 +14,6 @@
 #include <vw/Image/Algorithms.h>
 #include <vw/Image/ImageMath.h>
 #include <vw/Image/MaskViews.h>
+#include <vw/Image/Filter.h>
 
 #endif // VW_IMAGE_H

@@ -318,7 +318,7 @@ TEST(Filter, ArgumentErrors) {
   EXPECT_THROW(separable_convolution_filter(im, std::vector<float>{}, std::vector<float>{1}), ArgumentErr);
   EXPECT_THROW(separable_convolution_filter(im, std::vector<float>{1}, std::vector<float>{1, 2}, 0, 2), ArgumentErr);
   // Empty images filter to empty images; reading one outside its bounds needs zero extension.
-  ImageView<float> empty;
+  ImageView<float> empty(0, 5);
   ImageView<float> e = gaussian_filter(empty, 2.0);
   EXPECT_EQ(e.cols(), 0);
   EXPECT_THROW(gaussian_filter(empty, 2.0).prerasterize(BBox2i(0, 0, 2, 2)), ArgumentErr);
