@@ -18,6 +18,7 @@
 #include <BenchRatio.h>
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <random>
 #include <string>
@@ -42,6 +43,8 @@ struct Inputs {
     for (auto& p : rgb) p = PixelRGB<float>(u(rng), u(rng), u(rng));
     for (float& v : k5) v = w(rng);
     for (int i = 0; i < 7; ++i) kx7.push_back(w(rng)), ky7.push_back(w(rng));
+    std::fill(gray_out.begin(), gray_out.end(), 0.0f);  // first touch outside the timings
+    std::fill(rgb_out.begin(), rgb_out.end(), PixelRGB<float>());
 #if VW_BENCH_HAVE_OPENCV
     mgray = cv::Mat(kSize, kSize, CV_32F, gray.data());
     mrgb = cv::Mat(kSize, kSize, CV_32FC3, rgb.data());

@@ -116,49 +116,86 @@ template <class EdgeT> std::pair<int32, int32> filter_source_range(int32 a, int3
   }
 }
 
-/// out[i] = sum_k w[k] src[k][i] for i < len: the one loop of every filter. It runs in blocks
-/// of B values whose sums stay in registers across the taps; a symmetric (antisymmetric)
-/// kernel adds (subtracts) the paired taps before multiplying.
-template <class F, std::ptrdiff_t B>
-inline void weighted_block(F* __restrict out, F const* const* src, F const* w, int32 n, int sym,
-                           std::ptrdiff_t i) {
-  F acc[B];
+/// Native SIMD vectors of F (GCC/Clang vector extensions): the row loops are written with
+/// them so the sums stay in registers across the taps (auto-vectorization of the tap loop
+/// tends to vectorize the wrong loop, with gathers).
+#if defined(__AVX512F__)
+inline constexpr std::size_t filter_simd_bytes = 64;
+#elif defined(__AVX__)
+inline constexpr std::size_t filter_simd_bytes = 32;
+#else
+inline constexpr std::size_t filter_simd_bytes = 16;
+#endif
+template <class F> struct FilterSimd {
+  using V [[gnu::vector_size(filter_simd_bytes)]] = F;
+  static constexpr std::ptrdiff_t W = std::ptrdiff_t(filter_simd_bytes / sizeof(F));
+  static V load(F const* p) {
+    V v;
+    __builtin_memcpy(&v, p, sizeof(V));
+    return v;
+  }
+  static void store(F* p, V v) { __builtin_memcpy(p, &v, sizeof(V)); }
+};
+
+/// out[i] = sum_k w[k] src[k][i] for i in [i0, i0 + U * W): U vectors of sums kept in
+/// registers across the taps; a symmetric (antisymmetric) kernel adds (subtracts) the
+/// paired taps before multiplying.
+template <class F, int U>
+inline void weighted_block(F* out, F const* const* src, F const* w, int32 n, int sym, std::ptrdiff_t i0) {
+  using S = FilterSimd<F>;
+  using V = typename S::V;
+  V acc[U];
+  int32 k0 = 0, k1 = n;  // taps still to add, pairwise when symmetric
   if (sym == 0) {
-    for (std::ptrdiff_t c = 0; c < B; ++c) acc[c] = w[0] * src[0][i + c];
-    for (int32 k = 1; k < n; ++k) {
-      F const wk = w[k];
-      F const* __restrict s = src[k] + i;
-      for (std::ptrdiff_t c = 0; c < B; ++c) acc[c] += wk * s[c];
-    }
+    for (int u = 0; u < U; ++u) acc[u] = w[0] * S::load(src[0] + i0 + u * S::W);
+    k0 = 1;
   } else {
     int32 const h = n / 2;
-    if (n % 2) {
-      F const* __restrict s = src[h] + i;
-      for (std::ptrdiff_t c = 0; c < B; ++c) acc[c] = w[h] * s[c];
-    } else {
-      for (std::ptrdiff_t c = 0; c < B; ++c) acc[c] = F(0);
-    }
+    if (n % 2)
+      for (int u = 0; u < U; ++u) acc[u] = w[h] * S::load(src[h] + i0 + u * S::W);
+    else
+      for (int u = 0; u < U; ++u) acc[u] = V{} ;
     for (int32 k = 0; k < h; ++k) {
-      F const wk = w[k];
-      F const* __restrict s = src[k] + i;
-      F const* __restrict t = src[n - 1 - k] + i;
+      F const* a = src[k] + i0;
+      F const* b = src[n - 1 - k] + i0;
       if (sym > 0)
-        for (std::ptrdiff_t c = 0; c < B; ++c) acc[c] += wk * (s[c] + t[c]);
+        for (int u = 0; u < U; ++u) acc[u] += w[k] * (S::load(a + u * S::W) + S::load(b + u * S::W));
       else
-        for (std::ptrdiff_t c = 0; c < B; ++c) acc[c] += wk * (s[c] - t[c]);
+        for (int u = 0; u < U; ++u) acc[u] += w[k] * (S::load(a + u * S::W) - S::load(b + u * S::W));
     }
+    k1 = k0;  // all taps done
   }
-  for (std::ptrdiff_t c = 0; c < B; ++c) out[i + c] = acc[c];
+  for (int32 k = k0; k < k1; ++k) {
+    F const* a = src[k] + i0;
+    for (int u = 0; u < U; ++u) acc[u] += w[k] * S::load(a + u * S::W);
+  }
+  for (int u = 0; u < U; ++u) S::store(out + i0 + u * S::W, acc[u]);
 }
 
+/// One value of weighted_block, with the same operations in the same order (a pixel must not
+/// depend on where its row's blocks start: crops and tiles give identical results).
+template <class F> inline F weighted_value(F const* const* src, F const* w, int32 n, int sym, std::ptrdiff_t i) {
+  F acc;
+  if (sym == 0) {
+    acc = w[0] * src[0][i];
+    for (int32 k = 1; k < n; ++k) acc += w[k] * src[k][i];
+    return acc;
+  }
+  int32 const h = n / 2;
+  acc = n % 2 ? w[h] * src[h][i] : F(0);
+  for (int32 k = 0; k < h; ++k)
+    acc += w[k] * (sym > 0 ? src[k][i] + src[n - 1 - k][i] : src[k][i] - src[n - 1 - k][i]);
+  return acc;
+}
+
+/// out[i] = sum_k w[k] src[k][i] for i < len: the one loop of every filter.
 template <class F>
-inline void weighted_sum(F* __restrict out, F const* const* src, F const* w, int32 n, int sym,
-                         std::ptrdiff_t len) {
-  constexpr std::ptrdiff_t B = 256 / sizeof(F);  // 64 floats: 4 AVX-512 or 8 AVX registers
+inline void weighted_sum(F* out, F const* const* src, F const* w, int32 n, int sym, std::ptrdiff_t len) {
+  constexpr std::ptrdiff_t W = FilterSimd<F>::W;
   std::ptrdiff_t i = 0;
-  for (; i + B <= len; i += B) weighted_block<F, B>(out, src, w, n, sym, i);
-  for (; i + 8 <= len; i += 8) weighted_block<F, 8>(out, src, w, n, sym, i);
-  for (; i < len; ++i) weighted_block<F, 1>(out, src, w, n, sym, i);
+  for (; i + 4 * W <= len; i += 4 * W) weighted_block<F, 4>(out, src, w, n, sym, i);
+  for (; i + W <= len; i += W) weighted_block<F, 1>(out, src, w, n, sym, i);
+  for (; i < len; ++i) out[i] = weighted_value(src, w, n, sym, i);
 }
 
 /// Per-thread scratch the row loops reuse (they never call a child while holding it).
