@@ -91,10 +91,24 @@ template <class F> struct Kernel2D {
           t.push_back({i - ox, j - oy});
           v.push_back(c);
         }
+    // Two output rows y and y + 1 read rows[0 .. rows]; input row r feeds row y with the
+    // kernel's row r and row y + 1 with its row r - 1. In r-major order each output row sees
+    // its taps in the same order as the one-row loop, so both give identical sums.
+    std::vector<Pair> pr;
+    for (int32 r = 0; r <= rows; ++r)
+      for (int32 i = 0; i < cols; ++i) {
+        F const c0 = r < rows ? F(w[std::size_t(r) * cols + i]) : F(0);
+        F const c1 = r > 0 ? F(w[std::size_t(r - 1) * cols + i]) : F(0);
+        if (c0 != F(0) || c1 != F(0)) pr.push_back({r, i - ox, c0, c1});
+      }
     taps = std::make_shared<std::vector<Tap> const>(std::move(t));
     weights = std::make_shared<std::vector<F> const>(std::move(v));
+    pairs = std::make_shared<std::vector<Pair> const>(std::move(pr));
   }
   int32 size() const { return int32(weights->size()); }
+
+  struct Pair { int32 r, dx; F w0, w1; };  // w0 for the first output row, w1 for the second
+  std::shared_ptr<std::vector<Pair> const> pairs;
 };
 
 /// [lo, hi) of the indices of a row of n that indices [a, b) read under EdgeT (empty when
@@ -193,9 +207,64 @@ template <class F>
 inline void weighted_sum(F* out, F const* const* src, F const* w, int32 n, int sym, std::ptrdiff_t len) {
   constexpr std::ptrdiff_t W = FilterSimd<F>::W;
   std::ptrdiff_t i = 0;
-  for (; i + 4 * W <= len; i += 4 * W) weighted_block<F, 4>(out, src, w, n, sym, i);
+  for (; i + 8 * W <= len; i += 8 * W) weighted_block<F, 8>(out, src, w, n, sym, i);
+  for (; i + 2 * W <= len; i += 2 * W) weighted_block<F, 2>(out, src, w, n, sym, i);
   for (; i + W <= len; i += W) weighted_block<F, 1>(out, src, w, n, sym, i);
   for (; i < len; ++i) out[i] = weighted_value(src, w, n, sym, i);
+}
+
+/// Two output rows at once for a dense kw x kh kernel (kh >= 2): every input vector loaded
+/// serves both rows. src[e] and pairs[e] (r-major, kw per input row r = 0 .. kh) are the
+/// input rows and weights; row 0 feeds only the first output row, row kh only the second.
+/// Each output row adds its taps in the one-row loop's order, so the sums are identical.
+template <class F, class PairT, int U>
+inline void weighted_block2(F* out0, F* out1, F const* const* src, PairT const* pairs, int32 kw, int32 kh,
+                            std::ptrdiff_t i0) {
+  using S = FilterSimd<F>;
+  using V = typename S::V;
+  V a0[U], a1[U];
+  auto load = [&](int32 e, V* v) {
+    for (int u = 0; u < U; ++u) v[u] = S::load(src[e] + i0 + u * S::W);
+  };
+  V v[U];
+  load(0, v);
+  for (int u = 0; u < U; ++u) a0[u] = pairs[0].w0 * v[u];
+  for (int32 e = 1; e < kw; ++e) {
+    load(e, v);
+    for (int u = 0; u < U; ++u) a0[u] += pairs[e].w0 * v[u];
+  }
+  load(kw, v);
+  for (int u = 0; u < U; ++u) a0[u] += pairs[kw].w0 * v[u], a1[u] = pairs[kw].w1 * v[u];
+  int32 const mid_end = kw * kh;
+  for (int32 e = kw + 1; e < mid_end; ++e) {
+    load(e, v);
+    F const w0 = pairs[e].w0, w1 = pairs[e].w1;
+    for (int u = 0; u < U; ++u) a0[u] += w0 * v[u], a1[u] += w1 * v[u];
+  }
+  for (int32 e = mid_end; e < mid_end + kw; ++e) {
+    load(e, v);
+    for (int u = 0; u < U; ++u) a1[u] += pairs[e].w1 * v[u];
+  }
+  for (int u = 0; u < U; ++u) S::store(out0 + i0 + u * S::W, a0[u]);
+  for (int u = 0; u < U; ++u) S::store(out1 + i0 + u * S::W, a1[u]);
+}
+
+template <class F, class PairT>
+inline void weighted_sum2(F* out0, F* out1, F const* const* src, PairT const* pairs, int32 kw, int32 kh,
+                          std::ptrdiff_t len) {
+  constexpr std::ptrdiff_t W = FilterSimd<F>::W;
+  std::ptrdiff_t i = 0;
+  for (; i + 4 * W <= len; i += 4 * W) weighted_block2<F, PairT, 4>(out0, out1, src, pairs, kw, kh, i);
+  for (; i + W <= len; i += W) weighted_block2<F, PairT, 1>(out0, out1, src, pairs, kw, kh, i);
+  int32 const n = kw * (kh + 1);
+  for (; i < len; ++i) {  // the one-row order for each row
+    F s0 = pairs[0].w0 * src[0][i];
+    for (int32 e = 1; e < kw * kh; ++e) s0 += pairs[e].w0 * src[e][i];
+    F s1 = pairs[kw].w1 * src[kw][i];
+    for (int32 e = kw + 1; e < n; ++e) s1 += pairs[e].w1 * src[e][i];
+    out0[i] = s0;
+    out1[i] = s1;
+  }
 }
 
 /// Per-thread scratch the row loops reuse (they never call a child while holding it).
@@ -459,10 +528,31 @@ private:
     std::vector<F>& zero = detail::filter_scratch<F>(1);
     zero.assign(std::size_t(sx1 - sx0) * N, F(0));
     int32 const kh = m_k.top + m_k.bottom + 1;
-    std::vector<F const*> rows(static_cast<std::size_t>(kh)), taps(static_cast<std::size_t>(n));
+    std::vector<F const*> rows(static_cast<std::size_t>(kh + 1)), taps(static_cast<std::size_t>(n));
+    auto const& pairs = *m_k.pairs;
+    std::vector<F const*> pair_ptrs(pairs.size());
+    int32 const kw = m_k.left + m_k.right + 1;
+    bool const two_rows = kh >= 2 && n == kw * kh;  // dense kernels
     int32 const ix0 = std::clamp(m_k.left, x0, x1), ix1 = std::clamp(W - m_k.right, ix0, x1);
     for (int32 p = 0; p < planes(); ++p)
       for (int32 j = 0; j < bbox.height(); ++j) {
+        if (two_rows && j + 1 < bbox.height()) {  // two rows at once
+          this->source_rows(src, y0 + j, m_k.top, m_k.bottom + 1, p, zero.data(), rows.data());
+          for (std::size_t e = 0; e < pairs.size() && ix0 < ix1; ++e)
+            pair_ptrs[e] = rows[pairs[e].r] + std::ptrdiff_t(ix0 + pairs[e].dx - sx0) * N;
+          F* o0 = reinterpret_cast<F*>(&out(0, j, p));
+          F* o1 = reinterpret_cast<F*>(&out(0, j + 1, p));
+          std::ptrdiff_t const off = std::ptrdiff_t(ix0 - x0) * N;
+          detail::weighted_sum2(o0 + off, o1 + off, pair_ptrs.data(), pairs.data(), kw, kh,
+                                std::ptrdiff_t(ix1 - ix0) * N);
+          for (F* o : {o0, o1}) {
+            F const* const* r = o == o0 ? rows.data() : rows.data() + 1;
+            for (int32 x = x0; x < ix0; ++x) border_pixel(o + std::ptrdiff_t(x - x0) * N, r, x, sx0, W);
+            for (int32 x = ix1; x < x1; ++x) border_pixel(o + std::ptrdiff_t(x - x0) * N, r, x, sx0, W);
+          }
+          ++j;
+          continue;
+        }
         this->source_rows(src, y0 + j, m_k.top, m_k.bottom, p, zero.data(), rows.data());
         for (int32 t = 0; t < n && ix0 < ix1; ++t) {
           auto const tap = (*m_k.taps)[t];

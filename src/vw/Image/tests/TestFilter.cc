@@ -251,9 +251,15 @@ TEST(Filter, TiledEqualsWhole) {
   rasterize_parallel(d, dt, {3, 5});
   rasterize_parallel(l, l1, {1, 0});
   rasterize_parallel(l, lt, {3, 1});
+  // A dense 2-D kernel runs two rows at a time: odd tiles end with a single row.
+  auto k = convolution_filter(im, random_image(5, 4, 12), ReflectEdgeExtension());
+  ImageView<PixelRGB<float>> k1(83, 71), kt(83, 71);
+  rasterize_parallel(k, k1, {1, 0});
+  rasterize_parallel(k, kt, {3, 3});
   for (int32 y = 0; y < 71; ++y)
     for (int32 x = 0; x < 83; ++x)
       for (int c = 0; c < 3; ++c) {
+        EXPECT_EQ(k1(x, y)[c], kt(x, y)[c]);
         EXPECT_EQ(g1(x, y)[c], gt(x, y)[c]);
         EXPECT_EQ(d1(x, y)[c], dt(x, y)[c]);
         EXPECT_EQ(l1(x, y)[c], lt(x, y)[c]);
