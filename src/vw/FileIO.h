@@ -8,6 +8,8 @@
 #include <vw/FileIO/DiskImageResource.h>
 #include <vw/FileIO/DiskImageResourcePNG.h>
 #include <vw/FileIO/DiskImageResourceJPEG.h>
+#include <vw/FileIO/PDSLabel.h>
+#include <vw/FileIO/DiskImageResourcePDS.h>
 #include <vw/FileIO/ReadWrite.h>
 
 #endif // VW_FILEIO_H

@@ -2,6 +2,7 @@
 #include <vw/FileIO/DiskImageResource.h>
 #include <vw/FileIO/DiskImageResourceJPEG.h>
 #include <vw/FileIO/DiskImageResourcePNG.h>
+#include <vw/FileIO/DiskImageResourcePDS.h>
 #include <vw/Core/Exception.h>
 
 #include <cctype>
@@ -31,6 +32,7 @@ struct Registry {
 void register_builtin(Registry& r) {
   r.drivers[".png"] = Driver{&DiskImageResourcePNG::construct_open, &DiskImageResourcePNG::construct_create};
   r.drivers[".jpg"] = r.drivers[".jpeg"] = Driver{&DiskImageResourceJPEG::construct_open, &DiskImageResourceJPEG::construct_create};
+  r.drivers[".img"] = r.drivers[".lbl"] = Driver{&DiskImageResourcePDS::construct_open, &DiskImageResourcePDS::construct_create};
 }
 
 Registry& registry() {
