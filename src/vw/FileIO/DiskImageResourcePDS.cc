@@ -63,10 +63,23 @@ void pread_all(int fd, std::string const& file, void* out, std::size_t len, uint
   }
 }
 
-std::string read_head(int fd, std::string const& file, int64 size) {
-  std::string head(std::size_t(std::min<int64>(size, int64(PDSLabel::max_label_bytes))), '\0');
+std::string read_head(int fd, std::string const& file, int64 size, std::size_t limit) {
+  std::string head(std::size_t(std::min<int64>(size, int64(limit))), '\0');
   if (!head.empty()) pread_all(fd, file, head.data(), head.size(), 0);
   return head;
+}
+
+// The label at the start of the file: most labels fit in the first 64 KB; only when the
+// parse fails within them are up to max_label_bytes read.
+PDSLabel read_label(int fd, std::string const& file, int64 size) {
+  constexpr std::size_t first = std::size_t(64) << 10;
+  std::string head = read_head(fd, file, size, first);
+  try {
+    return PDSLabel(head, file);
+  } catch (IOErr const&) {
+    if (size <= int64(first)) throw;
+  }
+  return PDSLabel(read_head(fd, file, size, PDSLabel::max_label_bytes), file);
 }
 
 // An attached label starts with its version keyword (or the SFDU wrapper some files have).
@@ -175,7 +188,7 @@ void DiskImageResourcePDS::open_label(std::string const& filename) {
   std::string head;
   try {
     size = file_size(fd, filename);
-    head = read_head(fd, filename, size);
+    head = read_head(fd, filename, size, 64);
   } catch (...) {
     ::close(fd);
     throw;
@@ -185,9 +198,10 @@ void DiskImageResourcePDS::open_label(std::string const& filename) {
   bool detached_sibling = false;
   if (is_lbl || starts_like_label(head)) {
     m_label_filename = filename;
+    m_fd = fd;
+    m_label = read_label(m_fd, m_label_filename, size);
   } else {
     ::close(fd);
-    fd = -1;
     std::optional<std::string> lbl;
     for (char const* ext : {".lbl", ".LBL"}) {
       std::error_code ec;
@@ -202,18 +216,15 @@ void DiskImageResourcePDS::open_label(std::string const& filename) {
       fail(filename, "no PDS label (the file does not start with PDS_VERSION_ID and has no .lbl beside it)");
     m_label_filename = *lbl;
     detached_sibling = true;
-    fd = open_readonly(m_label_filename);
+    int const lfd = open_readonly(m_label_filename);
     try {
-      head = read_head(fd, m_label_filename, file_size(fd, m_label_filename));
+      m_label = read_label(lfd, m_label_filename, file_size(lfd, m_label_filename));
     } catch (...) {
-      ::close(fd);
+      ::close(lfd);
       throw;
     }
-    ::close(fd);
-    fd = -1;
+    ::close(lfd);
   }
-  if (fd >= 0) m_fd = fd;
-  m_label = PDSLabel(head, m_label_filename);
 
   // ^IMAGE: a record number, n <BYTES>, "file", or ("file", record / n <BYTES>).
   std::string const key = m_label.has("^IMAGE") ? "^IMAGE" : "FILE.^IMAGE";
@@ -260,6 +271,9 @@ void DiskImageResourcePDS::open_label(std::string const& filename) {
   // The data file: named by the pointer (beside the label), else the .img we were asked to
   // open (for a sibling label), else the label's own file.
   if (!data_name.empty()) {
+    // Pointers name files relative to the label's folder.
+    if (fs::path(data_name).is_absolute())
+      fail(m_label_filename, key + " names the absolute path \"" + data_name + "\"");
     auto found = sibling(fs::path(m_label_filename).parent_path(), data_name);
     if (!found) fail(m_label_filename, key + " names \"" + data_name + "\", which does not exist");
     m_data_filename = *found;

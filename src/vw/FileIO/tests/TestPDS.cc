@@ -318,6 +318,18 @@ TEST_F(PDSTest, DetachedLabelInCapitalsBesideTheData) {
   expect_reads(path("scene.LBL"), sp);
 }
 
+TEST_F(PDSTest, LabelsLongerThanTheFirstRead) {
+  Spec sp;
+  sp.kind = integer_kinds[7];
+  sp.bits = 16;
+  sp.extra = "  NOTE = \"" + std::string(200000, 'n') + "\"\r\n";
+  std::string const file = write_pds(path("long"), sp);
+  expect_reads(file, sp);
+  DiskImageResourcePDS res(file);
+  EXPECT_GT(res.label().end_offset(), 200000u);
+  EXPECT_EQ(res.label().get<std::string>("IMAGE.NOTE").size(), 200000u);
+}
+
 TEST_F(PDSTest, ValueConstantsAreExposedNotApplied) {
   Spec sp;
   sp.kind = real_kinds[3]; // PC_REAL
@@ -580,6 +592,7 @@ TEST_F(PDSTest, BadInputsGiveIOErrNamingFileAndKey) {
       {"no_pointer", padded(with_top("RECORD_BYTES = 100\n"), 300, 100), "missing keyword ^IMAGE"},
       {"record_bytes_zero", padded(with_top("RECORD_BYTES = 0\n^IMAGE = 4\n"), 300, 100), "RECORD_BYTES = 0"},
       {"no_record_bytes", padded(with_top("^IMAGE = 4\n"), 300, 100), "missing keyword RECORD_BYTES"},
+      {"absolute_path", with_top("RECORD_BYTES = 100\n^IMAGE = (\"/etc/hostname\", 1)\n"), "names the absolute path"},
       {"missing_file", with_top("RECORD_BYTES = 100\n^IMAGE = (\"nothere.img\", 1)\n"), "nothere.img"},
       {"truncated", padded(good_label(basic_keys), 300, 99), "needs more than the 99 bytes"},
       {"absurd_lines", padded(good_label("LINES = 1000000000\nLINE_SAMPLES = 10\nSAMPLE_TYPE = UNSIGNED_INTEGER\nSAMPLE_BITS = 8\n"), 300, 100),
