@@ -476,6 +476,15 @@ TEST_F(PDSTest, WriteImageAndReadImage) {
   for (int y = 0; y < 4; ++y)
     for (int x = 0; x < 5; ++x) gray(x, y) = float(x) - 2.5f * float(y);
   write_image(path("gray.IMG"), gray);
+  // Taller than a write block: write_image streams it in bands of 256 rows.
+  ImageView<PixelGray<uint8>> tall(20, 600);
+  for (int y = 0; y < 600; ++y)
+    for (int x = 0; x < 20; ++x) tall(x, y) = uint8((x * 7 + y) % 251);
+  write_image(path("tall.img"), tall);
+  ImageView<PixelGray<uint8>> tall_back;
+  read_image(tall_back, path("tall.img"));
+  for (int y = 0; y < 600; ++y)
+    for (int x = 0; x < 20; ++x) ASSERT_EQ(tall_back(x, y), tall(x, y));
   ImageView<PixelGray<float>> g2;
   read_image(g2, path("gray.IMG"));
   for (int y = 0; y < 4; ++y)
