@@ -3,6 +3,11 @@
 // no destructors, and all state that must survive the jump lives in a JpegState the caller
 // owns. A premature end of file or data (libjpeg warnings: it would pad the image) and too many
 // scans are errors too. Errors become IOErr naming the file.
+//
+// Pixels move in bands of rows through a RowSink / RowSource the caller owns: when the
+// caller's buffer has the file's layout (8-bit gray or RGB, pixels packed), libjpeg decodes
+// straight into it and encodes straight from it; otherwise one band at a time goes through a
+// scratch buffer and convert(). There is never a whole-image temporary.
 #include <vw/FileIO/DiskImageResourceJPEG.h>
 #include <vw/FileIO/AtomicFile.h>
 #include <vw/Core/Exception.h>
@@ -13,6 +18,8 @@
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
+#include <algorithm>
+#include <memory>
 #include <vector>
 
 #include <jpeglib.h>
@@ -40,11 +47,25 @@ struct JpegState {
   int components = 0;
   J_COLOR_SPACE color = JCS_UNKNOWN;
   bool adobe = false;
-  // Decoded pixels (malloc'd, grown as scanlines arrive), output components per pixel.
-  unsigned char* pixels = nullptr;
-  std::size_t capacity = 0;
-  int out_components = 0;
+  int out_components = 0;  // per decoded pixel
 };
+
+// Where decoded rows go: rows(ctx, y, n, out) fills out[0..n) with the addresses rows
+// y..y+n-1 are decoded into (rows of out_components bytes per pixel); done(ctx, y, n) is
+// called once they are. Decoding stops after `last_row` rows.
+struct RowSink {
+  void* ctx;
+  void (*rows)(void* ctx, JDIMENSION y, JDIMENSION n, JSAMPROW* out);
+  void (*done)(void* ctx, JDIMENSION y, JDIMENSION n);
+  JDIMENSION last_row;
+};
+// Where rows to encode come from: rows(ctx, y, n, out) fills out[0..n) with rows y..y+n-1.
+struct RowSource {
+  void* ctx;
+  void (*rows)(void* ctx, JDIMENSION y, JDIMENSION n, JSAMPROW* out);
+};
+// Rows handed to libjpeg per call: enough to amortize the calls, few for a small scratch.
+constexpr JDIMENSION kBandRows = 16;
 
 [[noreturn]] void vw_jpeg_error_exit(j_common_ptr cinfo) {
   auto* err = reinterpret_cast<JpegError*>(cinfo->err);
@@ -83,9 +104,10 @@ void fail(JpegState* st, char const* msg) {
   std::snprintf(st->err.message, sizeof(st->err.message), "%s", msg);
 }
 
-// Reads the header into st; with decode, also the pixels into st->pixels. Returns false with
-// st->err.message set on failure. No C++ objects live in this frame.
-bool jpeg_read_c(JpegState* st, bool decode) {
+// Reads the header into st; with a sink, also the pixels into it (out_components is set
+// before the sink's first call). Returns false with st->err.message set on failure. No C++
+// objects live in this frame.
+bool jpeg_read_c(JpegState* st, RowSink const* sink) {
   install_error_handler(&st->err);
   st->d.err = &st->err.pub;
   if (setjmp(st->err.jump)) return false;
@@ -116,34 +138,34 @@ bool jpeg_read_c(JpegState* st, bool decode) {
     case JCS_CMYK: case JCS_YCCK: st->d.out_color_space = JCS_CMYK; break;
     default: fail(st, "unsupported color space"); return false;
   }
-  if (!decode) return true;
+  if (!sink) return true;
   jpeg_start_decompress(&st->d);
   if (st->d.output_width != st->width || st->d.output_height != st->height) {
     fail(st, "output size differs from the header");
     return false;
   }
   st->out_components = st->d.output_components;
-  std::size_t const rowbytes = std::size_t(st->width) * std::size_t(st->out_components);
-  while (st->d.output_scanline < st->d.output_height) {
-    std::size_t const need = rowbytes * (std::size_t(st->d.output_scanline) + 1);
-    if (need > st->capacity) {
-      std::size_t cap = st->capacity ? st->capacity * 2 : rowbytes * 16;
-      std::size_t const total = rowbytes * std::size_t(st->height);
-      if (cap > total) cap = total;
-      if (cap < need) cap = need;
-      auto* p = static_cast<unsigned char*>(std::realloc(st->pixels, cap));
-      if (!p) { fail(st, "out of memory"); return false; }
-      st->pixels = p;
-      st->capacity = cap;
+  JDIMENSION const last = sink->last_row < st->height ? sink->last_row : st->height;
+  JSAMPROW band[kBandRows];
+  while (st->d.output_scanline < last) {
+    JDIMENSION const y = st->d.output_scanline;
+    JDIMENSION const n = last - y < kBandRows ? last - y : kBandRows;
+    sink->rows(sink->ctx, y, n, band);
+    JDIMENSION got = 0;
+    while (got < n) {
+      JDIMENSION const k = jpeg_read_scanlines(&st->d, band + got, n - got);
+      if (k == 0) { fail(st, "decoder returned no rows"); return false; }
+      got += k;
     }
-    JSAMPROW row = st->pixels + rowbytes * std::size_t(st->d.output_scanline);
-    jpeg_read_scanlines(&st->d, &row, 1);
+    sink->done(sink->ctx, y, n);
   }
-  jpeg_finish_decompress(&st->d);
+  // The rest of the file is checked only when the whole image was wanted.
+  if (last == st->height) jpeg_finish_decompress(&st->d);
+  else jpeg_abort_decompress(&st->d);
   return true;
 }
 
-bool jpeg_write_c(JpegState* st, unsigned char* pixels, int components, int quality) {
+bool jpeg_write_c(JpegState* st, RowSource const* source, int components, int quality) {
   install_error_handler(&st->err);
   st->c.err = &st->err.pub;
   if (setjmp(st->err.jump)) return false;
@@ -157,10 +179,17 @@ bool jpeg_write_c(JpegState* st, unsigned char* pixels, int components, int qual
   jpeg_set_defaults(&st->c);
   jpeg_set_quality(&st->c, quality, TRUE);
   jpeg_start_compress(&st->c, TRUE);
-  std::size_t const rowbytes = std::size_t(st->width) * std::size_t(components);
+  JSAMPROW band[kBandRows];
   while (st->c.next_scanline < st->c.image_height) {
-    JSAMPROW row = pixels + rowbytes * std::size_t(st->c.next_scanline);
-    jpeg_write_scanlines(&st->c, &row, 1);
+    JDIMENSION const y = st->c.next_scanline;
+    JDIMENSION const n = st->height - y < kBandRows ? st->height - y : kBandRows;
+    source->rows(source->ctx, y, n, band);
+    JDIMENSION done = 0;
+    while (done < n) {
+      JDIMENSION const k = jpeg_write_scanlines(&st->c, band + done, n - done);
+      if (k == 0) { fail(st, "encoder took no rows"); return false; }
+      done += k;
+    }
   }
   jpeg_finish_compress(&st->c);
   return true;
@@ -172,16 +201,17 @@ struct JpegOwner {
   ~JpegOwner() {
     if (st.d_created) jpeg_destroy_decompress(&st.d);
     if (st.c_created) jpeg_destroy_compress(&st.c);
-    std::free(st.pixels);
     if (st.fp) std::fclose(st.fp);
   }
 };
 
-void open_jpeg(JpegOwner& r, std::string const& filename, bool decode) {
+void open_jpeg(JpegOwner& r, std::string const& filename, RowSink const* sink) {
   r.st.fp = std::fopen(filename.c_str(), "rb");
   if (!r.st.fp)
     vw_throw(IOErr() << "Unable to open JPEG file \"" << filename << "\": " << std::strerror(errno));
-  if (!jpeg_read_c(&r.st, decode))
+  // Fewer, larger reads than stdio's default 4 KB.
+  if (sink) std::setvbuf(r.st.fp, nullptr, _IOFBF, std::size_t(1) << 18);
+  if (!jpeg_read_c(&r.st, sink))
     vw_throw(IOErr() << "Error reading JPEG file \"" << filename << "\": " << r.st.err.message);
 }
 
@@ -190,7 +220,7 @@ void open_jpeg(JpegOwner& r, std::string const& filename, bool decode) {
 DiskImageResourceJPEG::DiskImageResourceJPEG(std::string const& filename)
     : DiskImageResource(filename) {
   JpegOwner r;
-  open_jpeg(r, filename, false);
+  open_jpeg(r, filename, nullptr);
   m_format.cols = int32(r.st.width);
   m_format.rows = int32(r.st.height);
   m_format.planes = 1;
@@ -227,59 +257,154 @@ void DiskImageResourceJPEG::set_quality(int quality) {
   m_quality = quality;
 }
 
+namespace {
+
+// Decodes into the caller's buffer when it has the file's layout and the bbox spans whole
+// rows; otherwise a band at a time into scratch (CMYK turned into RGB there), converted into
+// the caller's buffer.
+struct ReadSink {
+  ImageBuffer dst;
+  ImageFormat file;  // the file's format as exposed: 8-bit gray or RGB
+  BBox2i bbox;
+  std::string const* filename = nullptr;
+  JpegState const* st = nullptr;  // for out_components, known once decoding starts
+  bool direct = false;
+  std::unique_ptr<unsigned char[]> scratch;  // kBandRows decoded rows
+  std::unique_ptr<unsigned char[]> rgb;      // kBandRows rows of RGB from CMYK
+
+  std::size_t px() const { return std::size_t(num_channels(file.pixel_format)); }
+  unsigned char* dst_row(JDIMENSION y) const {
+    return static_cast<unsigned char*>(dst.data) + std::ptrdiff_t(int32(y) - bbox.min()(1)) * dst.rstride;
+  }
+  bool wanted(JDIMENSION y) const { return int32(y) >= bbox.min()(1) && int32(y) < bbox.max()(1); }
+
+  static void rows(void* ctx, JDIMENSION y, JDIMENSION n, JSAMPROW* out) {
+    auto* s = static_cast<ReadSink*>(ctx);
+    std::size_t const rowbytes = std::size_t(s->file.cols) * std::size_t(s->st->out_components);
+    if (!s->scratch) {
+      if (s->st->out_components != 4 && s->st->out_components != int(s->px()))
+        vw_throw(IOErr() << "JPEG file \"" << *s->filename << "\": unexpected "
+                         << s->st->out_components << "-component output");
+      s->direct = s->direct && s->st->out_components == int(s->px());
+      s->scratch.reset(new unsigned char[rowbytes * kBandRows]);
+      if (s->st->out_components == 4) s->rgb.reset(new unsigned char[std::size_t(s->file.cols) * 3 * kBandRows]);
+    }
+    for (JDIMENSION i = 0; i < n; ++i)
+      out[i] = s->direct && s->wanted(y + i) ? s->dst_row(y + i) : s->scratch.get() + i * rowbytes;
+  }
+  static void done(void* ctx, JDIMENSION y, JDIMENSION n) {
+    auto* s = static_cast<ReadSink*>(ctx);
+    if (s->direct) return;
+    int32 const first = std::max(int32(y), s->bbox.min()(1));
+    int32 const end = std::min(int32(y + n), s->bbox.max()(1));
+    if (first >= end) return;
+    std::size_t const cols = std::size_t(s->file.cols);
+    unsigned char* band = s->scratch.get() + std::size_t(first - int32(y)) * cols * std::size_t(s->st->out_components);
+    if (s->st->out_components == 4) {
+      // CMYK (Adobe files store it inverted) to RGB.
+      std::size_t const count = cols * std::size_t(end - first);
+      for (std::size_t i = 0; i < count; ++i) {
+        unsigned char const* p = band + 4 * i;
+        unsigned c = p[0], m = p[1], yy = p[2], k = p[3];
+        if (!s->st->adobe) { c = 255 - c; m = 255 - m; yy = 255 - yy; k = 255 - k; }
+        s->rgb[3 * i + 0] = (unsigned char)((c * k + 127) / 255);
+        s->rgb[3 * i + 1] = (unsigned char)((m * k + 127) / 255);
+        s->rgb[3 * i + 2] = (unsigned char)((yy * k + 127) / 255);
+      }
+      band = s->rgb.get();
+    }
+    std::size_t const px = s->px();
+    ImageFormat f = s->file;
+    f.cols = s->bbox.width();
+    f.rows = end - first;
+    ImageBuffer src(band + std::size_t(s->bbox.min()(0)) * px, f, std::ptrdiff_t(px),
+                    std::ptrdiff_t(cols * px), std::ptrdiff_t(cols * px) * f.rows);
+    ImageBuffer d = s->dst;
+    d.data = s->dst_row(JDIMENSION(first));
+    d.format.rows = f.rows;
+    convert(d, src, true);
+  }
+};
+
+// Encodes straight from the caller's buffer when it has the file's layout; otherwise
+// converts a band of rows at a time into scratch.
+struct WriteSource {
+  ImageBuffer src;
+  ImageFormat file;
+  bool direct = false;
+  std::unique_ptr<unsigned char[]> scratch;
+
+  static void rows(void* ctx, JDIMENSION y, JDIMENSION n, JSAMPROW* out) {
+    auto* s = static_cast<WriteSource*>(ctx);
+    auto* base = static_cast<unsigned char*>(s->src.data);
+    if (s->direct) {
+      for (JDIMENSION i = 0; i < n; ++i) out[i] = base + std::ptrdiff_t(y + i) * s->src.rstride;
+      return;
+    }
+    ImageBuffer band = s->src;
+    band.data = base + std::ptrdiff_t(y) * s->src.rstride;
+    band.format.rows = int32(n);
+    ImageFormat f = s->file;
+    f.rows = int32(n);
+    convert(ImageBuffer::contiguous(s->scratch.get(), f), band, true);
+    std::size_t const rowbytes = std::size_t(f.cols) * std::size_t(num_channels(f.pixel_format));
+    for (JDIMENSION i = 0; i < n; ++i) out[i] = s->scratch.get() + i * rowbytes;
+  }
+};
+
+} // namespace
+
 void DiskImageResourceJPEG::read(ImageBuffer const& dst, BBox2i const& bbox) const {
   if (bbox.min()(0) < 0 || bbox.min()(1) < 0 || bbox.max()(0) > cols() || bbox.max()(1) > rows() ||
       bbox.width() < 0 || bbox.height() < 0)
     vw_throw(ArgumentErr() << "JPEG file \"" << m_filename << "\": read region outside the "
                            << cols() << "x" << rows() << " image");
+  if (dst.cols() != bbox.width() || dst.rows() != bbox.height() || dst.planes() != planes())
+    vw_throw(ArgumentErr() << "JPEG file \"" << m_filename << "\": destination is " << dst.cols()
+                           << "x" << dst.rows() << "x" << dst.planes() << " for a " << bbox.width()
+                           << "x" << bbox.height() << " region");
+  if (bbox.width() == 0 || bbox.height() == 0) return;
   JpegOwner r;
-  open_jpeg(r, m_filename, true);
+  ReadSink s;
+  s.dst = dst;
+  s.file = m_format;
+  s.bbox = bbox;
+  s.st = &r.st;
+  s.filename = &m_filename;
+  s.direct = bbox.min()(0) == 0 && bbox.width() == cols() && dst.format.pixel_format == pixel_format() &&
+             dst.format.channel_type == VW_CHANNEL_UINT8 &&
+             dst.cstride == std::ptrdiff_t(num_channels(pixel_format()));
+  RowSink const sink{&s, ReadSink::rows, ReadSink::done, JDIMENSION(bbox.max()(1))};
+  open_jpeg(r, m_filename, &sink);
   if (int32(r.st.width) != cols() || int32(r.st.height) != rows())
     vw_throw(IOErr() << "JPEG file \"" << m_filename << "\" changed while open");
-  std::size_t const n = std::size_t(cols()) * std::size_t(rows());
-  unsigned char* pixels = r.st.pixels;
-  std::vector<unsigned char> rgb;
-  if (r.st.out_components == 4) {
-    // CMYK (Adobe files store it inverted) to RGB.
-    rgb.resize(n * 3);
-    for (std::size_t i = 0; i < n; ++i) {
-      unsigned char const* p = pixels + 4 * i;
-      unsigned c = p[0], m = p[1], y = p[2], k = p[3];
-      if (!r.st.adobe) { c = 255 - c; m = 255 - m; y = 255 - y; k = 255 - k; }
-      rgb[3 * i + 0] = (unsigned char)((c * k + 127) / 255);
-      rgb[3 * i + 1] = (unsigned char)((m * k + 127) / 255);
-      rgb[3 * i + 2] = (unsigned char)((y * k + 127) / 255);
-    }
-    pixels = rgb.data();
-  } else if (r.st.out_components != num_channels(pixel_format())) {
-    vw_throw(IOErr() << "JPEG file \"" << m_filename << "\": unexpected "
-                     << r.st.out_components << "-component output");
-  }
-  std::size_t const px = std::size_t(num_channels(pixel_format()));
-  std::size_t const rowbytes = px * std::size_t(cols());
-  ImageFormat f = m_format;
-  f.cols = bbox.width();
-  f.rows = bbox.height();
-  ImageBuffer src(pixels + std::size_t(bbox.min()(1)) * rowbytes + std::size_t(bbox.min()(0)) * px,
-                  f, std::ptrdiff_t(px), std::ptrdiff_t(rowbytes), std::ptrdiff_t(rowbytes) * rows());
-  convert(dst, src, true);
 }
 
 void DiskImageResourceJPEG::write(ImageBuffer const& src, BBox2i const& bbox) {
   if (bbox.min()(0) != 0 || bbox.min()(1) != 0 || bbox.width() != cols() || bbox.height() != rows())
     vw_throw(ArgumentErr() << "JPEG file \"" << m_filename
                            << "\": only whole-image writes are supported");
+  if (src.cols() != cols() || src.rows() != rows() || src.planes() != planes())
+    vw_throw(ArgumentErr() << "JPEG file \"" << m_filename << "\": source is " << src.cols() << "x"
+                           << src.rows() << "x" << src.planes() << " for a " << cols() << "x"
+                           << rows() << " image");
   int const components = num_channels(pixel_format());
-  std::size_t const rowbytes = std::size_t(components) * std::size_t(cols());
-  std::vector<unsigned char> pixels(rowbytes * std::size_t(rows()));
-  convert(ImageBuffer::contiguous(pixels.data(), m_format), src, true);
+  WriteSource source;
+  source.src = src;
+  source.file = m_format;
+  source.direct = src.format.pixel_format == pixel_format() && src.format.channel_type == VW_CHANNEL_UINT8 &&
+                  src.cstride == std::ptrdiff_t(components);
+  if (!source.direct)
+    source.scratch.reset(new unsigned char[std::size_t(components) * std::size_t(cols()) * kBandRows]);
 
   AtomicFileWriter out(m_filename, "JPEG");
+  std::setvbuf(out.file(), nullptr, _IOFBF, std::size_t(1) << 18);  // before any output
   JpegOwner w;
   w.st.fp = out.file();
   w.st.width = JDIMENSION(cols());
   w.st.height = JDIMENSION(rows());
-  bool const ok = jpeg_write_c(&w.st, pixels.data(), components, m_quality);
+  RowSource const rs{&source, WriteSource::rows};
+  bool const ok = jpeg_write_c(&w.st, &rs, components, m_quality);
   w.st.fp = nullptr;  // the AtomicFileWriter owns and closes it
   std::string const message = w.st.err.message;
   if (w.st.c_created) {

@@ -1,6 +1,11 @@
 // The PNG driver. libpng reports errors by longjmp; every function that calls setjmp here is
 // plain C-style code whose locals have no destructors, and all state that must survive the
 // jump lives in a PngState the caller owns. Errors become IOErr naming the file.
+//
+// Pixels move in bands of rows through a RowSink / RowSource the caller owns: when the
+// caller's buffer has the file's layout, libpng decodes straight into it (and encodes straight
+// from it); otherwise one band at a time goes through a scratch buffer and convert(). No
+// whole-image temporary except for interlaced reads, which libpng must do in one piece.
 #include <vw/FileIO/DiskImageResourcePNG.h>
 #include <vw/FileIO/AtomicFile.h>
 #include <vw/Core/Exception.h>
@@ -13,6 +18,8 @@
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
+#include <algorithm>
+#include <memory>
 #include <vector>
 
 #include <unistd.h>
@@ -30,6 +37,25 @@ struct PngState {
   int channels = 0, bit_depth = 0;
   bool too_large = false;
 };
+
+// Where decoded rows go. rows(ctx, y, n, out) fills out[0..n) with the addresses rows y..y+n-1
+// are decoded into; done(ctx, y, n) is called once they are. Rows past `last_row` are not
+// decoded. Interlaced files are decoded whole, into the rows all_rows(ctx) returns (an array
+// of one address per row of the image, owned by the sink); done(ctx, 0, height) follows.
+struct RowSink {
+  void* ctx;
+  void (*rows)(void* ctx, png_uint_32 y, png_uint_32 n, png_bytep* out);
+  void (*done)(void* ctx, png_uint_32 y, png_uint_32 n);
+  png_bytep* (*all_rows)(void* ctx);
+  png_uint_32 last_row;  // one past the last row wanted
+};
+// Where rows to encode come from: rows(ctx, y, n, out) fills out[0..n) with rows y..y+n-1.
+struct RowSource {
+  void* ctx;
+  void (*rows)(void* ctx, png_uint_32 y, png_uint_32 n, png_bytep* out);
+};
+// Rows handed to libpng per call: enough to amortize the calls, few enough for a small scratch.
+constexpr png_uint_32 kBandRows = 16;
 
 void vw_png_error(png_structp png, png_const_charp msg) {
   auto* st = static_cast<PngState*>(png_get_error_ptr(png));
@@ -51,9 +77,9 @@ void set_read_transforms(png_structp png, png_infop info) {
   png_read_update_info(png, info);
 }
 
-// Reads the header into st; with rows != nullptr also decodes the image into them.
+// Reads the header into st; with a sink also decodes the image into it.
 // Returns false with st->message set on failure. No C++ objects live in this frame.
-bool png_read_c(PngState* st, png_bytepp rows_out, std::size_t rowbytes_expected) {
+bool png_read_c(PngState* st, RowSink const* sink, std::size_t rowbytes_expected) {
   st->png = png_create_read_struct(PNG_LIBPNG_VER_STRING, st, vw_png_error, vw_png_warning);
   if (!st->png) { std::snprintf(st->message, sizeof(st->message), "out of memory"); return false; }
   st->info = png_create_info_struct(st->png);
@@ -79,17 +105,31 @@ bool png_read_c(PngState* st, png_bytepp rows_out, std::size_t rowbytes_expected
   st->height = h;
   st->channels = png_get_channels(st->png, st->info);
   st->bit_depth = png_get_bit_depth(st->png, st->info);
-  if (!rows_out) return true;
+  if (!sink) return true;
   if (png_get_rowbytes(st->png, st->info) != rowbytes_expected) {
     std::snprintf(st->message, sizeof(st->message), "row size changed between reads");
     return false;
   }
-  png_read_image(st->png, rows_out);
-  png_read_end(st->png, nullptr);
+  if (png_get_interlace_type(st->png, st->info) != PNG_INTERLACE_NONE) {
+    png_read_image(st->png, sink->all_rows(sink->ctx));
+    png_read_end(st->png, nullptr);
+    sink->done(sink->ctx, 0, h);
+    return true;
+  }
+  png_bytep band[kBandRows];
+  png_uint_32 const last = sink->last_row < h ? sink->last_row : h;
+  for (png_uint_32 y = 0; y < last; y += kBandRows) {
+    png_uint_32 const n = last - y < kBandRows ? last - y : kBandRows;
+    sink->rows(sink->ctx, y, n, band);
+    png_read_rows(st->png, band, nullptr, n);
+    sink->done(sink->ctx, y, n);
+  }
+  // The rest of the file is checked only when the whole image was wanted.
+  if (last == h) png_read_end(st->png, nullptr);
   return true;
 }
 
-bool png_write_c(PngState* st, png_bytepp rows, int color_type, int level) {
+bool png_write_c(PngState* st, RowSource const* source, int color_type, int level) {
   st->png = png_create_write_struct(PNG_LIBPNG_VER_STRING, st, vw_png_error, vw_png_warning);
   if (!st->png) { std::snprintf(st->message, sizeof(st->message), "out of memory"); return false; }
   st->info = png_create_info_struct(st->png);
@@ -103,7 +143,12 @@ bool png_write_c(PngState* st, png_bytepp rows, int color_type, int level) {
 #if __BYTE_ORDER__ == __ORDER_LITTLE_ENDIAN__
   if (st->bit_depth == 16) png_set_swap(st->png);
 #endif
-  png_write_image(st->png, rows);
+  png_bytep band[kBandRows];
+  for (png_uint_32 y = 0; y < st->height; y += kBandRows) {
+    png_uint_32 const n = st->height - y < kBandRows ? st->height - y : kBandRows;
+    source->rows(source->ctx, y, n, band);
+    png_write_rows(st->png, band, n);
+  }
   png_write_end(st->png, nullptr);
   return true;
 }
@@ -127,15 +172,17 @@ PixelFormatEnum format_of_channels(int channels) {
   }
 }
 
-// Opens filename, checks the signature and reads the header (and the pixels into rows).
-void open_png(PngReader& r, std::string const& filename, png_bytepp rows, std::size_t rowbytes) {
+// Opens filename, checks the signature and reads the header (and the pixels into sink).
+void open_png(PngReader& r, std::string const& filename, RowSink const* sink, std::size_t rowbytes) {
   r.st.fp = std::fopen(filename.c_str(), "rb");
   if (!r.st.fp)
     vw_throw(IOErr() << "Unable to open PNG file \"" << filename << "\": " << std::strerror(errno));
+  // Fewer, larger reads than stdio's default 4 KB.
+  if (sink) std::setvbuf(r.st.fp, nullptr, _IOFBF, std::size_t(1) << 18);
   unsigned char sig[8];
   if (std::fread(sig, 1, 8, r.st.fp) != 8 || png_sig_cmp(sig, 0, 8) != 0)
     vw_throw(IOErr() << "\"" << filename << "\" is not a PNG file (bad signature)");
-  if (!png_read_c(&r.st, rows, rowbytes))
+  if (!png_read_c(&r.st, sink, rowbytes))
     vw_throw(IOErr() << "Error reading PNG file \"" << filename << "\": " << r.st.message);
 }
 
@@ -184,42 +231,137 @@ void DiskImageResourcePNG::set_compression_level(int level) {
   m_compression_level = level;
 }
 
+namespace {
+
+// True when buf holds pixels of format f laid out as libpng's rows: same pixel format and
+// channel type, pixels packed (rows may have any stride).
+bool packed_as(ImageBuffer const& buf, ImageFormat const& f, std::size_t px) {
+  return buf.format.pixel_format == f.pixel_format && buf.format.channel_type == f.channel_type &&
+         buf.format.planes == 1 && buf.cstride == std::ptrdiff_t(px);
+}
+
+// Decodes into the caller's buffer when it has the file's layout and the bbox spans whole
+// rows; otherwise a band of rows at a time into scratch, converted into the caller's buffer.
+struct ReadSink {
+  ImageBuffer dst;
+  ImageFormat file;  // the file's format, one row wide
+  BBox2i bbox;
+  std::size_t px = 0, rowbytes = 0;
+  bool direct = false;
+  std::unique_ptr<unsigned char[]> scratch;  // kBandRows rows, or the whole interlaced image
+  std::vector<png_bytep> all;
+
+  unsigned char* dst_row(png_uint_32 y) const {
+    return static_cast<unsigned char*>(dst.data) + std::ptrdiff_t(y - png_uint_32(bbox.min()(1))) * dst.rstride;
+  }
+  bool wanted(png_uint_32 y) const { return int32(y) >= bbox.min()(1) && int32(y) < bbox.max()(1); }
+
+  static void rows(void* ctx, png_uint_32 y, png_uint_32 n, png_bytep* out) {
+    auto* s = static_cast<ReadSink*>(ctx);
+    for (png_uint_32 i = 0; i < n; ++i)
+      out[i] = s->direct && s->wanted(y + i) ? s->dst_row(y + i) : s->scratch.get() + i * s->rowbytes;
+  }
+  static void done(void* ctx, png_uint_32 y, png_uint_32 n) {
+    auto* s = static_cast<ReadSink*>(ctx);
+    if (s->direct) return;
+    // The rows of this band inside the bbox, converted in one call.
+    int32 const first = std::max(int32(y), s->bbox.min()(1));
+    int32 const end = std::min(int32(y + n), s->bbox.max()(1));
+    if (first >= end) return;
+    bool const whole = !s->all.empty();  // interlaced: scratch holds the whole image
+    unsigned char const* src_row0 = s->scratch.get() + std::size_t(whole ? first : first - int32(y)) * s->rowbytes;
+    ImageFormat f = s->file;
+    f.cols = s->bbox.width();
+    f.rows = end - first;
+    ImageBuffer src(const_cast<unsigned char*>(src_row0) + std::size_t(s->bbox.min()(0)) * s->px, f,
+                    std::ptrdiff_t(s->px), std::ptrdiff_t(s->rowbytes), std::ptrdiff_t(s->rowbytes) * f.rows);
+    ImageBuffer d = s->dst;
+    d.data = s->dst_row(png_uint_32(first));
+    d.format.rows = f.rows;
+    convert(d, src, true);
+  }
+  static png_bytep* all_rows(void* ctx) {
+    auto* s = static_cast<ReadSink*>(ctx);
+    png_uint_32 const h = png_uint_32(s->file.rows);
+    s->direct = false;
+    s->scratch.reset(new unsigned char[s->rowbytes * h]);
+    s->all.resize(h);
+    for (png_uint_32 y = 0; y < h; ++y) s->all[y] = s->scratch.get() + std::size_t(y) * s->rowbytes;
+    return s->all.data();
+  }
+};
+
+// Encodes straight from the caller's buffer when it has the file's layout; otherwise
+// converts a band of rows at a time into scratch.
+struct WriteSource {
+  ImageBuffer src;
+  ImageFormat file;
+  std::size_t rowbytes = 0;
+  bool direct = false;
+  std::unique_ptr<unsigned char[]> scratch;
+
+  static void rows(void* ctx, png_uint_32 y, png_uint_32 n, png_bytep* out) {
+    auto* s = static_cast<WriteSource*>(ctx);
+    auto* base = static_cast<unsigned char*>(s->src.data);
+    if (s->direct) {
+      for (png_uint_32 i = 0; i < n; ++i) out[i] = base + std::ptrdiff_t(y + i) * s->src.rstride;
+      return;
+    }
+    ImageBuffer band = s->src;
+    band.data = base + std::ptrdiff_t(y) * s->src.rstride;
+    band.format.rows = int32(n);
+    ImageFormat f = s->file;
+    f.rows = int32(n);
+    convert(ImageBuffer::contiguous(s->scratch.get(), f), band, true);
+    for (png_uint_32 i = 0; i < n; ++i) out[i] = s->scratch.get() + i * s->rowbytes;
+  }
+};
+
+} // namespace
+
 void DiskImageResourcePNG::read(ImageBuffer const& dst, BBox2i const& bbox) const {
   if (bbox.min()(0) < 0 || bbox.min()(1) < 0 || bbox.max()(0) > cols() || bbox.max()(1) > rows() ||
       bbox.width() < 0 || bbox.height() < 0)
     vw_throw(ArgumentErr() << "PNG file \"" << m_filename << "\": read region outside the "
                            << cols() << "x" << rows() << " image");
-  std::size_t const px = channel_size(channel_type()) * std::size_t(num_channels(pixel_format()));
-  std::size_t const rowbytes = px * std::size_t(cols());
-  std::vector<unsigned char> pixels(rowbytes * std::size_t(rows()));
-  std::vector<png_bytep> rows_ptr(static_cast<std::size_t>(rows()));
-  for (int32 y = 0; y < rows(); ++y) rows_ptr[y] = pixels.data() + std::size_t(y) * rowbytes;
-  {
-    PngReader r;
-    open_png(r, m_filename, rows_ptr.data(), rowbytes);
-    if (int32(r.st.width) != cols() || int32(r.st.height) != rows())
-      vw_throw(IOErr() << "PNG file \"" << m_filename << "\" changed while open");
-  }
-  ImageFormat f = m_format;
-  f.cols = bbox.width();
-  f.rows = bbox.height();
-  ImageBuffer src(pixels.data() + std::size_t(bbox.min()(1)) * rowbytes + std::size_t(bbox.min()(0)) * px,
-                  f, std::ptrdiff_t(px), std::ptrdiff_t(rowbytes), std::ptrdiff_t(rowbytes) * rows());
-  convert(dst, src, true);
+  if (dst.cols() != bbox.width() || dst.rows() != bbox.height() || dst.planes() != planes())
+    vw_throw(ArgumentErr() << "PNG file \"" << m_filename << "\": destination is " << dst.cols()
+                           << "x" << dst.rows() << "x" << dst.planes() << " for a " << bbox.width()
+                           << "x" << bbox.height() << " region");
+  if (bbox.width() == 0 || bbox.height() == 0) return;
+  ReadSink s;
+  s.dst = dst;
+  s.file = m_format;
+  s.bbox = bbox;
+  s.px = channel_size(channel_type()) * std::size_t(num_channels(pixel_format()));
+  s.rowbytes = s.px * std::size_t(cols());
+  s.direct = bbox.min()(0) == 0 && bbox.width() == cols() && packed_as(dst, m_format, s.px);
+  s.scratch.reset(new unsigned char[s.rowbytes * kBandRows]);
+  RowSink const sink{&s, ReadSink::rows, ReadSink::done, ReadSink::all_rows, png_uint_32(bbox.max()(1))};
+  PngReader r;
+  open_png(r, m_filename, &sink, s.rowbytes);
+  if (int32(r.st.width) != cols() || int32(r.st.height) != rows())
+    vw_throw(IOErr() << "PNG file \"" << m_filename << "\" changed while open");
 }
 
 void DiskImageResourcePNG::write(ImageBuffer const& src, BBox2i const& bbox) {
   if (bbox.min()(0) != 0 || bbox.min()(1) != 0 || bbox.width() != cols() || bbox.height() != rows())
     vw_throw(ArgumentErr() << "PNG file \"" << m_filename
                            << "\": only whole-image writes are supported");
+  if (src.cols() != cols() || src.rows() != rows() || src.planes() != planes())
+    vw_throw(ArgumentErr() << "PNG file \"" << m_filename << "\": source is " << src.cols() << "x"
+                           << src.rows() << "x" << src.planes() << " for a " << cols() << "x"
+                           << rows() << " image");
+  WriteSource source;
+  source.src = src;
+  source.file = m_format;
   std::size_t const px = channel_size(channel_type()) * std::size_t(num_channels(pixel_format()));
-  std::size_t const rowbytes = px * std::size_t(cols());
-  std::vector<unsigned char> pixels(rowbytes * std::size_t(rows()));
-  convert(ImageBuffer::contiguous(pixels.data(), m_format), src, true);
-  std::vector<png_bytep> rows_ptr(static_cast<std::size_t>(rows()));
-  for (int32 y = 0; y < rows(); ++y) rows_ptr[y] = pixels.data() + std::size_t(y) * rowbytes;
+  source.rowbytes = px * std::size_t(cols());
+  source.direct = packed_as(src, m_format, px);
+  if (!source.direct) source.scratch.reset(new unsigned char[source.rowbytes * kBandRows]);
 
   AtomicFileWriter out(m_filename, "PNG");
+  std::setvbuf(out.file(), nullptr, _IOFBF, std::size_t(1) << 18);  // before any output
   PngState st;
   st.fp = out.file();
   st.width = png_uint_32(cols());
@@ -232,7 +374,8 @@ void DiskImageResourcePNG::write(ImageBuffer const& src, BBox2i const& bbox) {
     case VW_PIXEL_RGBA: color = PNG_COLOR_TYPE_RGBA; break;
     default: break;
   }
-  bool const ok = png_write_c(&st, rows_ptr.data(), color, m_compression_level);
+  RowSource const rs{&source, WriteSource::rows};
+  bool const ok = png_write_c(&st, &rs, color, m_compression_level);
   if (st.png) png_destroy_write_struct(&st.png, st.info ? &st.info : nullptr);
   if (!ok) out.fail(st.message);
   out.commit();

@@ -1,0 +1,287 @@
+// Reading and writing a 4096x4096 RGB uint8 image as PNG, JPEG and TIFF, through vw
+// (read_image into ImageView<PixelRGB<uint8>>, DiskImageResource::create + write_image) next
+// to cv::imread / cv::imwrite (BGR: OpenCV swaps the channels inside its codecs), with the same
+// codec settings on both sides:
+//   PNG   zlib level 1, Z_DEFAULT_STRATEGY, libpng's default adaptive filters (what OpenCV 4.x
+//         does once IMWRITE_PNG_COMPRESSION is given; STRATEGY set to DEFAULT explicitly too)
+//   JPEG  quality 95, libjpeg defaults otherwise (4:2:0, baseline, no optimized Huffman)
+//   TIFF  uncompressed (IMWRITE_TIFF_COMPRESSION 1) and deflate (8, zlib's default level)
+// The image is a photograph from the test data (aloeL.jpg, 1282x1110) tiled with mirroring to
+// 4096x4096 at its own resolution, so the codecs see real detail; without the test data, a
+// smooth pattern plus noise. The files read are written once by OpenCV (vw when OpenCV is
+// missing), so both readers decode the same bytes, from the page cache. Every read makes a
+// fresh destination, as cv::imread does. The table at the end: ratio = time(vw) / time(peer)
+// (lower is better; the goal is <= 1.05), of the medians and of the fastest repetitions.
+#include <vw/FileIO/DiskImageResource.h>
+#include <vw/FileIO/ReadWrite.h>
+#include <vw/Image/ImageView.h>
+#include <vw/Image/PixelTypes.h>
+#if __has_include(<vw/FileIO/DiskImageResourceTIFF.h>)
+#define VW_BENCH_HAVE_TIFF 1
+#endif
+
+#if VW_BENCH_HAVE_OPENCV
+#include <opencv2/core.hpp>
+#include <opencv2/imgcodecs.hpp>
+#endif
+#include <BenchRatio.h>
+#include <benchmark/benchmark.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <map>
+#include <random>
+#include <string>
+#include <vector>
+
+#include <unistd.h>
+
+namespace {
+using namespace vw;
+namespace fs = std::filesystem;
+using RGB8 = PixelRGB<uint8>;
+
+constexpr int32 kSize = 4096;
+constexpr int kPngLevel = 1;
+constexpr int kJpegQuality = 95;
+
+fs::path const& work_dir() {
+  static fs::path const dir = [] {
+    fs::path d = fs::temp_directory_path() / ("vw_bench_fileio_" + std::to_string(::getpid()));
+    fs::create_directories(d);
+    return d;
+  }();
+  return dir;
+}
+std::string file(std::string const& name) { return (work_dir() / name).string(); }
+
+// Mirrored tiling: x in [0, 2n) maps to x or 2n-1-x, so tiles meet without seams.
+int32 mirror(int32 x, int32 n) {
+  int32 const m = x % (2 * n);
+  return m < n ? m : 2 * n - 1 - m;
+}
+
+ImageView<RGB8> make_image() {
+  ImageView<RGB8> out(kSize, kSize);
+  std::string const photo = std::string(VW_TEST_DATA_DIR) + "/opencv/aloeL.jpg";
+  if (fs::exists(photo)) {
+    ImageView<RGB8> src;
+    read_image(src, photo);
+    for (int32 y = 0; y < kSize; ++y)
+      for (int32 x = 0; x < kSize; ++x) out(x, y) = src(mirror(x, src.cols()), mirror(y, src.rows()));
+    std::printf("image: %s tiled with mirroring to %dx%d\n", photo.c_str(), kSize, kSize);
+    return out;
+  }
+  std::mt19937 rng(3);
+  std::normal_distribution<double> noise(0.0, 4.0);
+  for (int32 y = 0; y < kSize; ++y)
+    for (int32 x = 0; x < kSize; ++x) {
+      double const u = x / double(kSize), v = y / double(kSize);
+      double const c[3] = {128 + 100 * std::sin(9 * u + 4 * v), 128 + 90 * std::cos(7 * v - 3 * u),
+                           128 + 80 * std::sin(5 * (u + v))};
+      uint8 ch[3];
+      for (int k = 0; k < 3; ++k) ch[k] = uint8(std::clamp(c[k] + noise(rng), 0.0, 255.0));
+      out(x, y) = RGB8(ch[0], ch[1], ch[2]);
+    }
+  std::printf("image: %s missing; a generated %dx%d pattern plus noise\n", photo.c_str(), kSize, kSize);
+  return out;
+}
+
+ImageView<RGB8> const& image() {
+  static ImageView<RGB8> const im = make_image();
+  return im;
+}
+
+#if VW_BENCH_HAVE_OPENCV
+cv::Mat const& image_bgr() {
+  static cv::Mat const m = [] {
+    cv::Mat bgr(kSize, kSize, CV_8UC3);
+    ImageView<RGB8> const& im = image();
+    for (int32 y = 0; y < kSize; ++y) {
+      auto* row = bgr.ptr<unsigned char>(y);
+      for (int32 x = 0; x < kSize; ++x) {
+        row[3 * x + 0] = im(x, y)[2];
+        row[3 * x + 1] = im(x, y)[1];
+        row[3 * x + 2] = im(x, y)[0];
+      }
+    }
+    return bgr;
+  }();
+  return m;
+}
+#endif
+
+// One codec configuration, as each side spells it.
+struct Codec {
+  std::string name;  // benchmark name prefix
+  std::string ext;
+  ImageWriteOptions vw_options;
+  std::vector<int> cv_params;
+};
+
+std::vector<Codec> codecs() {
+  std::vector<Codec> c;
+  ImageWriteOptions png;
+  png.compression_level = kPngLevel;
+  c.push_back({"png", ".png", png, {}});
+  ImageWriteOptions jpeg;
+  jpeg.jpeg_quality = kJpegQuality;
+  c.push_back({"jpeg", ".jpg", jpeg, {}});
+#if VW_BENCH_HAVE_OPENCV
+  c[0].cv_params = {cv::IMWRITE_PNG_COMPRESSION, kPngLevel, cv::IMWRITE_PNG_STRATEGY,
+                    cv::IMWRITE_PNG_STRATEGY_DEFAULT};
+  c[1].cv_params = {cv::IMWRITE_JPEG_QUALITY, kJpegQuality};
+#endif
+#if VW_BENCH_HAVE_TIFF
+  ImageWriteOptions none;
+  none.compression = "none";
+  ImageWriteOptions deflate;
+  deflate.compression = "deflate";
+  c.push_back({"tiff_none", ".tif", none, {}});
+  c.push_back({"tiff_deflate", ".tif", deflate, {}});
+#if VW_BENCH_HAVE_OPENCV
+  c[2].cv_params = {cv::IMWRITE_TIFF_COMPRESSION, 1};
+  c[3].cv_params = {cv::IMWRITE_TIFF_COMPRESSION, 8};
+#endif
+#endif
+  return c;
+}
+
+void vw_write(Codec const& c, std::string const& path) {
+  ImageView<RGB8> const& im = image();
+  ImageFormat f;
+  f.cols = im.cols();
+  f.rows = im.rows();
+  f.pixel_format = VW_PIXEL_RGB;
+  f.channel_type = VW_CHANNEL_UINT8;
+  auto resource = DiskImageResource::create(path, f, c.vw_options);
+  write_image(*resource, im);
+}
+
+// The file both readers decode.
+std::string const& input_file(Codec const& c) {
+  static std::map<std::string, std::string> files;
+  auto [it, added] = files.try_emplace(c.name, file("input_" + c.name + c.ext));
+  if (added) {
+#if VW_BENCH_HAVE_OPENCV
+    cv::imwrite(it->second, image_bgr(), c.cv_params);
+#else
+    vw_write(c, it->second);
+#endif
+  }
+  return it->second;
+}
+
+void finish(benchmark::State& s) {
+  s.SetItemsProcessed(int64_t(s.iterations()) * int64_t(kSize) * kSize);
+}
+
+void read_vw(benchmark::State& s, Codec const& c) {
+  std::string const& path = input_file(c);
+  for (auto _ : s) {
+    ImageView<RGB8> im;
+    read_image(im, path);
+    benchmark::DoNotOptimize(im.data());
+  }
+  finish(s);
+}
+void write_vw(benchmark::State& s, Codec const& c) {
+  std::string const path = file("vw_" + c.name + c.ext);
+  for (auto _ : s) vw_write(c, path);
+  s.counters["MB"] = double(fs::file_size(path)) / 1e6;
+  finish(s);
+}
+#if VW_BENCH_HAVE_OPENCV
+void read_cv(benchmark::State& s, Codec const& c) {
+  std::string const& path = input_file(c);
+  for (auto _ : s) {
+    cv::Mat m = cv::imread(path, cv::IMREAD_COLOR);
+    if (m.empty()) s.SkipWithError("cv::imread failed");
+    benchmark::DoNotOptimize(m.data);
+  }
+  finish(s);
+}
+void write_cv(benchmark::State& s, Codec const& c) {
+  std::string const path = file("cv_" + c.name + c.ext);
+  for (auto _ : s)
+    if (!cv::imwrite(path, image_bgr(), c.cv_params)) s.SkipWithError("cv::imwrite failed");
+  s.counters["MB"] = double(fs::file_size(path)) / 1e6;
+  finish(s);
+}
+#endif
+
+// The two sides must agree on the pixels: a lossless read through vw equals the source,
+// and for JPEG vw and OpenCV decode the same file to the same values.
+void check_reads(std::vector<Codec> const& cs) {
+  for (Codec const& c : cs) {
+    ImageView<RGB8> im;
+    read_image(im, input_file(c));
+    long differ = 0;
+#if VW_BENCH_HAVE_OPENCV
+    cv::Mat m = cv::imread(input_file(c), cv::IMREAD_COLOR);
+    for (int32 y = 0; y < kSize; ++y)
+      for (int32 x = 0; x < kSize; ++x) {
+        auto const* p = m.ptr<unsigned char>(y) + 3 * x;
+        differ += im(x, y)[0] != p[2] || im(x, y)[1] != p[1] || im(x, y)[2] != p[0];
+      }
+    std::printf("check %-13s vw read vs cv::imread: %ld of %d pixels differ\n", c.name.c_str(),
+                differ, kSize * kSize);
+#endif
+    if (c.name != "jpeg") {
+      differ = 0;
+      for (int32 y = 0; y < kSize; ++y)
+        for (int32 x = 0; x < kSize; ++x) differ += im(x, y) != image()(x, y);
+      std::printf("check %-13s vw read vs source:     %ld of %d pixels differ\n", c.name.c_str(),
+                  differ, kSize * kSize);
+    }
+  }
+}
+
+} // namespace
+
+int main(int argc, char** argv) {
+  std::vector<Codec> const cs = codecs();
+  using Fn = void (*)(benchmark::State&, Codec const&);
+  struct Side { char const* name; Fn read; Fn write; };
+  std::vector<Side> sides = {{"vw", read_vw, write_vw}};
+#if VW_BENCH_HAVE_OPENCV
+  sides.push_back({"opencv", read_cv, write_cv});
+#endif
+  for (Codec const& c : cs)
+    for (char const* op : {"read", "write"})
+      for (Side const& side : sides) {
+        Fn fn = std::string(op) == "read" ? side.read : side.write;
+        std::string const name = c.name + "_" + op + "/" + side.name;
+        benchmark::RegisterBenchmark(name.c_str(), [fn, &c](benchmark::State& s) { fn(s, c); })
+            ->UseRealTime()
+            ->Unit(benchmark::kMillisecond)
+            ->ComputeStatistics("min", vw::bench::fastest_run);
+      }
+  benchmark::Initialize(&argc, argv);
+  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+  image();
+  for (Codec const& c : cs) input_file(c);  // written before any timing
+  check_reads(cs);
+  vw::bench::RatioReporter rep;
+  benchmark::RunSpecifiedBenchmarks(&rep);
+  benchmark::Shutdown();
+
+  std::printf("\n%-22s %9s %9s %8s %8s   %s\n", "ratio = vw / opencv", "vw_ms", "cv_ms", "median",
+              "fastest", "goal");
+  for (Codec const& c : cs)
+    for (char const* op : {"read", "write"}) {
+      std::string const base = c.name + "_" + op;
+      double const tv = rep.time(base + "/vw"), tc = rep.time(base + "/opencv");
+      if (tv == 0 || tc == 0) continue;
+      std::printf("%-22s %9.1f %9.1f %8.3f %8.3f   <= 1.05\n", base.c_str(), tv, tc, tv / tc,
+                  rep.min_time(base + "/vw") / rep.min_time(base + "/opencv"));
+    }
+#if !VW_BENCH_HAVE_TIFF
+  std::printf("(no TIFF driver in this build: the TIFF cases were left out)\n");
+#endif
+  std::error_code ec;
+  fs::remove_all(work_dir(), ec);
+  return 0;
+}
