@@ -20,6 +20,7 @@ else()
 endif()
 
 vw_add_benchmark(bench_fileio_out_of_core BenchOutOfCore.cc LIBRARIES vwFileIO TIFF::TIFF)
+target_compile_definitions(bench_fileio_out_of_core PRIVATE VW_TEST_DATA_DIR="${VW_TEST_DATA_DIR}")
 if(VIPS_FOUND)
   target_link_libraries(bench_fileio_out_of_core PRIVATE PkgConfig::VIPS)
   target_compile_definitions(bench_fileio_out_of_core PRIVATE VW_BENCH_HAVE_VIPS=1)
