@@ -11,7 +11,10 @@
 // smooth pattern plus noise. The files read are written once by OpenCV (vw when OpenCV is
 // missing), so both readers decode the same bytes, from the page cache. Every read makes a
 // fresh destination, as cv::imread does. The table at the end: ratio = time(vw) / time(peer)
-// (lower is better; the goal is <= 1.05), of the medians and of the fastest repetitions.
+// (lower is better; the goal is <= 1.05), of the medians and of the fastest repetitions. vw
+// runs at its default thread count (TIFF strips are decoded and encoded in parallel) and, for
+// TIFF, also at one thread ("vw_1t"), as OpenCV's codecs run.
+#include <vw/Core/Settings.h>
 #include <vw/FileIO/DiskImageResource.h>
 #include <vw/FileIO/ReadWrite.h>
 #include <vw/Image/ImageView.h>
@@ -30,6 +33,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <map>
 #include <random>
@@ -244,17 +248,24 @@ void check_reads(std::vector<Codec> const& cs) {
 int main(int argc, char** argv) {
   std::vector<Codec> const cs = codecs();
   using Fn = void (*)(benchmark::State&, Codec const&);
-  struct Side { char const* name; Fn read; Fn write; };
-  std::vector<Side> sides = {{"vw", read_vw, write_vw}};
+  // vw at the default thread count (TIFF blocks are decoded / encoded in parallel) and, for
+  // TIFF, at one thread as OpenCV; threads 0 = the default (the core count).
+  struct Side { char const* name; Fn read; Fn write; int threads; bool tiff_only; };
+  std::vector<Side> sides = {{"vw", read_vw, write_vw, 0, false}, {"vw_1t", read_vw, write_vw, 1, true}};
 #if VW_BENCH_HAVE_OPENCV
-  sides.push_back({"opencv", read_cv, write_cv});
+  sides.push_back({"opencv", read_cv, write_cv, 0, false});
 #endif
   for (Codec const& c : cs)
     for (char const* op : {"read", "write"})
       for (Side const& side : sides) {
+        if (side.tiff_only && c.ext != ".tif") continue;
         Fn fn = std::string(op) == "read" ? side.read : side.write;
         std::string const name = c.name + "_" + op + "/" + side.name;
-        benchmark::RegisterBenchmark(name.c_str(), [fn, &c](benchmark::State& s) { fn(s, c); })
+        int const threads = side.threads;
+        benchmark::RegisterBenchmark(name.c_str(), [fn, &c, threads](benchmark::State& s) {
+          vw_settings().set_default_num_threads(threads);
+          fn(s, c);
+        })
             ->UseRealTime()
             ->Unit(benchmark::kMillisecond)
             ->ComputeStatistics("min", vw::bench::fastest_run);
@@ -263,25 +274,28 @@ int main(int argc, char** argv) {
   if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
   image();
   for (Codec const& c : cs) input_file(c);  // written before any timing
-  check_reads(cs);
+  if (!std::getenv("VW_BENCH_NO_CHECK")) check_reads(cs);
   vw::bench::RatioReporter rep;
   benchmark::RunSpecifiedBenchmarks(&rep);
   benchmark::Shutdown();
 
-  std::printf("\n%-22s %9s %9s %8s %8s   %s\n", "ratio = vw / opencv", "vw_ms", "cv_ms", "median",
+  std::printf("\n%-28s %9s %9s %8s %8s   %s\n", "ratio = vw / opencv", "vw_ms", "cv_ms", "median",
               "fastest", "goal");
   for (Codec const& c : cs)
-    for (char const* op : {"read", "write"}) {
-      std::string const base = c.name + "_" + op;
-      double const tv = rep.time(base + "/vw"), tc = rep.time(base + "/opencv");
-      if (tv == 0 || tc == 0) continue;
-      std::printf("%-22s %9.1f %9.1f %8.3f %8.3f   <= 1.05\n", base.c_str(), tv, tc, tv / tc,
-                  rep.min_time(base + "/vw") / rep.min_time(base + "/opencv"));
-    }
+    for (char const* op : {"read", "write"})
+      for (char const* side : {"vw", "vw_1t"}) {
+        std::string const base = c.name + "_" + op;
+        std::string const ours = base + "/" + side;
+        double const tv = rep.time(ours), tc = rep.time(base + "/opencv");
+        if (tv == 0 || tc == 0) continue;
+        std::printf("%-28s %9.1f %9.1f %8.3f %8.3f   <= 1.05\n", ours.c_str(), tv, tc, tv / tc,
+                    rep.min_time(ours) / rep.min_time(base + "/opencv"));
+      }
 #if !VW_BENCH_HAVE_TIFF
   std::printf("(no TIFF driver in this build: the TIFF cases were left out)\n");
 #endif
   std::error_code ec;
-  fs::remove_all(work_dir(), ec);
+  if (std::getenv("VW_BENCH_KEEP")) std::printf("files kept in %s\n", work_dir().c_str());
+  else fs::remove_all(work_dir(), ec);
   return 0;
 }
