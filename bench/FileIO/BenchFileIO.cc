@@ -143,11 +143,18 @@ std::vector<Codec> codecs() {
   none.compression = "none";
   ImageWriteOptions deflate;
   deflate.compression = "deflate";
+  // OpenCV writes strips of 8 KB rounded down to whole rows (here one 12 KB row); vw strips
+  // of 256 rows by default. "_rows1" gives vw OpenCV's layout: deflate on one-row strips
+  // searches a smaller window, faster and compressing less.
+  ImageWriteOptions deflate_rows1 = deflate;
+  deflate_rows1.block_size = Vector2i(kSize, 1);
   c.push_back({"tiff_none", ".tif", none, {}});
   c.push_back({"tiff_deflate", ".tif", deflate, {}});
+  c.push_back({"tiff_deflate_rows1", ".tif", deflate_rows1, {}});
 #if VW_BENCH_HAVE_OPENCV
   c[2].cv_params = {cv::IMWRITE_TIFF_COMPRESSION, 1};
   c[3].cv_params = {cv::IMWRITE_TIFF_COMPRESSION, 8};
+  c[4].cv_params = {cv::IMWRITE_TIFF_COMPRESSION, 8};
 #endif
 #endif
   return c;
@@ -279,7 +286,7 @@ int main(int argc, char** argv) {
   benchmark::RunSpecifiedBenchmarks(&rep);
   benchmark::Shutdown();
 
-  std::printf("\n%-28s %9s %9s %8s %8s   %s\n", "ratio = vw / opencv", "vw_ms", "cv_ms", "median",
+  std::printf("\n%-32s %9s %9s %8s %8s   %s\n", "ratio = vw / opencv", "vw_ms", "cv_ms", "median",
               "fastest", "goal");
   for (Codec const& c : cs)
     for (char const* op : {"read", "write"})
@@ -288,7 +295,7 @@ int main(int argc, char** argv) {
         std::string const ours = base + "/" + side;
         double const tv = rep.time(ours), tc = rep.time(base + "/opencv");
         if (tv == 0 || tc == 0) continue;
-        std::printf("%-28s %9.1f %9.1f %8.3f %8.3f   <= 1.05\n", ours.c_str(), tv, tc, tv / tc,
+        std::printf("%-32s %9.1f %9.1f %8.3f %8.3f   <= 1.05\n", ours.c_str(), tv, tc, tv / tc,
                     rep.min_time(ours) / rep.min_time(base + "/opencv"));
       }
 #if !VW_BENCH_HAVE_TIFF
