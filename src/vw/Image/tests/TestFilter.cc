@@ -12,6 +12,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <memory>
+#include <mutex>
 #include <random>
 #include <vector>
 
@@ -289,6 +291,43 @@ TEST(Filter, FilterOfACropAndOfALazyView) {
   ImageView<float> g1 = gaussian_filter(window, 1.0);
   ImageView<float> gg2 = gaussian_filter(g1, 1.0);
   EXPECT_EQ(max_abs_diff(gg, gg2), 0.0);
+}
+
+// A child that records the regions asked of it (as a DiskImageView would read them).
+struct RecordingView : ImageViewBase<RecordingView> {
+  using pixel_type = float;
+  using result_type = float;
+  using prerasterize_type = ImageView<float>;
+  ImageView<float> im;
+  std::shared_ptr<std::vector<BBox2i>> asked = std::make_shared<std::vector<BBox2i>>();
+  int32 cols() const { return im.cols(); }
+  int32 rows() const { return im.rows(); }
+  int32 planes() const { return im.planes(); }
+  float operator()(int32 x, int32 y, int32 p = 0) const { return im(x, y, p); }
+  ImageView<float> prerasterize(BBox2i const& b) const {
+    static std::mutex m;
+    std::lock_guard<std::mutex> lock(m);
+    asked->push_back(b);
+    return im;
+  }
+};
+
+TEST(Filter, TilesReadOnlyTheirPaddedRegion) {
+  RecordingView v;
+  v.im = random_image(40, 64, 13);
+  auto g = gaussian_filter(v, 1.0);  // 9 taps: 4 rows and columns of padding
+  ImageView<float> out(40, 64);
+  rasterize_parallel(g, out, {3, 8});
+  ASSERT_EQ(v.asked->size(), 8u);
+  for (BBox2i const& b : *v.asked) {
+    EXPECT_LE(b.height(), 8 + 2 * 4);
+    EXPECT_EQ(b.width(), 40);  // clamped to the image: constant extension reads no further
+  }
+  EXPECT_EQ(max_abs_diff(out, gaussian_filter(v.im, 1.0)), 0.0);
+  v.asked->clear();
+  ImageView<float> part = crop(g, BBox2i(10, 20, 5, 6));
+  ASSERT_EQ(v.asked->size(), 1u);
+  EXPECT_EQ(v.asked->front(), BBox2i(6, 16, 13, 14));
 }
 
 TEST(Filter, IntegerImagesGiveFloatPixels) {
