@@ -70,7 +70,7 @@ double max_abs_diff(cv::Mat const& a, cv::Mat const& b) {
   return cv::norm(a, b, cv::NORM_INF);
 }
 
-struct Photos : ::testing::Test {
+struct FilterPhotos : ::testing::Test {
   void SetUp() override {
     for (std::string name : {"fruits.jpg", "baboon.jpg"}) {
       cv::Mat rgb = photo(name);
@@ -108,7 +108,7 @@ template <class F> void for_each_mode(F f) {
   f(SymmetricEdgeExtension(), cv::BORDER_REFLECT, "symmetric");
 }
 
-TEST_F(Photos, GaussianMatchesGaussianBlur) {
+TEST_F(FilterPhotos, GaussianMatchesGaussianBlur) {
   for_each_mode([&](auto edge, int border, char const* name) {
     for (double sigma : {0.8, 3.0}) {
       int const k = gaussian_kernel_size(sigma);
@@ -122,7 +122,7 @@ TEST_F(Photos, GaussianMatchesGaussianBlur) {
   });
 }
 
-TEST_F(Photos, DerivativeMatchesSobel) {
+TEST_F(FilterPhotos, DerivativeMatchesSobel) {
   for_each_mode([&](auto edge, int border, char const* name) {
     int const cases[][3] = {{1, 0, 3}, {0, 1, 3}, {1, 1, 3}, {2, 0, 3}, {0, 2, 5}, {1, 2, 5}, {3, 0, 5}};
     for (auto const& c : cases) {
@@ -138,7 +138,7 @@ TEST_F(Photos, DerivativeMatchesSobel) {
           "sobel default");
 }
 
-TEST_F(Photos, LaplacianMatchesLaplacian) {
+TEST_F(FilterPhotos, LaplacianMatchesLaplacian) {
   for_each_mode([&](auto edge, int border, char const* name) {
     compare([&](auto const& im) { return Img<decltype(im)>(laplacian_filter(im, edge)); },
             [&](cv::Mat const& s, cv::Mat& d) { cv::Laplacian(s, d, CV_32F, 1, 1, 0, border); },
@@ -154,7 +154,7 @@ ImageView<float> random_kernel(int32 cols, int32 rows, unsigned seed) {
   return k;
 }
 
-TEST_F(Photos, ConvolutionMatchesFlippedFilter2D) {
+TEST_F(FilterPhotos, ConvolutionMatchesFlippedFilter2D) {
   ImageView<float> const k55 = random_kernel(5, 5, 1), k43 = random_kernel(4, 3, 2);
   for_each_mode([&](auto edge, int border, char const* name) {
     std::tuple<ImageView<float>, int, int> const cases[] = {{k55, 2, 2}, {k43, 2, 1}, {k43, 0, 2}};
@@ -179,7 +179,7 @@ TEST_F(Photos, ConvolutionMatchesFlippedFilter2D) {
           "filter2D default origin");
 }
 
-TEST_F(Photos, SeparableMatchesFlippedSepFilter2D) {
+TEST_F(FilterPhotos, SeparableMatchesFlippedSepFilter2D) {
   std::vector<float> const kx{0.1f, -0.4f, 0.9f, 0.3f, -0.2f}, ky{0.5f, 1.0f, -0.25f, 0.6f};
   std::vector<float> kxf(kx.rbegin(), kx.rend()), kyf(ky.rbegin(), ky.rend());
   for_each_mode([&](auto edge, int border, char const* name) {
