@@ -108,6 +108,10 @@ TEST(Filter, NormalizedFiltersKeepConstants) {
   ImageView<float> g = gaussian_filter(c, 2.5);
   ImageView<float> g2 = gaussian_filter(c, 1.0, 3.0, 5, 11, ReflectEdgeExtension());
   ImageView<float> g3 = gaussian_filter(c, 0.7, PeriodicEdgeExtension());
+  ImageView<float> g4 = gaussian_filter(c, 3);  // the spec's call: an integer sigma
+  ImageView<float> g5 = gaussian_filter(c, 3.0, ZeroEdgeExtension());
+  EXPECT_NEAR(g4(18, 11), 0.625f, 1e-6);
+  EXPECT_LT(g5(0, 0), 0.625f * 0.5f);  // zeros outside pull the corner down
   for (int32 y = 0; y < c.rows(); ++y)
     for (int32 x = 0; x < c.cols(); ++x) {
       EXPECT_NEAR(g(x, y), 0.625f, 1e-6);
