@@ -146,13 +146,16 @@ int main(int argc, char** argv) {
 
   std::printf("\n%-36s %9s %9s %8s %8s   %s\n", "ratio = time(vw) / time(OpenCV)", "vw_ms", "cv_ms", "median",
               "fastest", "goal");
-  for (std::string const what : {"gauss_gray", "gauss_rgb", "conv5", "sep7"})
+  for (char const* what : {"gauss_gray", "gauss_rgb", "conv5", "sep7"})
     for (int t : {1, 2}) {
-      std::string const T = "/" + std::to_string(t) + "t";
-      double const tv = rep.time(what + "/vw" + T), tc = rep.time(what + "/cv" + T);
-      double const mv = rep.min_time(what + "/vw" + T), mc = rep.min_time(what + "/cv" + T);
+      char vw_name[64], cv_name[64], label[64];
+      std::snprintf(vw_name, sizeof vw_name, "%s/vw/%dt", what, t);
+      std::snprintf(cv_name, sizeof cv_name, "%s/cv/%dt", what, t);
+      std::snprintf(label, sizeof label, "%s/%dt", what, t);
+      double const tv = rep.time(vw_name), tc = rep.time(cv_name);
+      double const mv = rep.min_time(vw_name), mc = rep.min_time(cv_name);
       if (tv == 0 || tc == 0) continue;
-      std::printf("%-36s %9.2f %9.2f %8.3f %8.3f   <= 1.0\n", (what + T).c_str(), tv, tc, tv / tc, mv / mc);
+      std::printf("%-36s %9.2f %9.2f %8.3f %8.3f   <= 1.0\n", label, tv, tc, tv / tc, mv / mc);
     }
   return 0;
 }
