@@ -277,6 +277,24 @@ TEST(Filter, TiledEqualsWhole) {
     for (int32 x = 0; x < 83; ++x) EXPECT_NEAR(g1(x, y)[1], gch(x, y), 1e-6);
 }
 
+TEST(Filter, PlanesAreFilteredIndependently) {
+  ImageView<float> im(21, 17, 2);
+  ImageView<float> p0 = random_image(21, 17, 21), p1 = random_image(21, 17, 22);
+  for (int32 y = 0; y < 17; ++y)
+    for (int32 x = 0; x < 21; ++x) im(x, y, 0) = p0(x, y), im(x, y, 1) = p1(x, y);
+  ImageView<float> k = random_image(3, 3, 23);
+  ImageView<float> g = gaussian_filter(im, 1.3), c = convolution_filter(im, k);
+  ImageView<float> g0 = gaussian_filter(p0, 1.3), g1 = gaussian_filter(p1, 1.3);
+  ImageView<float> c0 = convolution_filter(p0, k), c1 = convolution_filter(p1, k);
+  for (int32 y = 0; y < 17; ++y)
+    for (int32 x = 0; x < 21; ++x) {
+      EXPECT_EQ(g(x, y, 0), g0(x, y));
+      EXPECT_EQ(g(x, y, 1), g1(x, y));
+      EXPECT_EQ(c(x, y, 0), c0(x, y));
+      EXPECT_EQ(c(x, y, 1), c1(x, y));
+    }
+}
+
 TEST(Filter, FilterOfACropAndOfALazyView) {
   ImageView<float> big = random_image(50, 40, 11);
   BBox2i const b(7, 5, 30, 25);
