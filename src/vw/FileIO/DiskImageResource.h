@@ -18,7 +18,8 @@ namespace vw {
 using GenericImageFormat = ImageFormat;
 
 /// An open image file. read() may be called from several threads at once (drivers whose
-/// library cannot do that serialize internally); write() is called by one thread at a time.
+/// library cannot do that serialize internally); write() is called by one thread at a time
+/// unless concurrent_writes() says otherwise.
 class DiskImageResource {
 public:
   using OpenFn = std::unique_ptr<DiskImageResource> (*)(std::string const& filename);
@@ -43,6 +44,9 @@ public:
   /// this size (BlockGrid), in any order, one call at a time. The whole image (the default)
   /// means a single write() of all of it.
   virtual Vector2i block_write_size() const { return Vector2i(cols(), rows()); }
+  /// True when write() may be called from several threads at once for different blocks
+  /// (the driver compresses outside its own lock); write_image then writes in parallel.
+  virtual bool concurrent_writes() const { return false; }
 
   /// The pixels of bbox into dst (sized bbox.width() x bbox.height() x planes()), converted
   /// to dst's format with rescaling. IOErr when the file cannot be read.

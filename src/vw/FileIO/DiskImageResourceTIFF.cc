@@ -108,6 +108,8 @@ void DiskImageResourceTIFF::write(ImageBuffer const& src, BBox2i const& bbox) {
   m_writer->write(src, bbox);
 }
 
+bool DiskImageResourceTIFF::concurrent_writes() const { return m_writer && m_writer->concurrent(); }
+
 void DiskImageResourceTIFF::flush() {
   if (m_writer) m_writer->flush();
 }

@@ -71,6 +71,8 @@ public:
   void write(ImageBuffer const& src, BBox2i const& bbox) override;
   /// Completes and commits the file once every block has been written (see above).
   void flush() override;
+  /// True for deflate-compressed integer files: their blocks are compressed in parallel.
+  bool concurrent_writes() const override;
 
   /// Forces BigTIFF (true) or lets the size decide (false, the default). ArgumentErr after
   /// the first write() or on a resource opened for reading.

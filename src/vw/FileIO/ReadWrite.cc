@@ -98,10 +98,12 @@ void copy_resource(DiskImageResource& dst, DiskImageResource const& src, Rasteri
     auto pixels = allocate(bf);
     ImageBuffer const buf = ImageBuffer::contiguous(pixels.get(), bf);
     read_region(buf, src, band, quiet);
-    for (int32 i = 0; i < grid.blocks_x(); ++i) {
-      BBox2i const b = grid.bbox(i, j);
+    auto write_block = [&](std::size_t i) {
+      BBox2i const b = grid.bbox(int32(i), j);
       dst.write(window(buf, b - band.min()), b);
-    }
+    };
+    if (dst.concurrent_writes()) parallel_for(std::size_t(grid.blocks_x()), write_block, options.num_threads);
+    else for (int32 i = 0; i < grid.blocks_x(); ++i) write_block(std::size_t(i));
     if (options.progress) options.progress->report_progress(double(j + 1) / grid.blocks_y());
   }
   dst.flush();

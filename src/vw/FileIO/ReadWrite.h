@@ -63,8 +63,10 @@ void write_image(DiskImageResource& resource, ImageViewBase<ViewT> const& view,
     }
   } else {
     std::mutex one_writer;
+    bool const concurrent = resource.concurrent_writes();
     rasterize_blocks(v, block, [&](ImageView<P> const& pixels, BBox2i const& where) {
-      std::lock_guard lock(one_writer);
+      std::unique_lock lock(one_writer, std::defer_lock);
+      if (!concurrent) lock.lock();
       resource.write(image_buffer_of(pixels), where);
     }, options);
   }

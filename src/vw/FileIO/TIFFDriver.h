@@ -92,10 +92,16 @@ public:
   void set_bigtiff(bool force);
   void write(ImageBuffer const& src, BBox2i const& bbox);
   void flush();
+  /// True when write() may run on several threads at once: deflate with no predictor or
+  /// the horizontal one, which this writer compresses itself (zlib) outside its lock, and
+  /// hands libtiff only the compressed bytes.
+  bool concurrent() const;
 
 private:
   void open_file();
   void write_block(ImageBuffer const& src, BBox2i const& bbox, uint32 bx, uint32 by);
+  void compress_block(ImageBuffer const& src, BBox2i const& bbox, uint32 bx, uint32 by);
+  void mark_written(uint32 bx, uint32 by);
   [[noreturn]] void fail(std::string const& reason);
 
   std::string m_filename;
@@ -115,6 +121,7 @@ private:
   std::size_t m_remaining = 0;
   bool m_committed = false, m_failed = false;
   std::vector<unsigned char> m_buffer;
+  std::mutex m_mutex;  // the libtiff handle and the block bookkeeping, for concurrent writes
 };
 
 } // namespace vw::tiff

@@ -11,6 +11,7 @@
 #include <tiffio.h>
 
 #include <unistd.h>
+#include <zlib.h>
 
 #include <algorithm>
 #include <cctype>
@@ -188,9 +189,92 @@ void Writer::write(ImageBuffer const& src, BBox2i const& bbox) {
     vw_throw(ArgumentErr() << "TIFF file \"" << m_filename << "\": source is " << src.cols() << "x"
                            << src.rows() << "x" << src.planes() << " for a " << bbox.width() << "x"
                            << bbox.height() << "x" << m_format.planes << " region");
+  if (concurrent()) {
+    {
+      std::lock_guard lock(m_mutex);
+      if (m_failed)
+        vw_throw(IOErr() << "Error writing TIFF file \"" << m_filename << "\": an earlier write failed");
+      if (!m_tif) open_file();
+    }
+    for (uint32 by = uint32(y0) / m_bh; by * m_bh < uint32(y1); ++by)
+      for (uint32 bx = uint32(x0) / m_bw; bx * m_bw < uint32(x1); ++bx) compress_block(src, bbox, bx, by);
+    return;
+  }
   if (!m_tif) open_file();
   for (uint32 by = uint32(y0) / m_bh; by * m_bh < uint32(y1); ++by)
     for (uint32 bx = uint32(x0) / m_bw; bx * m_bw < uint32(x1); ++bx) write_block(src, bbox, bx, by);
+}
+
+bool Writer::concurrent() const {
+  return m_compression == COMPRESSION_ADOBE_DEFLATE &&
+         (m_predictor == PREDICTOR_NONE || m_predictor == PREDICTOR_HORIZONTAL);
+}
+
+namespace {
+
+/// TIFF's horizontal predictor on one row of n values, spp interleaved samples per pixel:
+/// each value minus the one a pixel before it (modulo 2^bits, as libtiff computes it).
+template <class T> void difference_row(unsigned char* row, std::size_t n, std::size_t spp) {
+  T* v = reinterpret_cast<T*>(row);
+  for (std::size_t i = n; i-- > spp;) v[i] = T(v[i] - v[i - spp]);
+}
+
+} // namespace
+
+void Writer::compress_block(ImageBuffer const& src, BBox2i const& bbox, uint32 bx, uint32 by) {
+  int32 const bx0 = int32(bx * m_bw), by0 = int32(by * m_bh);
+  int32 const cols = std::min(int32(m_bw), m_format.cols - bx0);
+  int32 const rows = std::min(int32(m_bh), m_format.rows - by0);
+  std::size_t const sz = m_bits / 8, tplanes = m_separate ? m_samples : 1;
+  std::size_t const block_rows = m_tiled ? m_bh : uint32(rows), encoded = m_row_bytes * block_rows;
+  // The block in the file's layout (edge tiles padded with zeros), its own copy: the
+  // predictor works in place.
+  static thread_local std::vector<unsigned char> raw, packed;
+  raw.resize(m_plane_bytes * tplanes);
+  if (cols != int32(m_bw) || std::size_t(rows) != block_rows) std::fill(raw.begin(), raw.end(), 0);
+  ImageFormat f = m_format;
+  f.cols = cols;
+  f.rows = rows;
+  ImageBuffer const block(raw.data(), f, std::ptrdiff_t((m_separate ? 1 : m_samples) * sz),
+                          std::ptrdiff_t(m_row_bytes), m_separate ? std::ptrdiff_t(m_plane_bytes) : 0);
+  copy_pixels(block, crop(src, bx0 - bbox.min()(0), by0 - bbox.min()(1), cols, rows));
+  std::size_t const spp = m_separate ? 1 : m_samples, values = m_row_bytes / sz;
+  for (std::size_t p = 0; p < tplanes; ++p) {
+    unsigned char* plane = raw.data() + p * m_plane_bytes;
+    if (m_predictor == PREDICTOR_HORIZONTAL)
+      for (std::size_t r = 0; r < block_rows; ++r) {
+        unsigned char* row = plane + r * m_row_bytes;
+        switch (sz) {
+          case 1: difference_row<uint8>(row, values, spp); break;
+          case 2: difference_row<uint16>(row, values, spp); break;
+          case 4: difference_row<uint32>(row, values, spp); break;
+          default: difference_row<uint64>(row, values, spp); break;
+        }
+      }
+    uLongf size = compressBound(uLong(encoded));
+    packed.resize(size);
+    int const z = compress2(packed.data(), &size, plane, uLong(encoded), m_level < 0 ? Z_DEFAULT_COMPRESSION : m_level);
+    std::lock_guard lock(m_mutex);
+    if (m_failed)
+      vw_throw(IOErr() << "Error writing TIFF file \"" << m_filename << "\": an earlier write failed");
+    if (z != Z_OK) fail("zlib cannot compress a block");
+    uint32 const index = m_tiled ? TIFFComputeTile(m_tif, uint32(bx0), uint32(by0), 0, uint16(p))
+                                 : TIFFComputeStrip(m_tif, uint32(by0), uint16(p));
+    m_sink->clear();
+    tmsize_t const n = m_tiled ? TIFFWriteRawTile(m_tif, index, packed.data(), tmsize_t(size))
+                               : TIFFWriteRawStrip(m_tif, index, packed.data(), tmsize_t(size));
+    if (n < 0) fail(m_sink->text("cannot write a block"));
+  }
+  std::lock_guard lock(m_mutex);
+  mark_written(bx, by);
+}
+
+void Writer::mark_written(uint32 bx, uint32 by) {
+  std::size_t const i = std::size_t(by) * m_across + bx;
+  if (!m_written[i]) {
+    m_written[i] = true;
+    --m_remaining;
+  }
 }
 
 void Writer::write_block(ImageBuffer const& src, BBox2i const& bbox, uint32 bx, uint32 by) {
@@ -229,11 +313,7 @@ void Writer::write_block(ImageBuffer const& src, BBox2i const& bbox, uint32 bx, 
                                : TIFFWriteEncodedStrip(m_tif, index, plane, tmsize_t(encoded));
     if (n < 0) fail(m_sink->text("cannot encode a block"));
   }
-  std::size_t const i = std::size_t(by) * m_across + bx;
-  if (!m_written[i]) {
-    m_written[i] = true;
-    --m_remaining;
-  }
+  mark_written(bx, by);
 }
 
 void Writer::flush() {

@@ -96,6 +96,14 @@ double value_at(ImageBuffer const& b, int32 x, int32 y, int32 p, int32 c) {
 
 // Writes src through res the way write_image streams: one write() per block of
 // block_write_size(), in a shuffled order, then flush().
+ImageBuffer region(ImageBuffer const& src, BBox2i const& bb) {
+  ImageBuffer part = src;
+  part.data = static_cast<unsigned char*>(src.data) + bb.min()(0) * src.cstride + bb.min()(1) * src.rstride;
+  part.format.cols = bb.width();
+  part.format.rows = bb.height();
+  return part;
+}
+
 void write_blocks(DiskImageResource& res, ImageBuffer const& src, unsigned seed) {
   Vector2i const b = res.block_write_size();
   std::vector<BBox2i> blocks;
@@ -103,13 +111,7 @@ void write_blocks(DiskImageResource& res, ImageBuffer const& src, unsigned seed)
     for (int32 x = 0; x < res.cols(); x += b(0))
       blocks.emplace_back(x, y, std::min(b(0), res.cols() - x), std::min(b(1), res.rows() - y));
   std::shuffle(blocks.begin(), blocks.end(), std::mt19937(seed));
-  for (BBox2i const& bb : blocks) {
-    ImageBuffer part = src;
-    part.data = static_cast<unsigned char*>(src.data) + bb.min()(0) * src.cstride + bb.min()(1) * src.rstride;
-    part.format.cols = bb.width();
-    part.format.rows = bb.height();
-    res.write(part, bb);
-  }
+  for (BBox2i const& bb : blocks) res.write(region(src, bb), bb);
   res.flush();
 }
 
@@ -903,6 +905,48 @@ TEST(TIFFConcurrency, ManyThreadsReadingRegionsGetTheSamePixels) {
     EXPECT_EQ(errors.load(), 0);
     EXPECT_EQ(mismatches.load(), 0);
   }
+  fs::remove_all(dir);
+}
+
+TEST(TIFFConcurrency, DeflateBlocksAreCompressedInParallelAndDecodeExactly) {
+  fs::path const dir = make_temp_dir("p");
+  for (ChannelTypeEnum type : {VW_CHANNEL_UINT8, VW_CHANNEL_UINT16, VW_CHANNEL_INT32}) {
+    ImageFormat f{300, 200, 1, VW_PIXEL_RGB, type};
+    Raw src = noise(f, 21);
+    for (std::size_t i = 0; i < src.bytes.size(); i += 5) src.bytes[i] = 0;
+    for (bool tiled : {true, false}) {
+      std::string const file = (dir / (tiled ? "t.tif" : "s.tif")).string();
+      ImageWriteOptions opt;
+      opt.tiled = tiled;
+      opt.block_size = Vector2i(32, 16);
+      opt.compression = "deflate";
+      {
+        auto w = DiskImageResource::create(file, f, opt);
+        ASSERT_TRUE(w->concurrent_writes());
+        // Blocks from 4 threads at once, as write_image hands them over.
+        BlockGrid const grid(f.cols, f.rows, w->block_write_size());
+        std::atomic<std::size_t> next{0};
+        std::vector<std::thread> threads;
+        for (int t = 0; t < 4; ++t)
+          threads.emplace_back([&] {
+            for (std::size_t k; (k = next++) < grid.size();) {
+              BBox2i const b = grid.bbox(k);
+              w->write(region(src.buffer(), b), b);
+            }
+          });
+        for (auto& th : threads) th.join();
+        w->flush();
+      }
+      auto res = DiskImageResource::open(file);
+      Raw back(f);
+      res->read(back.buffer(), BBox2i(0, 0, f.cols, f.rows));
+      EXPECT_EQ(back.bytes, src.bytes) << channel_type_name(type) << (tiled ? " tiled" : " strips");
+    }
+  }
+  ImageFormat lzw{64, 64, 1, VW_PIXEL_GRAY, VW_CHANNEL_UINT8};
+  ImageWriteOptions opt;
+  opt.compression = "lzw";
+  EXPECT_FALSE(DiskImageResource::create((dir / "l.tif").string(), lzw, opt)->concurrent_writes());
   fs::remove_all(dir);
 }
 
