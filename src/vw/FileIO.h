@@ -8,6 +8,7 @@
 #include <vw/FileIO/DiskImageResource.h>
 #include <vw/FileIO/DiskImageResourcePNG.h>
 #include <vw/FileIO/DiskImageResourceJPEG.h>
+#include <vw/FileIO/DiskImageResourceGDAL.h>
 #include <vw/FileIO/ReadWrite.h>
 
 #endif // VW_FILEIO_H

@@ -1,5 +1,6 @@
 // The driver registry behind DiskImageResource::open and ::create.
 #include <vw/FileIO/DiskImageResource.h>
+#include <vw/FileIO/DiskImageResourceGDAL.h>
 #include <vw/FileIO/DiskImageResourceJPEG.h>
 #include <vw/FileIO/DiskImageResourcePNG.h>
 #include <vw/Core/Exception.h>
@@ -29,6 +30,9 @@ struct Registry {
 };
 
 void register_builtin(Registry& r) {
+  // GDAL first: it never lists a native driver's extension, and a native line below wins anyway.
+  for (std::string const& ext : DiskImageResourceGDAL::extensions())
+    r.drivers["." + ext] = Driver{&DiskImageResourceGDAL::construct_open, &DiskImageResourceGDAL::construct_create};
   r.drivers[".png"] = Driver{&DiskImageResourcePNG::construct_open, &DiskImageResourcePNG::construct_create};
   r.drivers[".jpg"] = r.drivers[".jpeg"] = Driver{&DiskImageResourceJPEG::construct_open, &DiskImageResourceJPEG::construct_create};
 }
