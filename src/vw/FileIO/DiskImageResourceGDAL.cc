@@ -10,6 +10,7 @@
 #include <cpl_conv.h>
 #include <cpl_error.h>
 #include <cpl_string.h>
+#include <cpl_vsi.h>
 #include <ogr_srs_api.h>
 
 #include <algorithm>
@@ -204,6 +205,29 @@ std::string upper(std::string s) {
   return s;
 }
 
+// GDAL's raw-layout drivers read past the end of a short file as zeros. For them, the files
+// of the dataset must together hold at least the pixel data, or the file is truncated.
+void check_raw_file_size(GDALDatasetH ds, std::string const& filename, char const* driver,
+                         int bands, GDALDataType type) {
+  static char const* const raw[] = {"PNM", "ENVI", "EHdr", "GenBin", "ISCE", "BT", "MFF", "PAux",
+                                    "LAN", "SRTMHGT", "GTX", "KRO", "ROI_PAC", "RRASTER", "SAGA",
+                                    "RST", "GSBG", "GS7BG", "ISIS2"};
+  if (std::none_of(std::begin(raw), std::end(raw), [&](char const* d) { return std::strcmp(d, driver) == 0; }))
+    return;
+  uint64 const need = uint64(GDALGetRasterXSize(ds)) * uint64(GDALGetRasterYSize(ds)) * uint64(bands) *
+                      uint64(GDALGetDataTypeSizeBytes(type));
+  uint64 have = 0;
+  char** files = GDALGetFileList(ds);
+  for (char** f = files; f && *f; ++f) {
+    VSIStatBufL st;
+    if (VSIStatL(*f, &st) == 0) have += uint64(st.st_size);
+  }
+  CSLDestroy(files);
+  if (have < need)
+    vw_throw(IOErr() << "GDAL file \"" << filename << "\" is truncated: its " << driver
+                     << " raster needs " << need << " bytes, the file has " << have);
+}
+
 bool check_bbox(BBox2i const& bbox, int32 cols, int32 rows) {
   return bbox.min()(0) >= 0 && bbox.min()(1) >= 0 && bbox.width() >= 0 && bbox.height() >= 0 &&
          bbox.max()(0) <= cols && bbox.max()(1) <= rows;
@@ -378,6 +402,7 @@ DiskImageResourceGDAL::DiskImageResourceGDAL(std::string const& filename)
                      << GDALGetDataTypeName(type)
                      << (GDALDataTypeIsComplex(type) ? " (complex data)" : ""));
   m_impl->type = type;
+  check_raw_file_size(ds, filename, m_driver_name.c_str(), bands, type);
 
   auto is_alpha = [&](int b) {
     return GDALGetRasterColorInterpretation(GDALGetRasterBand(ds, b)) == GCI_AlphaBand;
