@@ -8,7 +8,7 @@ find_package(GDAL CONFIG REQUIRED)
 vw_add_module(FileIO DEPENDS Image
   PRIVATE_LIBRARIES PNG::PNG JPEG::JPEG TIFF::TIFF OpenEXR::OpenEXR GDAL::GDAL)
 # Tests that make their fixtures with the format libraries directly.
-foreach(pair "TestPNG;PNG::PNG" "TestTIFF;TIFF::TIFF" "TestOpenEXR;OpenEXR::OpenEXR" "TestGDAL;GDAL::GDAL")
+foreach(pair "TestPNG;PNG::PNG" "TestTIFF;TIFF::TIFF" "TestOpenEXR;OpenEXR::OpenEXR" "TestGDAL;GDAL::GDAL" "TestRealFiles;GDAL::GDAL")
   list(GET pair 0 test)
   list(GET pair 1 lib)
   if(TARGET vwFileIO_${test})
