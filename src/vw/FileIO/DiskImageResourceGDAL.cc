@@ -573,6 +573,11 @@ DiskImageResourceGDAL::~DiskImageResourceGDAL() {
   }
 }
 
+int DiskImageResourceGDAL::open_handles() const {
+  std::lock_guard lock(m_impl->mutex);
+  return m_impl->open_handles;
+}
+
 Vector2i DiskImageResourceGDAL::native_block_size() const { return m_impl->block; }
 
 Vector2i DiskImageResourceGDAL::block_write_size() const {

@@ -88,6 +88,8 @@ public:
   /// place. Before that, does nothing.
   void flush() override;
 
+  /// How many GDAL dataset handles the resource has open for reading (1..max_handles).
+  int open_handles() const;
   /// The GDAL driver's short name ("GTiff", "PNG", ...).
   std::string const& gdal_driver_name() const { return m_driver_name; }
   GdalGeoInfo const& geo_info() const { return m_geo; }

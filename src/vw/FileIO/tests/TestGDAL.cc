@@ -512,7 +512,10 @@ TEST_F(GDALTest, GeoreferencingIsWritten) {
   EXPECT_THROW(back.set_geo_info(geo), ArgumentErr);
 }
 
-TEST_F(GDALTest, ConcurrentReadsAgreeWithOneRead) {
+// Also run under ThreadSanitizer (the suite name ends in Concurrency).
+class GDALConcurrency : public GDALTest {};
+
+TEST_F(GDALConcurrency, ConcurrentReadsAgreeWithOneRead) {
   char const* tiled[] = {"TILED=YES", "BLOCKXSIZE=64", "BLOCKYSIZE=64", "COMPRESS=DEFLATE", nullptr};
   make_tiff(path("big.tif"), 700, 500, 3, GDT_UInt16, 0, tiled);
   DiskImageResourceGDAL res(path("big.tif"));
@@ -534,6 +537,9 @@ TEST_F(GDALTest, ConcurrentReadsAgreeWithOneRead) {
     });
   for (auto& th : threads) th.join();
   EXPECT_EQ(mismatches.load(), 0);
+  EXPECT_GE(res.open_handles(), 1);
+  EXPECT_LE(res.open_handles(), DiskImageResourceGDAL::max_handles);
+  std::printf("%d GDAL handles served 8 threads\n", res.open_handles());
   EXPECT_EQ(whole(699, 499)[2], fixture_value(699, 499, 2, GDT_UInt16));
 }
 

@@ -15,22 +15,26 @@
 #include <algorithm>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <filesystem>
 #include <optional>
 #include <sstream>
 #include <string>
 #include <vector>
 
+#include <unistd.h>
+
 using namespace vw;
 namespace fs = std::filesystem;
 
 namespace {
 
-// A decoded image as 16-bit values, channel-interleaved.
+// A decoded image, channel-interleaved (doubles hold every channel type's values exactly,
+// but 64-bit integers).
 struct Pixels {
   int cols = 0, rows = 0, channels = 0;
-  std::vector<uint16> v;
-  uint16 at(int x, int y, int c) const { return v[(std::size_t(y) * cols + x) * channels + c]; }
+  std::vector<double> v;
+  double at(int x, int y, int c) const { return v[(std::size_t(y) * cols + x) * channels + c]; }
 };
 
 // The PNG and JPEG files of the real-image folders, sorted.
@@ -66,10 +70,10 @@ std::optional<Pixels> gdal_reference(std::string const& file) {
   p.rows = GDALGetRasterYSize(ds);
   int const bands = GDALGetRasterCount(ds);
   std::size_t const n = std::size_t(p.cols) * std::size_t(p.rows);
-  std::vector<std::vector<uint16>> band(std::size_t(bands), std::vector<uint16>(n, 0));
+  std::vector<std::vector<double>> band(std::size_t(bands), std::vector<double>(n, 0.0));
   for (int b = 0; b < bands; ++b)
     if (GDALRasterIO(GDALGetRasterBand(ds, b + 1), GF_Read, 0, 0, p.cols, p.rows, band[b].data(), p.cols,
-                     p.rows, GDT_UInt16, 0, 0) != CE_None)
+                     p.rows, GDT_Float64, 0, 0) != CE_None)
       return std::nullopt;
   GDALRasterBandH b1 = GDALGetRasterBand(ds, 1);
   GDALColorTableH ct = GDALGetRasterColorTable(b1);
@@ -79,9 +83,9 @@ std::optional<Pixels> gdal_reference(std::string const& file) {
     p.channels = opaque ? 3 : 4;
     p.v.resize(n * std::size_t(p.channels));
     for (std::size_t i = 0; i < n; ++i) {
-      GDALColorEntry const* e = GDALGetColorEntry(ct, band[0][i]);
+      GDALColorEntry const* e = GDALGetColorEntry(ct, int(band[0][i]));
       short const c[4] = {e->c1, e->c2, e->c3, e->c4};
-      for (int k = 0; k < p.channels; ++k) p.v[i * p.channels + k] = uint16(c[k]);
+      for (int k = 0; k < p.channels; ++k) p.v[i * p.channels + k] = c[k];
     }
     return p;
   }
@@ -99,13 +103,13 @@ std::optional<Pixels> gdal_reference(std::string const& file) {
   }
   p.channels = bands + (tRNS ? 1 : 0);
   p.v.resize(n * std::size_t(p.channels));
-  uint16 const opaque = GDALGetRasterDataType(b1) == GDT_UInt16 ? 65535 : 255;
+  double const opaque = GDALGetRasterDataType(b1) == GDT_UInt16 ? 65535 : 255;
   for (std::size_t i = 0; i < n; ++i) {
     bool transparent = tRNS;
     for (int b = 0; b < bands; ++b) {
-      uint16 v = band[b][i];
-      transparent = transparent && double(v) == key[b];
-      if (bits > 0 && bits < 8) v = uint16(v * 255 / ((1 << bits) - 1));
+      double v = band[b][i];
+      transparent = transparent && v == key[b];
+      if (bits > 0 && bits < 8) v = v * 255 / ((1 << bits) - 1);
       p.v[i * p.channels + b] = v;
     }
     if (tRNS) p.v[i * p.channels + bands] = transparent ? 0 : opaque;
@@ -113,27 +117,45 @@ std::optional<Pixels> gdal_reference(std::string const& file) {
   return p;
 }
 
-// The whole of resource in its own format, as 16-bit values.
+// Channel value i of raw data of type t.
+double value_at(std::vector<unsigned char> const& raw, ChannelTypeEnum t, std::size_t i) {
+  auto get = [&](auto zero) {
+    decltype(zero) x;
+    std::memcpy(&x, raw.data() + i * sizeof(x), sizeof(x));
+    return double(x);
+  };
+  switch (t) {
+    case VW_CHANNEL_INT8: return get(int8());
+    case VW_CHANNEL_UINT8: return get(uint8());
+    case VW_CHANNEL_INT16: return get(int16());
+    case VW_CHANNEL_UINT16: return get(uint16());
+    case VW_CHANNEL_INT32: return get(int32());
+    case VW_CHANNEL_UINT32: return get(uint32());
+    case VW_CHANNEL_INT64: return get(int64());
+    case VW_CHANNEL_UINT64: return get(uint64());
+    case VW_CHANNEL_FLOAT32: return get(float());
+    case VW_CHANNEL_FLOAT64: return get(double());
+    default: return 0;
+  }
+}
+
+// The whole of resource in its own format.
 Pixels read_resource(DiskImageResource const& res) {
   Pixels p;
   p.cols = res.cols();
   p.rows = res.rows();
   p.channels = num_channels(res.pixel_format()) * res.planes();
-  ImageFormat f = res.format();
-  f.channel_type = VW_CHANNEL_UINT16;
-  f.pixel_format = res.pixel_format();
   // Read without rescaling: into the file's type, then widen.
   std::vector<unsigned char> raw(std::size_t(p.cols) * p.rows * p.channels * channel_size(res.channel_type()));
   res.read(ImageBuffer::contiguous(raw.data(), res.format()), BBox2i(0, 0, p.cols, p.rows));
   p.v.resize(std::size_t(p.cols) * p.rows * p.channels);
-  for (std::size_t i = 0; i < p.v.size(); ++i)
-    p.v[i] = res.channel_type() == VW_CHANNEL_UINT16 ? reinterpret_cast<uint16 const*>(raw.data())[i] : raw[i];
+  for (std::size_t i = 0; i < p.v.size(); ++i) p.v[i] = value_at(raw, res.channel_type(), i);
   return p;
 }
 
 // The largest channel difference and the number of differing channel values.
 struct Difference {
-  int max = 0;
+  double max = 0;
   std::size_t count = 0;
 };
 Difference compare(Pixels const& a, Pixels const& b, int channels) {
@@ -141,7 +163,7 @@ Difference compare(Pixels const& a, Pixels const& b, int channels) {
   for (int y = 0; y < a.rows; ++y)
     for (int x = 0; x < a.cols; ++x)
       for (int c = 0; c < channels; ++c) {
-        int const diff = std::abs(int(a.at(x, y, c)) - int(b.at(x, y, c)));
+        double const diff = std::abs(a.at(x, y, c) - b.at(x, y, c));
         d.max = std::max(d.max, diff);
         d.count += diff != 0;
       }
@@ -149,8 +171,8 @@ Difference compare(Pixels const& a, Pixels const& b, int channels) {
 }
 
 // Every file: our native driver against GDAL's reading; returns the largest difference.
-int compare_native_with_gdal(std::vector<std::string> const& files, std::size_t* compared) {
-  int worst = 0;
+double compare_native_with_gdal(std::vector<std::string> const& files, std::size_t* compared) {
+  double worst = 0;
   *compared = 0;
   for (auto const& file : files) {
     auto ref = gdal_reference(file);
@@ -173,7 +195,7 @@ int compare_native_with_gdal(std::vector<std::string> const& files, std::size_t*
     EXPECT_EQ(ours.channels, ref->channels) << file;
     if (ours.cols != ref->cols || ours.rows != ref->rows || ours.channels != ref->channels) continue;
     Difference const d = compare(ours, *ref, ours.channels);
-    if (d.max) std::printf("  %s: max difference %d in %zu values\n", file.c_str(), d.max, d.count);
+    if (d.max) std::printf("  %s: max difference %g in %zu values\n", file.c_str(), d.max, d.count);
     worst = std::max(worst, d.max);
     ++*compared;
   }
@@ -208,7 +230,7 @@ void compare_gdal_driver_with_native(std::vector<std::string> const& files, std:
     }
     Pixels gs = g;
     if (bits > 0 && bits < 8)
-      for (auto& v : gs.v) v = uint16(v * 255 / ((1 << bits) - 1));
+      for (auto& v : gs.v) v = v * 255 / ((1 << bits) - 1);
     bool const same_layout = g.channels == a.channels && gd.channel_type() == native->channel_type();
     bool const alpha_from_nodata = g.channels + 1 == a.channels && pixel_format_has_alpha(native->pixel_format());
     ASSERT_TRUE(same_layout || alpha_from_nodata) << file << ": GDAL driver gives "
@@ -228,8 +250,8 @@ TEST(RealFiles, PNGMatchesGDALExactly) {
   auto const files = real_files({".png"});
   ASSERT_GE(files.size(), 20u);
   std::size_t compared = 0;
-  int const worst = compare_native_with_gdal(files, &compared);
-  std::printf("PNG: %zu of %zu files compared with GDAL, largest difference %d\n", compared, files.size(), worst);
+  double const worst = compare_native_with_gdal(files, &compared);
+  std::printf("PNG: %zu of %zu files compared with GDAL, largest difference %g\n", compared, files.size(), worst);
   EXPECT_EQ(worst, 0);
   EXPECT_GE(compared, files.size() - 2);
 }
@@ -242,8 +264,8 @@ TEST(RealFiles, JPEGMatchesGDALExactly) {
   auto const files = real_files({".jpg", ".jpeg"});
   ASSERT_GE(files.size(), 20u);
   std::size_t compared = 0;
-  int const worst = compare_native_with_gdal(files, &compared);
-  std::printf("JPEG: %zu of %zu files compared with GDAL, largest difference %d\n", compared, files.size(), worst);
+  double const worst = compare_native_with_gdal(files, &compared);
+  std::printf("JPEG: %zu of %zu files compared with GDAL, largest difference %g\n", compared, files.size(), worst);
   EXPECT_EQ(worst, 0);
   EXPECT_GE(compared, files.size() - 2);
 }
@@ -256,4 +278,40 @@ TEST(RealFiles, GDALDriverMatchesNativeDrivers) {
   compare_gdal_driver_with_native(files, &compared);
   std::printf("GDAL driver vs native: %zu of %zu files\n", compared, files.size());
   EXPECT_GE(compared, files.size() - 4);
+}
+
+// TIFF files made by other software: skimage's *.tif, and gdal_translate's tiled, deflated
+// conversions of the 8- and 16-bit PNGs (palettes and 1/2/4-bit files left out: how those
+// come out of a TIFF is the TIFF driver's own business), read by the native TIFF driver and
+// compared with GDAL's reading.
+TEST(RealFiles, TIFFMatchesGDALExactly) {
+  if (!have_test_data()) GTEST_SKIP() << "no real images in " << VW_TEST_DATA_DIR << " (run the setup script)";
+  if (!DiskImageResource::has_file_type(".tif")) GTEST_SKIP() << "no native TIFF driver registered";
+  if (std::system("command -v gdal_translate >/dev/null 2>&1") != 0) GTEST_SKIP() << "gdal_translate is not installed";
+  GDALAllRegister();
+  std::vector<std::string> files = real_files({".tif", ".tiff"});
+  fs::path const dir = fs::temp_directory_path() / ("vw_realtiff_" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  for (auto const& png : real_files({".png"})) {
+    CPLPushErrorHandler(CPLQuietErrorHandler);
+    GDALDatasetH ds = GDALOpen(png.c_str(), GA_ReadOnly);
+    bool plain = ds && !GDALGetRasterColorTable(GDALGetRasterBand(ds, 1)) &&
+                 !GDALGetMetadataItem(GDALGetRasterBand(ds, 1), "NBITS", "IMAGE_STRUCTURE");
+    int has_nodata = 0;
+    if (ds) GDALGetRasterNoDataValue(GDALGetRasterBand(ds, 1), &has_nodata);
+    plain = plain && !has_nodata;
+    if (ds) GDALClose(ds);
+    CPLPopErrorHandler();
+    if (!plain) continue;
+    std::string const out = (dir / (fs::path(png).stem().string() + ".tif")).string();
+    ASSERT_EQ(std::system(("gdal_translate -q -co TILED=YES -co COMPRESS=DEFLATE \"" + png + "\" \"" + out +
+                           "\" >/dev/null 2>&1").c_str()), 0) << png;
+    files.push_back(out);
+  }
+  std::size_t compared = 0;
+  double const worst = compare_native_with_gdal(files, &compared);
+  std::printf("TIFF: %zu of %zu files compared with GDAL, largest difference %g\n", compared, files.size(), worst);
+  fs::remove_all(dir);
+  EXPECT_EQ(worst, 0);
+  EXPECT_GE(compared, files.size() - 2);
 }
