@@ -248,6 +248,13 @@ TEST_F(GDALTest, RegistryGivesGDALOnlyExtensionsNativeDriversDoNotOwn) {
   EXPECT_EQ(forced.gdal_driver_name(), "PNG");
   EXPECT_TRUE(DiskImageResourceGDAL::supports(path("x.png")));
 
+  // A .tif goes to the native TIFF driver when there is one; GDAL reads it when forced.
+  make_tiff(path("n.tif"), 6, 4, 1, GDT_Int16);
+  auto tif = DiskImageResourceGDAL::open_any(path("n.tif"));
+  EXPECT_EQ(dynamic_cast<DiskImageResourceGDAL*>(tif.get()) == nullptr, DiskImageResource::has_file_type(".tif"));
+  EXPECT_EQ(tif->channel_type(), VW_CHANNEL_INT16);
+  EXPECT_EQ(DiskImageResourceGDAL(path("n.tif")).gdal_driver_name(), "GTiff");
+
   // A file without extension: the registry has no driver, open_any finds GDAL.
   make_tiff(path("noext"), 5, 4, 1, GDT_Byte);
   EXPECT_THROW(DiskImageResource::open(path("noext")), IOErr);
