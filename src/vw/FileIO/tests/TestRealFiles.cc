@@ -17,6 +17,8 @@
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
+#include <iterator>
+#include <fstream>
 #include <optional>
 #include <sstream>
 #include <string>
@@ -304,8 +306,13 @@ TEST(RealFiles, TIFFMatchesGDALExactly) {
     CPLPopErrorHandler();
     if (!plain) continue;
     std::string const out = (dir / (fs::path(png).stem().string() + ".tif")).string();
-    ASSERT_EQ(std::system(("gdal_translate -q -co TILED=YES -co COMPRESS=DEFLATE \"" + png + "\" \"" + out +
-                           "\" >/dev/null 2>&1").c_str()), 0) << png;
+    std::string const log = (dir / "gdal_translate.log").string();
+    if (std::system(("gdal_translate -q -co TILED=YES -co COMPRESS=DEFLATE \"" + png + "\" \"" + out + "\" >\"" +
+                     log + "\" 2>&1").c_str()) != 0) {
+      std::ifstream in(log);
+      std::string const message((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+      FAIL() << "gdal_translate failed on " << png << ": " << message;
+    }
     files.push_back(out);
   }
   std::size_t compared = 0;
@@ -314,4 +321,58 @@ TEST(RealFiles, TIFFMatchesGDALExactly) {
   fs::remove_all(dir);
   EXPECT_EQ(worst, 0);
   EXPECT_GE(compared, files.size() - 2);
+}
+
+// Formats only GDAL reads here (skimage's FITS and GIF files), read by our GDAL driver and
+// compared with libvips' reading (cfitsio, its own GIF decoder): the FITS values raw, the
+// GIF's first frame as the RGBA PNG vips makes of it (colors compared where not transparent).
+TEST(RealFiles, GDALOnlyFormatsMatchVips) {
+  fs::path const skimage = fs::path(VW_TEST_DATA_DIR) / "skimage";
+  if (!fs::is_directory(skimage)) GTEST_SKIP() << "no real images in " << skimage << " (run the setup script)";
+  if (std::system("command -v vips >/dev/null 2>&1") != 0) GTEST_SKIP() << "vips is not installed";
+  fs::path const dir = fs::temp_directory_path() / ("vw_realvips_" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  std::size_t compared = 0;
+
+  std::string const fits = (skimage / "simple.fits").string();
+  if (fs::exists(fits)) {
+    std::string const raw = (dir / "simple.raw").string();
+    ASSERT_EQ(std::system(("vips rawsave \"" + fits + "\" \"" + raw + "\" >/dev/null 2>&1").c_str()), 0);
+    DiskImageResourceGDAL res(fits);
+    EXPECT_EQ(res.gdal_driver_name(), "FITS");
+    ASSERT_EQ(res.channel_type(), VW_CHANNEL_INT16);
+    ImageView<int16> img;
+    read_image(img, res);
+    std::vector<int16> peer(std::size_t(img.cols()) * img.rows());
+    ASSERT_EQ(fs::file_size(raw), peer.size() * sizeof(int16));
+    std::ifstream(raw, std::ios::binary).read(reinterpret_cast<char*>(peer.data()), std::streamsize(fs::file_size(raw)));
+    std::size_t differ = 0;
+    for (int y = 0; y < img.rows(); ++y)
+      for (int x = 0; x < img.cols(); ++x) differ += img(x, y) != peer[std::size_t(y) * img.cols() + x];
+    EXPECT_EQ(differ, 0u) << fits;
+    ++compared;
+  }
+
+  for (auto const& entry : fs::directory_iterator(skimage)) {
+    if (entry.path().extension() != ".gif") continue;
+    std::string const gif = entry.path().string();
+    std::string const png = (dir / (entry.path().stem().string() + ".png")).string();
+    ASSERT_EQ(std::system(("vips copy \"" + gif + "\" \"" + png + "\" >/dev/null 2>&1").c_str()), 0);
+    ImageView<PixelRGBA<uint8>> ours, peer;
+    read_image(ours, *DiskImageResource::open(gif));  // .gif is GDAL's
+    read_image(peer, png);
+    ASSERT_EQ(ours.cols(), peer.cols()) << gif;
+    ASSERT_EQ(ours.rows(), peer.rows()) << gif;
+    std::size_t differ = 0;
+    for (int y = 0; y < ours.rows(); ++y)
+      for (int x = 0; x < ours.cols(); ++x) {
+        PixelRGBA<uint8> const a = ours(x, y), b = peer(x, y);
+        differ += a.a() != b.a() || (b.a() != 0 && (a.r() != b.r() || a.g() != b.g() || a.b() != b.b()));
+      }
+    EXPECT_EQ(differ, 0u) << gif;
+    ++compared;
+  }
+  fs::remove_all(dir);
+  std::printf("GDAL-only formats: %zu files compared with vips\n", compared);
+  EXPECT_GE(compared, 1u);
 }
