@@ -13,7 +13,8 @@
 // exr, img stay theirs) and whose GDAL driver is present at run time (extensions()). To read
 // any file through GDAL regardless of its extension (a .tif, or a file with none), construct
 // DiskImageResourceGDAL directly, or call open_any(), which uses the registry's driver when
-// the extension has one and GDAL otherwise.
+// the extension has one and GDAL otherwise. Listing the present drivers registers all of
+// GDAL's (GDALAllRegister, about 0.1 s once per process, at the registry's first use).
 //
 // read() may run in several threads at once: GDAL datasets are not thread-safe, so the
 // resource keeps a small pool of dataset handles on the file and each read borrows one.
