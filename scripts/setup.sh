@@ -18,11 +18,12 @@ packages=(
   libpng-dev libjpeg62-turbo-dev        # PNG and JPEG files (FileIO)
   libtiff-dev libopenexr-dev libgdal-dev  # TIFF, OpenEXR, GDAL files (FileIO)
   gdal-bin                              # gdal_translate: peer the FileIO tests compare with
+  libopencv-dev                         # OpenCV: peer the Test*OpenCV.cc comparisons run against
   libboost-program-options-dev          # command-line tools
   clang libclang-rt-14-dev              # libFuzzer and sanitizer runtimes
 )
-# Peers that only the benchmarks compare against (never linked into the library).
-bench_packages=(libopencv-dev libvips-dev libvips-tools)
+# Peers only the benchmarks compare against (never linked into the library).
+bench_packages=(libvips-dev libvips-tools)
 
 sudo_cmd=""
 [ "$(id -u)" -ne 0 ] && sudo_cmd=sudo
@@ -46,11 +47,12 @@ fetch_test_data() {
   [ -f "$dir/.complete" ] && return 0
   echo "== fetching test images from Debian packages into $dir"
   rm -rf "$dir" && mkdir -p "$dir/deb"
-  (cd "$dir/deb" && apt-get download -qq opencv-doc python3-skimage 2>/dev/null ||
-     { $sudo_cmd apt-get update -qq && apt-get download -qq opencv-doc python3-skimage; })
+  (cd "$dir/deb" && apt-get download -qq opencv-doc python3-skimage blender-data 2>/dev/null ||
+     { $sudo_cmd apt-get update -qq && apt-get download -qq opencv-doc python3-skimage blender-data; })
   for deb in "$dir"/deb/*.deb; do dpkg -x "$deb" "$dir/unpacked"; done
   mv "$dir/unpacked/usr/share/doc/opencv-doc/examples/data" "$dir/opencv"
   mv "$(find "$dir/unpacked" -type d -path '*skimage/data' | head -1)" "$dir/skimage"
+  mv "$dir/unpacked/usr/share/blender/datafiles/studiolights" "$dir/blender"   # float EXR
   rm -rf "$dir/deb" "$dir/unpacked"
   touch "$dir/.complete"
 }
