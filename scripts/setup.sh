@@ -15,6 +15,7 @@ packages=(
   libgtest-dev libgmock-dev             # GoogleTest (tests)
   libbenchmark-dev libeigen3-dev        # Google Benchmark, Eigen (benchmark peer only)
   liblapack-dev libopenblas-dev         # LAPACK on OpenBLAS (Math/LinearAlgebra)
+  libfftw3-dev                          # FFTW3, float and double (Image/FFT)
   libpng-dev libjpeg62-turbo-dev        # PNG and JPEG files (FileIO)
   libtiff-dev libopenexr-dev libgdal-dev  # TIFF, OpenEXR, GDAL files (FileIO)
   gdal-bin                              # gdal_translate: peer the FileIO tests compare with

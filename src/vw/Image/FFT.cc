@@ -1,0 +1,342 @@
+// The FFTW side of <vw/Image/FFT.h>: a process-wide cache of plans (made under one mutex,
+// FFTW's planner not being thread-safe; executed concurrently through FFTW's new-array
+// execute functions, which are), the raw transforms, and overlap-save convolution.
+#include <vw/Image/FFT.h>
+
+#include <fftw3.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <cstring>
+#include <limits>
+#include <map>
+#include <mutex>
+#include <new>
+#include <tuple>
+#include <vector>
+
+namespace vw {
+
+int32 fft_good_size(int32 n) {
+  if (n <= 1) return 1;
+  int64 best = std::numeric_limits<int64>::max();
+  for (int64 a = 1; a < best; a *= 2)
+    for (int64 b = a; b < best; b *= 3)
+      for (int64 c = b; c < best; c *= 5)
+        for (int64 d = c; d < best; d *= 7)
+          if (d >= n) {
+            best = d;
+            break;
+          }
+  if (best > std::numeric_limits<int32>::max())
+    vw_throw(ArgumentErr() << "fft_good_size: no 7-smooth 32-bit length reaches " << n);
+  return int32(best);
+}
+
+namespace detail {
+namespace {
+
+// ---- FFTW in float and double behind one interface ------------------------------------
+
+template <class T> struct Fftw;
+template <> struct Fftw<float> {
+  using plan = fftwf_plan;
+  using cpx = fftwf_complex;
+  static plan c2c(int r, int c, cpx* in, cpx* out, int sign, unsigned f) { return fftwf_plan_dft_2d(r, c, in, out, sign, f); }
+  static plan r2c(int r, int c, float* in, cpx* out, unsigned f) { return fftwf_plan_dft_r2c_2d(r, c, in, out, f); }
+  static plan c2r(int r, int c, cpx* in, float* out, unsigned f) { return fftwf_plan_dft_c2r_2d(r, c, in, out, f); }
+  static void run(plan p, cpx* in, cpx* out) { fftwf_execute_dft(p, in, out); }
+  static void run(plan p, float* in, cpx* out) { fftwf_execute_dft_r2c(p, in, out); }
+  static void run(plan p, cpx* in, float* out) { fftwf_execute_dft_c2r(p, in, out); }
+  static void destroy(plan p) { fftwf_destroy_plan(p); }
+  static bool aligned(void const* p) { return fftwf_alignment_of(static_cast<float*>(const_cast<void*>(p))) == 0; }
+};
+template <> struct Fftw<double> {
+  using plan = fftw_plan;
+  using cpx = fftw_complex;
+  static plan c2c(int r, int c, cpx* in, cpx* out, int sign, unsigned f) { return fftw_plan_dft_2d(r, c, in, out, sign, f); }
+  static plan r2c(int r, int c, double* in, cpx* out, unsigned f) { return fftw_plan_dft_r2c_2d(r, c, in, out, f); }
+  static plan c2r(int r, int c, cpx* in, double* out, unsigned f) { return fftw_plan_dft_c2r_2d(r, c, in, out, f); }
+  static void run(plan p, cpx* in, cpx* out) { fftw_execute_dft(p, in, out); }
+  static void run(plan p, double* in, cpx* out) { fftw_execute_dft_r2c(p, in, out); }
+  static void run(plan p, cpx* in, double* out) { fftw_execute_dft_c2r(p, in, out); }
+  static void destroy(plan p) { fftw_destroy_plan(p); }
+  static bool aligned(void const* p) { return fftw_alignment_of(static_cast<double*>(const_cast<void*>(p))) == 0; }
+};
+
+template <class T> typename Fftw<T>::cpx* as_fftw(std::complex<T>* p) {
+  return reinterpret_cast<typename Fftw<T>::cpx*>(p);  // same layout, guaranteed by both
+}
+
+/// The one lock around FFTW's planner (and plan destruction), for both precisions.
+std::mutex& planner_mutex() {
+  static std::mutex mutex;
+  return mutex;
+}
+
+/// 64-byte aligned memory (aligned for every SIMD width FFTW uses).
+template <class T> struct AlignedArray {
+  T* data = nullptr;
+  std::size_t size = 0;
+  AlignedArray() = default;
+  explicit AlignedArray(std::size_t n) { resize(n); }
+  AlignedArray(AlignedArray const&) = delete;
+  AlignedArray& operator=(AlignedArray const&) = delete;
+  ~AlignedArray() { release(); }
+  void resize(std::size_t n) {  // grows only; contents are not kept
+    if (n <= size) return;
+    release();
+    data = static_cast<T*>(::operator new(n * sizeof(T), std::align_val_t(64)));
+    size = n;
+  }
+  void release() {
+    if (data) ::operator delete(data, std::align_val_t(64));
+    data = nullptr;
+    size = 0;
+  }
+};
+
+enum class Kind : int { forward, backward, r2c, c2r };
+
+/// A plan, destroyed under the planner lock when its last user lets go.
+template <class T> struct Plan {
+  typename Fftw<T>::plan plan;
+  explicit Plan(typename Fftw<T>::plan p) : plan(p) {}
+  Plan(Plan const&) = delete;
+  Plan& operator=(Plan const&) = delete;
+  ~Plan() {
+    std::lock_guard<std::mutex> lock(planner_mutex());
+    Fftw<T>::destroy(plan);
+  }
+};
+
+/// The cached plan for a transform of kind over cols x rows, made for arrays of the given
+/// alignment (FFTW's new-array execute needs the alignment the plan was made for). The
+/// planning arrays are scratch: FFTW_ESTIMATE does not touch them.
+template <class T> std::shared_ptr<Plan<T>> plan_for(Kind kind, int32 cols, int32 rows, bool aligned) {
+  using Key = std::tuple<int, int32, int32, bool>;
+  static auto& cache = *new std::map<Key, std::shared_ptr<Plan<T>>>();  // never destroyed: plans
+                                                                        // may run until exit
+  constexpr std::size_t max_plans = 64;
+  Key const key(int(kind), cols, rows, aligned);
+  std::shared_ptr<Plan<T>> evicted;  // destroyed after the lock is released
+  std::unique_lock<std::mutex> lock(planner_mutex());
+  if (auto it = cache.find(key); it != cache.end()) return it->second;
+  std::size_t const n = std::size_t(cols) * std::size_t(rows);
+  std::size_t const half = std::size_t(cols / 2 + 1) * std::size_t(rows);
+  AlignedArray<std::complex<T>> a(std::max(n, half) + 1), b(std::max(n, half) + 1);
+  unsigned const flags = FFTW_ESTIMATE | (aligned ? 0u : FFTW_UNALIGNED);
+  // Unaligned plans are made on arrays offset by one real value, so FFTW sees what it gets.
+  T* const ra = reinterpret_cast<T*>(a.data) + (aligned ? 0 : 1);
+  T* const rb = reinterpret_cast<T*>(b.data) + (aligned ? 0 : 1);
+  auto* const ca = reinterpret_cast<typename Fftw<T>::cpx*>(ra);
+  auto* const cb = reinterpret_cast<typename Fftw<T>::cpx*>(rb);
+  typename Fftw<T>::plan plan = nullptr;
+  switch (kind) {
+    case Kind::forward: plan = Fftw<T>::c2c(rows, cols, ca, cb, FFTW_FORWARD, flags); break;
+    case Kind::backward: plan = Fftw<T>::c2c(rows, cols, ca, cb, FFTW_BACKWARD, flags); break;
+    case Kind::r2c: plan = Fftw<T>::r2c(rows, cols, ra, cb, flags); break;
+    case Kind::c2r: plan = Fftw<T>::c2r(rows, cols, ca, rb, flags | FFTW_DESTROY_INPUT); break;
+  }
+  if (!plan) vw_throw(LogicErr() << "FFTW could not plan a " << cols << "x" << rows << " transform");
+  if (cache.size() >= max_plans) {
+    evicted = std::move(cache.begin()->second);
+    cache.erase(cache.begin());
+  }
+  auto made = std::make_shared<Plan<T>>(plan);
+  cache.emplace(key, made);
+  lock.unlock();
+  return made;
+}
+
+template <class T> void check_size(char const* what, int32 cols, int32 rows) {
+  if (cols < 1 || rows < 1) vw_throw(ArgumentErr() << what << ": empty " << cols << "x" << rows << " transform");
+}
+
+// ---- Overlap-save convolution -------------------------------------------------------------
+
+/// Per-thread FFT work arrays (aligned, grown as needed, kept between tiles).
+template <class T> struct Workspace {
+  AlignedArray<T> real;
+  AlignedArray<std::complex<T>> spectrum;
+  static Workspace& get() {
+    static thread_local Workspace workspace;
+    return workspace;
+  }
+};
+
+/// Relative cost of the FFT work per value of a block beyond the log2 term: the copies in
+/// and out, the zero padding and the product with the kernel spectrum.
+constexpr double block_overhead = 3.0;
+
+/// Block sizes of the FFTs (per dimension) to try for an output of `out` values and a kernel
+/// of `k`: about 15% apart, from just above the kernel to one block for the whole output.
+std::vector<int32> block_candidates(int32 out, int32 k) {
+  int32 const whole = fft_good_size(out + k - 1);
+  int32 const cap = std::max(fft_good_size(2 * k), int32(8192));
+  std::vector<int32> c;
+  for (double m = k + 1; m < whole && m <= cap; m *= 1.15) c.push_back(fft_good_size(int32(m)));
+  if (whole <= cap || c.empty()) c.push_back(std::min(whole, std::max(cap, fft_good_size(k + 1))));
+  std::sort(c.begin(), c.end());
+  c.erase(std::unique(c.begin(), c.end()), c.end());
+  return c;
+}
+
+struct BlockChoice {
+  int32 nx = 0, ny = 0;
+  double cost = 0;  // in units of "one value through one log2 stage"
+};
+
+/// The FFT block size that minimizes the work of convolving out_cols x out_rows outputs.
+BlockChoice choose_blocks(int32 out_cols, int32 out_rows, int32 kc, int32 kr) {
+  BlockChoice best;
+  best.cost = std::numeric_limits<double>::infinity();
+  for (int32 nx : block_candidates(out_cols, kc))
+    for (int32 ny : block_candidates(out_rows, kr)) {
+      double const n = double(nx) * ny;
+      if (n > double(1 << 24)) continue;  // 64 MiB of complex floats per block at most
+      double const blocks = std::ceil(double(out_cols) / (nx - kc + 1)) * std::ceil(double(out_rows) / (ny - kr + 1));
+      double const cost = blocks * n * (std::log2(n) + block_overhead);
+      if (cost < best.cost) best = {nx, ny, cost};
+    }
+  if (best.nx == 0) {  // a kernel too large for the cap: one block anyway
+    best.nx = fft_good_size(out_cols + kc - 1);
+    best.ny = fft_good_size(out_rows + kr - 1);
+    double const n = double(best.nx) * best.ny;
+    best.cost = n * (std::log2(n) + block_overhead);
+  }
+  return best;
+}
+
+} // namespace
+
+template <class T>
+void dft_c2c(std::complex<T> const* in, std::complex<T>* out, int32 cols, int32 rows, bool inverse) {
+  check_size<T>("fft", cols, rows);
+  bool const aligned = Fftw<T>::aligned(in) && Fftw<T>::aligned(out);
+  auto const plan = plan_for<T>(inverse ? Kind::backward : Kind::forward, cols, rows, aligned);
+  // FFTW leaves the input of an out-of-place complex transform alone; its API is not const.
+  Fftw<T>::run(plan->plan, as_fftw(const_cast<std::complex<T>*>(in)), as_fftw(out));
+}
+
+template <class T> void dft_r2c(T const* in, std::complex<T>* out, int32 cols, int32 rows) {
+  check_size<T>("rfft", cols, rows);
+  bool const aligned = Fftw<T>::aligned(in) && Fftw<T>::aligned(out);
+  auto const plan = plan_for<T>(Kind::r2c, cols, rows, aligned);
+  Fftw<T>::run(plan->plan, const_cast<T*>(in), as_fftw(out));
+}
+
+template <class T> void dft_c2r(std::complex<T> const* in, T* out, int32 cols, int32 rows) {
+  check_size<T>("irfft", cols, rows);
+  // The complex-to-real transform overwrites its input: work on a copy.
+  std::size_t const n = std::size_t(cols / 2 + 1) * std::size_t(rows);
+  AlignedArray<std::complex<T>> copy(n);
+  std::copy_n(in, n, copy.data);
+  bool const aligned = Fftw<T>::aligned(out);
+  auto const plan = plan_for<T>(Kind::c2r, cols, rows, aligned);
+  Fftw<T>::run(plan->plan, as_fftw(copy.data), out);
+}
+
+template <class T> struct FftKernel<T>::Impl {
+  ImageView<T> kernel;
+  std::mutex mutex;
+  /// Spectrum of the kernel zero-padded to nx x ny, times 1 / (nx * ny), per (nx, ny).
+  std::map<std::pair<int32, int32>, std::shared_ptr<AlignedArray<std::complex<T>> const>> spectra;
+
+  std::shared_ptr<AlignedArray<std::complex<T>> const> spectrum(int32 nx, int32 ny) {
+    std::lock_guard<std::mutex> lock(mutex);
+    auto const key = std::make_pair(nx, ny);
+    if (auto it = spectra.find(key); it != spectra.end()) return it->second;
+    AlignedArray<T> padded(std::size_t(nx) * ny);
+    std::fill_n(padded.data, std::size_t(nx) * ny, T(0));
+    T const scale = T(1) / (T(nx) * T(ny));
+    for (int32 v = 0; v < kernel.rows(); ++v)
+      for (int32 u = 0; u < kernel.cols(); ++u) padded.data[std::size_t(v) * nx + u] = kernel(u, v) * scale;
+    auto s = std::make_shared<AlignedArray<std::complex<T>>>(std::size_t(nx / 2 + 1) * ny);
+    dft_r2c<T>(padded.data, s->data, nx, ny);
+    if (spectra.size() >= 16) spectra.erase(spectra.begin());  // users keep theirs alive
+    spectra.emplace(key, s);
+    return s;
+  }
+};
+
+template <class T> FftKernel<T>::FftKernel(ImageView<T> const& kernel) : m_impl(std::make_shared<Impl>()) {
+  if (kernel.cols() < 1 || kernel.rows() < 1 || kernel.planes() != 1)
+    vw_throw(ArgumentErr() << "FFT convolution: the kernel must be a non-empty single-plane image, not "
+                           << kernel.cols() << "x" << kernel.rows() << "x" << kernel.planes());
+  m_impl->kernel = ImageView<T>(kernel.cols(), kernel.rows());
+  std::copy(kernel.begin(), kernel.end(), m_impl->kernel.begin());
+}
+
+template <class T> int32 FftKernel<T>::cols() const { return m_impl->kernel.cols(); }
+template <class T> int32 FftKernel<T>::rows() const { return m_impl->kernel.rows(); }
+
+template <class T>
+void FftKernel<T>::convolve(T const* in, std::ptrdiff_t in_stride, T* out, std::ptrdiff_t out_stride,
+                            int32 out_cols, int32 out_rows) const {
+  if (out_cols <= 0 || out_rows <= 0) return;
+  int32 const kc = cols(), kr = rows();
+  BlockChoice const block = choose_blocks(out_cols, out_rows, kc, kr);
+  int32 const nx = block.nx, ny = block.ny, hx = nx / 2 + 1;
+  int32 const step_x = nx - kc + 1, step_y = ny - kr + 1;  // valid outputs per block
+  auto const spectrum = m_impl->spectrum(nx, ny);
+  Workspace<T>& work = Workspace<T>::get();
+  work.real.resize(std::size_t(nx) * ny);
+  work.spectrum.resize(std::size_t(hx) * ny);
+  T* const real = work.real.data;
+  std::complex<T>* const freq = work.spectrum.data;
+  auto const forward = plan_for<T>(Kind::r2c, nx, ny, true);
+  auto const backward = plan_for<T>(Kind::c2r, nx, ny, true);
+  std::complex<T> const* const k = spectrum->data;
+  std::size_t const nfreq = std::size_t(hx) * ny;
+  for (int32 by = 0; by < out_rows; by += step_y) {
+    int32 const bh = std::min(step_y, out_rows - by), in_rows = bh + kr - 1;
+    for (int32 bx = 0; bx < out_cols; bx += step_x) {
+      int32 const bw = std::min(step_x, out_cols - bx), in_cols = bw + kc - 1;
+      // The block's input at the top left, zeros around it (any finite value would do: the
+      // circular wrap only reaches outputs that are not kept).
+      for (int32 j = 0; j < in_rows; ++j) {
+        T* row = real + std::size_t(j) * nx;
+        std::memcpy(row, in + (by + j) * in_stride + bx, sizeof(T) * std::size_t(in_cols));
+        std::fill(row + in_cols, row + nx, T(0));
+      }
+      std::fill(real + std::size_t(in_rows) * nx, real + std::size_t(ny) * nx, T(0));
+      Fftw<T>::run(forward->plan, real, as_fftw(freq));
+      for (std::size_t i = 0; i < nfreq; ++i) freq[i] *= k[i];
+      Fftw<T>::run(backward->plan, as_fftw(freq), real);
+      // Circular output r[n] for n >= k - 1 is the linear convolution at output n - (k - 1).
+      for (int32 j = 0; j < bh; ++j)
+        std::memcpy(out + (by + j) * out_stride + bx, real + std::size_t(j + kr - 1) * nx + (kc - 1),
+                    sizeof(T) * std::size_t(bw));
+    }
+  }
+}
+
+template void dft_c2c<float>(std::complex<float> const*, std::complex<float>*, int32, int32, bool);
+template void dft_c2c<double>(std::complex<double> const*, std::complex<double>*, int32, int32, bool);
+template void dft_r2c<float>(float const*, std::complex<float>*, int32, int32);
+template void dft_r2c<double>(double const*, std::complex<double>*, int32, int32);
+template void dft_c2r<float>(std::complex<float> const*, float*, int32, int32);
+template void dft_c2r<double>(std::complex<double> const*, double*, int32, int32);
+template class FftKernel<float>;
+template class FftKernel<double>;
+
+} // namespace detail
+
+// Calibration (bench/Image/BenchFFT.cc, see its header): nanoseconds per kernel tap per
+// output pixel of a vectorized spatial loop, and per "value through one log2 stage" of the
+// FFT route (choose_blocks' cost unit), single-threaded, float.
+namespace {
+constexpr double spatial_ns_per_tap = 0.1;
+constexpr double fft_ns_per_unit = 1.0;
+} // namespace
+
+bool fft_convolution_is_faster(int32 kernel_cols, int32 kernel_rows, int32 tile_cols, int32 tile_rows) {
+  if (kernel_cols < 1 || kernel_rows < 1 || tile_cols < 1 || tile_rows < 1) return false;
+  double const spatial = spatial_ns_per_tap * double(kernel_cols) * kernel_rows * double(tile_cols) * tile_rows;
+  double const fft = fft_ns_per_unit * detail::choose_blocks(tile_cols, tile_rows, kernel_cols, kernel_rows).cost;
+  return fft < spatial;
+}
+
+} // namespace vw
