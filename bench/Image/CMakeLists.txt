@@ -9,3 +9,8 @@ else()
   message(STATUS "OpenCV not found: bench_image_math runs without the OpenCV peer")
   vw_add_benchmark(bench_image_math BenchImageMath.cc LIBRARIES vwImage)
 endif()
+# FFT and FFT convolution (<vw/Image/FFT.h>) against cv::dft and cv::filter2D.
+if(OpenCV_FOUND)
+  vw_add_benchmark(bench_fft BenchFFT.cc LIBRARIES vwImage ${OpenCV_LIBS})
+  target_include_directories(bench_fft SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
+endif()

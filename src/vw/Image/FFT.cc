@@ -3,6 +3,9 @@
 // execute functions, which are), the raw transforms, and overlap-save convolution.
 #include <vw/Image/FFT.h>
 
+#include <vw/Core/Thread.h>
+#include <vw/Core/ThreadPool.h>
+
 #include <fftw3.h>
 
 #include <algorithm>
@@ -46,6 +49,15 @@ template <> struct Fftw<float> {
   static plan c2c(int r, int c, cpx* in, cpx* out, int sign, unsigned f) { return fftwf_plan_dft_2d(r, c, in, out, sign, f); }
   static plan r2c(int r, int c, float* in, cpx* out, unsigned f) { return fftwf_plan_dft_r2c_2d(r, c, in, out, f); }
   static plan c2r(int r, int c, cpx* in, float* out, unsigned f) { return fftwf_plan_dft_c2r_2d(r, c, in, out, f); }
+  static plan many_c2c(int rank, int const* n, int count, cpx* in, cpx* out, int stride, int dist, int ostride, int odist, int sign, unsigned f) {
+    return fftwf_plan_many_dft(rank, n, count, in, nullptr, stride, dist, out, nullptr, ostride, odist, sign, f);
+  }
+  static plan many_r2c(int rank, int const* n, int count, float* in, int idist, cpx* out, int odist, unsigned f) {
+    return fftwf_plan_many_dft_r2c(rank, n, count, in, nullptr, 1, idist, out, nullptr, 1, odist, f);
+  }
+  static plan many_c2r(int rank, int const* n, int count, cpx* in, int idist, float* out, int odist, unsigned f) {
+    return fftwf_plan_many_dft_c2r(rank, n, count, in, nullptr, 1, idist, out, nullptr, 1, odist, f);
+  }
   static void run(plan p, cpx* in, cpx* out) { fftwf_execute_dft(p, in, out); }
   static void run(plan p, float* in, cpx* out) { fftwf_execute_dft_r2c(p, in, out); }
   static void run(plan p, cpx* in, float* out) { fftwf_execute_dft_c2r(p, in, out); }
@@ -58,6 +70,15 @@ template <> struct Fftw<double> {
   static plan c2c(int r, int c, cpx* in, cpx* out, int sign, unsigned f) { return fftw_plan_dft_2d(r, c, in, out, sign, f); }
   static plan r2c(int r, int c, double* in, cpx* out, unsigned f) { return fftw_plan_dft_r2c_2d(r, c, in, out, f); }
   static plan c2r(int r, int c, cpx* in, double* out, unsigned f) { return fftw_plan_dft_c2r_2d(r, c, in, out, f); }
+  static plan many_c2c(int rank, int const* n, int count, cpx* in, cpx* out, int stride, int dist, int ostride, int odist, int sign, unsigned f) {
+    return fftw_plan_many_dft(rank, n, count, in, nullptr, stride, dist, out, nullptr, ostride, odist, sign, f);
+  }
+  static plan many_r2c(int rank, int const* n, int count, double* in, int idist, cpx* out, int odist, unsigned f) {
+    return fftw_plan_many_dft_r2c(rank, n, count, in, nullptr, 1, idist, out, nullptr, 1, odist, f);
+  }
+  static plan many_c2r(int rank, int const* n, int count, cpx* in, int idist, double* out, int odist, unsigned f) {
+    return fftw_plan_many_dft_c2r(rank, n, count, in, nullptr, 1, idist, out, nullptr, 1, odist, f);
+  }
   static void run(plan p, cpx* in, cpx* out) { fftw_execute_dft(p, in, out); }
   static void run(plan p, double* in, cpx* out) { fftw_execute_dft_r2c(p, in, out); }
   static void run(plan p, cpx* in, double* out) { fftw_execute_dft_c2r(p, in, out); }
@@ -97,7 +118,10 @@ template <class T> struct AlignedArray {
   }
 };
 
-enum class Kind : int { forward, backward, r2c, c2r };
+/// What a plan does. The 2-D kinds are out of place over cols x rows. The batched 1-D kinds
+/// (for the threaded transforms) run over `count` rows of an array `cols` values wide (out of
+/// place) or `count` columns of `rows` values of an array `cols` wide (in place).
+enum class Kind : int { forward, backward, r2c, c2r, rows_forward, rows_backward, rows_r2c, rows_c2r, cols_forward, cols_backward };
 
 /// A plan, destroyed under the planner lock when its last user lets go.
 template <class T> struct Plan {
@@ -111,33 +135,46 @@ template <class T> struct Plan {
   }
 };
 
-/// The cached plan for a transform of kind over cols x rows, made for arrays of the given
-/// alignment (FFTW's new-array execute needs the alignment the plan was made for). The
-/// planning arrays are scratch: FFTW_ESTIMATE does not touch them.
-template <class T> std::shared_ptr<Plan<T>> plan_for(Kind kind, int32 cols, int32 rows, bool aligned) {
-  using Key = std::tuple<int, int32, int32, bool>;
+/// The cached plan of a kind for the arrays in and out (FFTW_ESTIMATE planning leaves them
+/// untouched). FFTW's new-array execute needs arrays of the alignment the plan was made for,
+/// so aligned and unaligned arrays get different plans.
+template <class T>
+std::shared_ptr<Plan<T>> plan_for(Kind kind, int32 cols, int32 rows, int32 count, void* in, void* out) {
+  using Key = std::tuple<int, int32, int32, int32, bool>;
   static auto& cache = *new std::map<Key, std::shared_ptr<Plan<T>>>();  // never destroyed: plans
                                                                         // may run until exit
   constexpr std::size_t max_plans = 64;
-  Key const key(int(kind), cols, rows, aligned);
+  bool const aligned = Fftw<T>::aligned(in) && Fftw<T>::aligned(out);
+  Key const key(int(kind), cols, rows, count, aligned);
   std::shared_ptr<Plan<T>> evicted;  // destroyed after the lock is released
   std::unique_lock<std::mutex> lock(planner_mutex());
   if (auto it = cache.find(key); it != cache.end()) return it->second;
-  std::size_t const n = std::size_t(cols) * std::size_t(rows);
-  std::size_t const half = std::size_t(cols / 2 + 1) * std::size_t(rows);
-  AlignedArray<std::complex<T>> a(std::max(n, half) + 1), b(std::max(n, half) + 1);
   unsigned const flags = FFTW_ESTIMATE | (aligned ? 0u : FFTW_UNALIGNED);
-  // Unaligned plans are made on arrays offset by one real value, so FFTW sees what it gets.
-  T* const ra = reinterpret_cast<T*>(a.data) + (aligned ? 0 : 1);
-  T* const rb = reinterpret_cast<T*>(b.data) + (aligned ? 0 : 1);
-  auto* const ca = reinterpret_cast<typename Fftw<T>::cpx*>(ra);
-  auto* const cb = reinterpret_cast<typename Fftw<T>::cpx*>(rb);
+  using cpx = typename Fftw<T>::cpx;
+  auto* const ci = static_cast<cpx*>(in);
+  auto* const co = static_cast<cpx*>(out);
+  auto* const ri = static_cast<T*>(in);
+  auto* const ro = static_cast<T*>(out);
+  int const n_cols[] = {cols}, n_rows[] = {rows};
+  int const half = cols / 2 + 1;
   typename Fftw<T>::plan plan = nullptr;
   switch (kind) {
-    case Kind::forward: plan = Fftw<T>::c2c(rows, cols, ca, cb, FFTW_FORWARD, flags); break;
-    case Kind::backward: plan = Fftw<T>::c2c(rows, cols, ca, cb, FFTW_BACKWARD, flags); break;
-    case Kind::r2c: plan = Fftw<T>::r2c(rows, cols, ra, cb, flags); break;
-    case Kind::c2r: plan = Fftw<T>::c2r(rows, cols, ca, rb, flags | FFTW_DESTROY_INPUT); break;
+    case Kind::forward: plan = Fftw<T>::c2c(rows, cols, ci, co, FFTW_FORWARD, flags); break;
+    case Kind::backward: plan = Fftw<T>::c2c(rows, cols, ci, co, FFTW_BACKWARD, flags); break;
+    case Kind::r2c: plan = Fftw<T>::r2c(rows, cols, ri, co, flags); break;
+    case Kind::c2r: plan = Fftw<T>::c2r(rows, cols, ci, ro, flags | FFTW_DESTROY_INPUT); break;
+    case Kind::rows_forward:
+    case Kind::rows_backward:
+      plan = Fftw<T>::many_c2c(1, n_cols, count, ci, co, 1, cols, 1, cols,
+                               kind == Kind::rows_forward ? FFTW_FORWARD : FFTW_BACKWARD, flags);
+      break;
+    case Kind::rows_r2c: plan = Fftw<T>::many_r2c(1, n_cols, count, ri, cols, co, half, flags); break;
+    case Kind::rows_c2r: plan = Fftw<T>::many_c2r(1, n_cols, count, ci, half, ro, cols, flags | FFTW_DESTROY_INPUT); break;
+    case Kind::cols_forward:
+    case Kind::cols_backward:
+      plan = Fftw<T>::many_c2c(1, n_rows, count, ci, co, cols, 1, cols, 1,
+                               kind == Kind::cols_forward ? FFTW_FORWARD : FFTW_BACKWARD, flags);
+      break;
   }
   if (!plan) vw_throw(LogicErr() << "FFTW could not plan a " << cols << "x" << rows << " transform");
   if (cache.size() >= max_plans) {
@@ -211,31 +248,104 @@ BlockChoice choose_blocks(int32 out_cols, int32 out_rows, int32 kc, int32 kr) {
 
 } // namespace
 
-template <class T>
-void dft_c2c(std::complex<T> const* in, std::complex<T>* out, int32 cols, int32 rows, bool inverse) {
-  check_size<T>("fft", cols, rows);
-  bool const aligned = Fftw<T>::aligned(in) && Fftw<T>::aligned(out);
-  auto const plan = plan_for<T>(inverse ? Kind::backward : Kind::forward, cols, rows, aligned);
-  // FFTW leaves the input of an out-of-place complex transform alone; its API is not const.
-  Fftw<T>::run(plan->plan, as_fftw(const_cast<std::complex<T>*>(in)), as_fftw(out));
+namespace {
+
+/// Threads for a transform of n values: below 2^18 values one (threads would cost more
+/// than they save), else the default count.
+int transform_threads(std::size_t n) { return n < (std::size_t(1) << 18) ? 1 : Thread::default_num_threads(); }
+
+/// body(first, count) over [first, first + count) chunks of [0, total), in parallel: equal
+/// chunks whose size is a multiple of `multiple` (so each chunk's start keeps the alignment
+/// of the array), the last one shorter. Equal chunks share one plan.
+template <class F> void in_chunks(int32 total, int threads, int32 multiple, F const& body) {
+  int32 const chunks = std::min<int32>(total, 4 * threads);
+  int32 size = (total + chunks - 1) / chunks;
+  size = (size + multiple - 1) / multiple * multiple;
+  int32 const n = (total + size - 1) / size;
+  auto chunk = [&](std::size_t i) {
+    int32 const first = int32(i) * size;
+    body(first, std::min(size, total - first));
+  };
+  vw::parallel_for(std::size_t(n), chunk, threads);
 }
 
-template <class T> void dft_r2c(T const* in, std::complex<T>* out, int32 cols, int32 rows) {
+/// Columns per chunk so that chunks start 64 bytes apart.
+template <class T> constexpr int32 column_multiple = int32(64 / sizeof(std::complex<T>));
+
+} // namespace
+
+template <class T>
+void dft_c2c(std::complex<T> const* in_const, std::complex<T>* out, int32 cols, int32 rows, bool inverse) {
+  check_size<T>("fft", cols, rows);
+  // FFTW leaves the input of an out-of-place complex transform alone; its API is not const.
+  auto* const in = const_cast<std::complex<T>*>(in_const);
+  int const threads = transform_threads(std::size_t(cols) * rows);
+  if (threads == 1 || rows < 2 || cols < 2) {
+    auto const plan = plan_for<T>(inverse ? Kind::backward : Kind::forward, cols, rows, 0, in, out);
+    Fftw<T>::run(plan->plan, as_fftw(in), as_fftw(out));
+    return;
+  }
+  // Threaded: 1-D transforms of bands of rows (in -> out), then of bands of columns (in place).
+  in_chunks(rows, threads, 1, [&](int32 first, int32 count) {
+    std::complex<T>* const a = in + std::size_t(first) * cols;
+    std::complex<T>* const b = out + std::size_t(first) * cols;
+    auto const plan = plan_for<T>(inverse ? Kind::rows_backward : Kind::rows_forward, cols, 0, count, a, b);
+    Fftw<T>::run(plan->plan, as_fftw(a), as_fftw(b));
+  });
+  in_chunks(cols, threads, column_multiple<T>, [&](int32 first, int32 count) {
+    std::complex<T>* const a = out + first;
+    auto const plan = plan_for<T>(inverse ? Kind::cols_backward : Kind::cols_forward, cols, rows, count, a, a);
+    Fftw<T>::run(plan->plan, as_fftw(a), as_fftw(a));
+  });
+}
+
+template <class T> void dft_r2c(T const* in_const, std::complex<T>* out, int32 cols, int32 rows) {
   check_size<T>("rfft", cols, rows);
-  bool const aligned = Fftw<T>::aligned(in) && Fftw<T>::aligned(out);
-  auto const plan = plan_for<T>(Kind::r2c, cols, rows, aligned);
-  Fftw<T>::run(plan->plan, const_cast<T*>(in), as_fftw(out));
+  T* const in = const_cast<T*>(in_const);  // out-of-place r2c leaves its input alone
+  int const threads = transform_threads(std::size_t(cols) * rows);
+  int32 const half = cols / 2 + 1;
+  if (threads == 1 || rows < 2 || cols < 2) {
+    auto const plan = plan_for<T>(Kind::r2c, cols, rows, 0, in, out);
+    Fftw<T>::run(plan->plan, in, as_fftw(out));
+    return;
+  }
+  in_chunks(rows, threads, 1, [&](int32 first, int32 count) {
+    T* const a = in + std::size_t(first) * cols;
+    std::complex<T>* const b = out + std::size_t(first) * half;
+    auto const plan = plan_for<T>(Kind::rows_r2c, cols, 0, count, a, b);
+    Fftw<T>::run(plan->plan, a, as_fftw(b));
+  });
+  in_chunks(half, threads, column_multiple<T>, [&](int32 first, int32 count) {
+    std::complex<T>* const a = out + first;
+    auto const plan = plan_for<T>(Kind::cols_forward, half, rows, count, a, a);
+    Fftw<T>::run(plan->plan, as_fftw(a), as_fftw(a));
+  });
 }
 
 template <class T> void dft_c2r(std::complex<T> const* in, T* out, int32 cols, int32 rows) {
   check_size<T>("irfft", cols, rows);
   // The complex-to-real transform overwrites its input: work on a copy.
-  std::size_t const n = std::size_t(cols / 2 + 1) * std::size_t(rows);
+  int32 const half = cols / 2 + 1;
+  std::size_t const n = std::size_t(half) * std::size_t(rows);
   AlignedArray<std::complex<T>> copy(n);
   std::copy_n(in, n, copy.data);
-  bool const aligned = Fftw<T>::aligned(out);
-  auto const plan = plan_for<T>(Kind::c2r, cols, rows, aligned);
-  Fftw<T>::run(plan->plan, as_fftw(copy.data), out);
+  int const threads = transform_threads(std::size_t(cols) * rows);
+  if (threads == 1 || rows < 2 || cols < 2) {
+    auto const plan = plan_for<T>(Kind::c2r, cols, rows, 0, copy.data, out);
+    Fftw<T>::run(plan->plan, as_fftw(copy.data), out);
+    return;
+  }
+  in_chunks(half, threads, column_multiple<T>, [&](int32 first, int32 count) {
+    std::complex<T>* const a = copy.data + first;
+    auto const plan = plan_for<T>(Kind::cols_backward, half, rows, count, a, a);
+    Fftw<T>::run(plan->plan, as_fftw(a), as_fftw(a));
+  });
+  in_chunks(rows, threads, 1, [&](int32 first, int32 count) {
+    std::complex<T>* const a = copy.data + std::size_t(first) * half;
+    T* const b = out + std::size_t(first) * cols;
+    auto const plan = plan_for<T>(Kind::rows_c2r, cols, 0, count, a, b);
+    Fftw<T>::run(plan->plan, as_fftw(a), b);
+  });
 }
 
 template <class T> struct FftKernel<T>::Impl {
@@ -286,8 +396,8 @@ void FftKernel<T>::convolve(T const* in, std::ptrdiff_t in_stride, T* out, std::
   work.spectrum.resize(std::size_t(hx) * ny);
   T* const real = work.real.data;
   std::complex<T>* const freq = work.spectrum.data;
-  auto const forward = plan_for<T>(Kind::r2c, nx, ny, true);
-  auto const backward = plan_for<T>(Kind::c2r, nx, ny, true);
+  auto const forward = plan_for<T>(Kind::r2c, nx, ny, 0, real, freq);
+  auto const backward = plan_for<T>(Kind::c2r, nx, ny, 0, freq, real);
   std::complex<T> const* const k = spectrum->data;
   std::size_t const nfreq = std::size_t(hx) * ny;
   for (int32 by = 0; by < out_rows; by += step_y) {
@@ -313,6 +423,10 @@ void FftKernel<T>::convolve(T const* in, std::ptrdiff_t in_stride, T* out, std::
   }
 }
 
+double fft_convolution_cost(int32 kernel_cols, int32 kernel_rows, int32 tile_cols, int32 tile_rows) {
+  return choose_blocks(tile_cols, tile_rows, kernel_cols, kernel_rows).cost;
+}
+
 template void dft_c2c<float>(std::complex<float> const*, std::complex<float>*, int32, int32, bool);
 template void dft_c2c<double>(std::complex<double> const*, std::complex<double>*, int32, int32, bool);
 template void dft_r2c<float>(float const*, std::complex<float>*, int32, int32);
@@ -335,7 +449,7 @@ constexpr double fft_ns_per_unit = 1.0;
 bool fft_convolution_is_faster(int32 kernel_cols, int32 kernel_rows, int32 tile_cols, int32 tile_rows) {
   if (kernel_cols < 1 || kernel_rows < 1 || tile_cols < 1 || tile_rows < 1) return false;
   double const spatial = spatial_ns_per_tap * double(kernel_cols) * kernel_rows * double(tile_cols) * tile_rows;
-  double const fft = fft_ns_per_unit * detail::choose_blocks(tile_cols, tile_rows, kernel_cols, kernel_rows).cost;
+  double const fft = fft_ns_per_unit * detail::fft_convolution_cost(kernel_cols, kernel_rows, tile_cols, tile_rows);
   return fft < spatial;
 }
 

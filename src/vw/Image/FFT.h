@@ -111,6 +111,11 @@ private:
   std::shared_ptr<Impl> m_impl;
 };
 
+/// The work of FFT-convolving a tile_cols x tile_rows tile with a kernel_cols x kernel_rows
+/// kernel with the block sizes the convolution picks, in the cost model's unit (one value
+/// through one log2 stage of an FFT); fft_convolution_is_faster weighs it.
+double fft_convolution_cost(int32 kernel_cols, int32 kernel_rows, int32 tile_cols, int32 tile_rows);
+
 template <class V> void check_fft_arguments(char const* what, V const& image) {
   if (image.cols() == 0 || image.rows() == 0)
     vw_throw(ArgumentErr() << what << ": empty " << image.cols() << "x" << image.rows() << " image");

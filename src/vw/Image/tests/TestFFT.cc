@@ -3,6 +3,7 @@
 // shifts, FFT convolution against a naive spatial convolution written here for every edge
 // mode, tiled versus whole rasterization, planning from several threads at once, and
 // argument errors.
+#include <vw/Core/Settings.h>
 #include <vw/Image/Algorithms.h>
 #include <vw/Image/EdgeExtension.h>
 #include <vw/Image/FFT.h>
@@ -199,6 +200,29 @@ TEST(FFT, RoundTripsEachPlaneAndUnalignedPlanes) {
   for (int32 p = 0; p < 3; ++p)
     for (int32 y = 0; y < 5; ++y)
       for (int32 x = 0; x < 7; ++x) EXPECT_NEAR(back(x, y, p).real(), im(x, y, p), 1e-5);
+}
+
+TEST(FFT, LargeTransformsSplitOverThreadsMatchOneThread) {
+  // From 2^18 values the transforms run as bands of row and column FFTs on the thread pool.
+  ImageView<float> const im = random_image(520, 512, 17);  // 520: chunks of 8 columns, a short last one
+  int const saved = vw_settings().default_num_threads();
+  vw_settings().set_default_num_threads(1);
+  ImageView<cf> const one = fft(im), half_one = rfft(im);
+  vw_settings().set_default_num_threads(3);
+  ImageView<cf> const three = fft(im), half_three = rfft(im);
+  ImageView<cf> const back = ifft(three);
+  ImageView<float> const half_back = irfft(half_three, 520);
+  vw_settings().set_default_num_threads(saved);
+  double const scale = std::abs(one(0, 0));  // the largest coefficient
+  EXPECT_LT(max_abs_difference(one, three), 1e-6 * scale);
+  EXPECT_LT(max_abs_difference(half_one, half_three), 1e-6 * scale);
+  for (int32 v = 0; v < 512; v += 37)
+    for (int32 u = 0; u < 261; u += 13) EXPECT_NEAR(std::abs(half_three(u, v) - three(u, v)), 0, 1e-6 * scale);
+  double worst = 0;
+  for (int32 y = 0; y < 512; ++y)
+    for (int32 x = 0; x < 520; ++x) worst = std::max(worst, double(std::abs(back(x, y) - cf(im(x, y)))));
+  EXPECT_LT(worst, 1e-5);
+  EXPECT_LT(max_abs_difference(half_back, im), 1e-5);
 }
 
 TEST(FFT, ParsevalHolds) {

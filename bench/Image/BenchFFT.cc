@@ -1,0 +1,218 @@
+// Frequency-domain processing, in one process, at 1 and 2 threads:
+//   fft   fft (full complex spectrum) and rfft (half spectrum) of a 4096x4096 float image vs
+//         cv::dft with DFT_COMPLEX_OUTPUT and with its packed real output
+//   conv  fft_convolution_filter of a 2048x2048 float image with 15x15, 31x31 and 63x63
+//         kernels vs cv::filter2D (replicated border; OpenCV itself switches to the DFT for
+//         large kernels) and vs a vectorized spatial loop over raw rows (one multiply-add per
+//         tap per pixel: what a spatial convolution_filter costs at best), threaded in the
+//         same bands of rows on the same pool. "vw_tiles256" rasterizes in 256-row tiles
+//         instead of the default 64K-pixel ones (32 rows here).
+// The table at the end gives vw time / peer time (medians and fastest of the repetitions) and
+// the calibration of fft_convolution_is_faster: ns per tap of the spatial loop and ns per
+// cost unit of the FFT route.
+#include <vw/Core/Settings.h>
+#include <vw/Core/ThreadPool.h>
+#include <vw/Image/FFT.h>
+#include <vw/Image/ImageView.h>
+#include <vw/Image/Rasterize.h>
+
+#include <opencv2/core.hpp>
+#include <opencv2/imgproc.hpp>
+
+#include <BenchRatio.h>
+#include <benchmark/benchmark.h>
+
+#include <cstdio>
+#include <cstring>
+#include <random>
+#include <string>
+#include <vector>
+
+namespace {
+using namespace vw;
+
+constexpr int32 kFftSize = 4096;
+constexpr int32 kConvSize = 2048;
+constexpr int kKernelSizes[] = {15, 31, 63};
+
+ImageView<float> random_image(int32 cols, int32 rows, unsigned seed) {
+  std::mt19937 gen(seed);
+  std::uniform_real_distribution<float> dist(0.f, 1.f);
+  ImageView<float> im(cols, rows);
+  for (float& v : im) v = dist(gen);
+  return im;
+}
+cv::Mat as_mat(ImageView<float> const& im) { return cv::Mat(im.rows(), im.cols(), CV_32F, im.data()); }
+
+void set_threads(int n) {
+  vw_settings().set_default_num_threads(n);
+  cv::setNumThreads(n);
+}
+
+struct FftInputs {
+  ImageView<float> image = random_image(kFftSize, kFftSize, 1);
+  cv::Mat mat = as_mat(image).clone(), out;
+};
+FftInputs& fft_inputs() {
+  static FftInputs in;
+  return in;
+}
+
+struct ConvInputs {
+  ImageView<float> image = random_image(kConvSize, kConvSize, 2), out{kConvSize, kConvSize};
+  cv::Mat mat = as_mat(image).clone(), cv_out;
+  std::vector<ImageView<float>> kernels;
+  ConvInputs() {
+    std::mt19937 gen(3);
+    std::uniform_real_distribution<float> dist(0.f, 1.f);
+    for (int k : kKernelSizes) {
+      ImageView<float> kernel(k, k);
+      for (float& v : kernel) v = dist(gen) / float(k * k);
+      kernels.push_back(kernel);
+    }
+  }
+};
+ConvInputs& conv_inputs() {
+  static ConvInputs in;
+  return in;
+}
+
+void fft_vw(benchmark::State& s, int threads) {
+  set_threads(threads);
+  auto& in = fft_inputs();
+  for (auto _ : s) benchmark::DoNotOptimize(fft(in.image).data());
+}
+void rfft_vw(benchmark::State& s, int threads) {
+  set_threads(threads);
+  auto& in = fft_inputs();
+  for (auto _ : s) benchmark::DoNotOptimize(rfft(in.image).data());
+}
+void fft_cv(benchmark::State& s, int threads) {
+  set_threads(threads);
+  auto& in = fft_inputs();
+  for (auto _ : s) {
+    cv::dft(in.mat, in.out, cv::DFT_COMPLEX_OUTPUT);
+    benchmark::DoNotOptimize(in.out.data);
+  }
+}
+void rfft_cv(benchmark::State& s, int threads) {
+  set_threads(threads);
+  auto& in = fft_inputs();
+  for (auto _ : s) {
+    cv::dft(in.mat, in.out);  // packed (CCS) half spectrum
+    benchmark::DoNotOptimize(in.out.data);
+  }
+}
+
+void conv_vw(benchmark::State& s, int threads, int ki, int32 tile_rows) {
+  set_threads(threads);
+  auto& in = conv_inputs();
+  auto const view = fft_convolution_filter(in.image, in.kernels[ki]);
+  for (auto _ : s) {
+    rasterize_parallel(view, in.out, RasterizeOptions{threads, tile_rows});
+    benchmark::DoNotOptimize(in.out.data());
+  }
+}
+void conv_cv(benchmark::State& s, int threads, int ki) {
+  set_threads(threads);
+  auto& in = conv_inputs();
+  ImageView<float> const& k = in.kernels[ki];
+  cv::Mat flipped;
+  cv::flip(as_mat(k), flipped, -1);  // filter2D correlates: flip for a convolution
+  cv::Point const anchor(k.cols() - 1 - k.cols() / 2, k.rows() - 1 - k.rows() / 2);
+  for (auto _ : s) {
+    cv::filter2D(in.mat, in.cv_out, CV_32F, flipped, anchor, 0, cv::BORDER_REPLICATE);
+    benchmark::DoNotOptimize(in.cv_out.data);
+  }
+}
+/// The spatial reference: the edge-replicated input padded once, then per output row one
+/// vectorized multiply-add sweep per kernel tap.
+void conv_spatial(benchmark::State& s, int threads, int ki) {
+  auto& in = conv_inputs();
+  ImageView<float> const& k = in.kernels[ki];
+  int32 const kc = k.cols(), kr = k.rows(), pw = kConvSize + kc - 1;
+  cv::Mat padded;
+  cv::copyMakeBorder(in.mat, padded, kr - 1 - kr / 2, kr / 2, kc - 1 - kc / 2, kc / 2, cv::BORDER_REPLICATE);
+  constexpr int32 band = 32;
+  for (auto _ : s) {
+    parallel_for(std::size_t(kConvSize / band), [&](std::size_t t) {
+      for (int32 y = int32(t) * band; y < int32(t + 1) * band; ++y) {
+        float* __restrict out = &in.out(0, y);
+        std::fill_n(out, kConvSize, 0.f);
+        for (int32 v = 0; v < kr; ++v) {
+          float const* __restrict row = padded.ptr<float>(y + v);
+          for (int32 u = 0; u < kc; ++u) {
+            float const w = k(kc - 1 - u, kr - 1 - v);
+            float const* __restrict src = row + u;
+            for (int32 x = 0; x < kConvSize; ++x) out[x] += w * src[x];
+          }
+        }
+      }
+    }, threads);
+    benchmark::DoNotOptimize(in.out.data());
+  }
+  (void)pw;
+}
+
+std::string name_of(std::string const& what, int threads) { return what + "/" + std::to_string(threads) + "t"; }
+
+} // namespace
+
+int main(int argc, char** argv) {
+  for (int threads : {1, 2}) {
+    auto reg = [&](std::string const& name, auto fn) {
+      auto* b = benchmark::RegisterBenchmark(name_of(name, threads).c_str(), fn);
+      b->UseRealTime()->Unit(benchmark::kMillisecond)->ComputeStatistics("min", vw::bench::fastest_run);
+      return b;
+    };
+    reg("fft4096/vw_fft", [threads](benchmark::State& s) { fft_vw(s, threads); });
+    reg("fft4096/cv_dft_complex", [threads](benchmark::State& s) { fft_cv(s, threads); });
+    reg("fft4096/vw_rfft", [threads](benchmark::State& s) { rfft_vw(s, threads); });
+    reg("fft4096/cv_dft_packed", [threads](benchmark::State& s) { rfft_cv(s, threads); });
+    for (int ki = 0; ki < 3; ++ki) {
+      std::string const k = "conv2048_k" + std::to_string(kKernelSizes[ki]);
+      reg(k + "/vw_fft", [threads, ki](benchmark::State& s) { conv_vw(s, threads, ki, 0); });
+      reg(k + "/vw_fft_tiles256", [threads, ki](benchmark::State& s) { conv_vw(s, threads, ki, 256); });
+      reg(k + "/cv_filter2D", [threads, ki](benchmark::State& s) { conv_cv(s, threads, ki); });
+      reg(k + "/spatial_loop", [threads, ki](benchmark::State& s) { conv_spatial(s, threads, ki); })->Iterations(1);
+    }
+  }
+  benchmark::Initialize(&argc, argv);
+  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+  fft_inputs();
+  conv_inputs();
+  vw::bench::RatioReporter rep;
+  benchmark::RunSpecifiedBenchmarks(&rep);
+  benchmark::Shutdown();
+
+  auto line = [&](std::string const& what, std::string const& x, std::string const& y) {
+    double const tx = rep.time(x), ty = rep.time(y), mx = rep.min_time(x), my = rep.min_time(y);
+    if (tx == 0 || ty == 0) return;
+    std::printf("%-46s %9.2f %9.2f %8.3f %8.3f\n", what.c_str(), tx, ty, tx / ty, mx / my);
+  };
+  std::printf("\n%-46s %9s %9s %8s %8s\n", "ratio = time(vw) / time(peer)", "vw_ms", "peer_ms", "median", "fastest");
+  for (int t : {1, 2}) {
+    std::string const T = "/" + std::to_string(t) + "t";
+    line("fft 4096^2 vs cv::dft complex" + T, "fft4096/vw_fft" + T, "fft4096/cv_dft_complex" + T);
+    line("rfft 4096^2 vs cv::dft packed" + T, "fft4096/vw_rfft" + T, "fft4096/cv_dft_packed" + T);
+    for (int k : kKernelSizes) {
+      std::string const c = "conv2048_k" + std::to_string(k);
+      line(c + " fft vs cv::filter2D" + T, c + "/vw_fft" + T, c + "/cv_filter2D" + T);
+      line(c + " fft(256-row tiles) vs filter2D" + T, c + "/vw_fft_tiles256" + T, c + "/cv_filter2D" + T);
+      line(c + " fft vs spatial loop" + T, c + "/vw_fft" + T, c + "/spatial_loop" + T);
+    }
+  }
+  // Calibration of the cost model, single-threaded: the spatial loop's ns per tap per pixel
+  // and the FFT route's ns per cost unit (default tiles: 64K pixels = 32 rows of 2048).
+  std::printf("\ncalibration (1 thread)        ns/tap(spatial)  ns/unit(fft, default tiles)\n");
+  for (int k : kKernelSizes) {
+    std::string const c = "conv2048_k" + std::to_string(k);
+    double const spatial_ms = rep.min_time(c + "/spatial_loop/1t"), fft_ms = rep.min_time(c + "/vw_fft/1t");
+    double const taps = double(kConvSize) * kConvSize * k * k;
+    double const units = detail::fft_convolution_cost(k, k, kConvSize, 32) * (kConvSize / 32);
+    std::printf("k=%-3d                         %10.4f       %10.4f   (model says fft faster: %s)\n", k,
+                spatial_ms * 1e6 / taps, fft_ms * 1e6 / units,
+                fft_convolution_is_faster(k, k, kConvSize, 32) ? "yes" : "no");
+  }
+  return 0;
+}
