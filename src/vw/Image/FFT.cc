@@ -52,8 +52,8 @@ template <> struct Fftw<float> {
   static plan many_c2c(int rank, int const* n, int count, cpx* in, cpx* out, int stride, int dist, int ostride, int odist, int sign, unsigned f) {
     return fftwf_plan_many_dft(rank, n, count, in, nullptr, stride, dist, out, nullptr, ostride, odist, sign, f);
   }
-  static plan many_r2c(int rank, int const* n, int count, float* in, int idist, cpx* out, int odist, unsigned f) {
-    return fftwf_plan_many_dft_r2c(rank, n, count, in, nullptr, 1, idist, out, nullptr, 1, odist, f);
+  static plan many_r2c(int rank, int const* n, int count, float* in, int idist, cpx* out, int const* onembed, int odist, unsigned f) {
+    return fftwf_plan_many_dft_r2c(rank, n, count, in, nullptr, 1, idist, out, onembed, 1, odist, f);
   }
   static plan many_c2r(int rank, int const* n, int count, cpx* in, int idist, float* out, int odist, unsigned f) {
     return fftwf_plan_many_dft_c2r(rank, n, count, in, nullptr, 1, idist, out, nullptr, 1, odist, f);
@@ -73,8 +73,8 @@ template <> struct Fftw<double> {
   static plan many_c2c(int rank, int const* n, int count, cpx* in, cpx* out, int stride, int dist, int ostride, int odist, int sign, unsigned f) {
     return fftw_plan_many_dft(rank, n, count, in, nullptr, stride, dist, out, nullptr, ostride, odist, sign, f);
   }
-  static plan many_r2c(int rank, int const* n, int count, double* in, int idist, cpx* out, int odist, unsigned f) {
-    return fftw_plan_many_dft_r2c(rank, n, count, in, nullptr, 1, idist, out, nullptr, 1, odist, f);
+  static plan many_r2c(int rank, int const* n, int count, double* in, int idist, cpx* out, int const* onembed, int odist, unsigned f) {
+    return fftw_plan_many_dft_r2c(rank, n, count, in, nullptr, 1, idist, out, onembed, 1, odist, f);
   }
   static plan many_c2r(int rank, int const* n, int count, cpx* in, int idist, double* out, int odist, unsigned f) {
     return fftw_plan_many_dft_c2r(rank, n, count, in, nullptr, 1, idist, out, nullptr, 1, odist, f);
@@ -140,12 +140,12 @@ template <class T> struct Plan {
 /// so aligned and unaligned arrays get different plans.
 template <class T>
 std::shared_ptr<Plan<T>> plan_for(Kind kind, int32 cols, int32 rows, int32 count, void* in, void* out) {
-  using Key = std::tuple<int, int32, int32, int32, bool>;
+  using Key = std::tuple<int, int32, int32, int32, bool, bool>;
   static auto& cache = *new std::map<Key, std::shared_ptr<Plan<T>>>();  // never destroyed: plans
                                                                         // may run until exit
   constexpr std::size_t max_plans = 64;
   bool const aligned = Fftw<T>::aligned(in) && Fftw<T>::aligned(out);
-  Key const key(int(kind), cols, rows, count, aligned);
+  Key const key(int(kind), cols, rows, count, aligned, in == out);
   std::shared_ptr<Plan<T>> evicted;  // destroyed after the lock is released
   std::unique_lock<std::mutex> lock(planner_mutex());
   if (auto it = cache.find(key); it != cache.end()) return it->second;
@@ -161,14 +161,20 @@ std::shared_ptr<Plan<T>> plan_for(Kind kind, int32 cols, int32 rows, int32 count
   switch (kind) {
     case Kind::forward: plan = Fftw<T>::c2c(rows, cols, ci, co, FFTW_FORWARD, flags); break;
     case Kind::backward: plan = Fftw<T>::c2c(rows, cols, ci, co, FFTW_BACKWARD, flags); break;
-    case Kind::r2c: plan = Fftw<T>::r2c(rows, cols, ri, co, flags); break;
+    case Kind::r2c: {  // count: the output's row stride (0: the half spectrum's width)
+      int const n2[] = {rows, cols}, onembed[] = {rows, count ? count : half};
+      plan = Fftw<T>::many_r2c(2, n2, 1, ri, 0, co, onembed, 0, flags);
+      break;
+    }
     case Kind::c2r: plan = Fftw<T>::c2r(rows, cols, ci, ro, flags | FFTW_DESTROY_INPUT); break;
     case Kind::rows_forward:
     case Kind::rows_backward:
       plan = Fftw<T>::many_c2c(1, n_cols, count, ci, co, 1, cols, 1, cols,
                                kind == Kind::rows_forward ? FFTW_FORWARD : FFTW_BACKWARD, flags);
       break;
-    case Kind::rows_r2c: plan = Fftw<T>::many_r2c(1, n_cols, count, ri, cols, co, half, flags); break;
+    case Kind::rows_r2c:  // rows: the output's row stride (0: the half spectrum's width)
+      plan = Fftw<T>::many_r2c(1, n_cols, count, ri, cols, co, nullptr, rows ? rows : half, flags);
+      break;
     case Kind::rows_c2r: plan = Fftw<T>::many_c2r(1, n_cols, count, ci, half, ro, cols, flags | FFTW_DESTROY_INPUT); break;
     case Kind::cols_forward:
     case Kind::cols_backward:
@@ -274,51 +280,100 @@ template <class T> constexpr int32 column_multiple = int32(64 / sizeof(std::comp
 
 } // namespace
 
+/// dst (rows x cols) = the transpose of src (cols x rows), in 32x32 blocks, in parallel.
+template <class T>
+void transpose(std::complex<T> const* src, std::complex<T>* dst, int32 cols, int32 rows, int threads) {
+  constexpr int32 b = 32;
+  in_chunks((rows + b - 1) / b, threads, 1, [&](int32 first, int32 count) {
+    for (int32 y0 = first * b; y0 < std::min(rows, (first + count) * b); y0 += b)
+      for (int32 x0 = 0; x0 < cols; x0 += b)
+        for (int32 y = y0; y < std::min(rows, y0 + b); ++y)
+          for (int32 x = x0; x < std::min(cols, x0 + b); ++x)
+            dst[std::size_t(x) * rows + y] = src[std::size_t(y) * cols + x];
+  });
+}
+
+/// count 1-D transforms of length n over contiguous rows, in -> out (which may be in), in
+/// parallel bands.
+template <class T>
+void row_transforms(std::complex<T>* in, std::complex<T>* out, int32 n, int32 count, bool inverse, int threads) {
+  in_chunks(count, threads, 1, [&](int32 first, int32 k) {
+    std::complex<T>* const a = in + std::size_t(first) * n;
+    std::complex<T>* const b = out + std::size_t(first) * n;
+    auto const plan = plan_for<T>(inverse ? Kind::rows_backward : Kind::rows_forward, n, 0, k, a, b);
+    Fftw<T>::run(plan->plan, as_fftw(a), as_fftw(b));
+  });
+}
+
 template <class T>
 void dft_c2c(std::complex<T> const* in_const, std::complex<T>* out, int32 cols, int32 rows, bool inverse) {
   check_size<T>("fft", cols, rows);
   // FFTW leaves the input of an out-of-place complex transform alone; its API is not const.
   auto* const in = const_cast<std::complex<T>*>(in_const);
-  int const threads = transform_threads(std::size_t(cols) * rows);
-  if (threads == 1 || rows < 2 || cols < 2) {
+  std::size_t const n = std::size_t(cols) * rows;
+  if (n < (std::size_t(1) << 18) || rows < 2 || cols < 2) {
     auto const plan = plan_for<T>(inverse ? Kind::backward : Kind::forward, cols, rows, 0, in, out);
     Fftw<T>::run(plan->plan, as_fftw(in), as_fftw(out));
     return;
   }
-  // Threaded: 1-D transforms of bands of rows (in -> out), then of bands of columns (in place).
-  in_chunks(rows, threads, 1, [&](int32 first, int32 count) {
-    std::complex<T>* const a = in + std::size_t(first) * cols;
-    std::complex<T>* const b = out + std::size_t(first) * cols;
-    auto const plan = plan_for<T>(inverse ? Kind::rows_backward : Kind::rows_forward, cols, 0, count, a, b);
-    Fftw<T>::run(plan->plan, as_fftw(a), as_fftw(b));
-  });
-  in_chunks(cols, threads, column_multiple<T>, [&](int32 first, int32 count) {
-    std::complex<T>* const a = out + first;
-    auto const plan = plan_for<T>(inverse ? Kind::cols_backward : Kind::cols_forward, cols, rows, count, a, a);
-    Fftw<T>::run(plan->plan, as_fftw(a), as_fftw(a));
-  });
+  // Large: row transforms, transpose, row transforms, transpose back. Every FFT then runs
+  // over contiguous memory (FFTW_ESTIMATE's 2-D plans and strided column passes are several
+  // times slower at power-of-two sizes, whose column stride thrashes the cache), and the
+  // bands run in parallel.
+  int const threads = transform_threads(n);
+  ImageView<std::complex<T>> columns(rows, cols);  // the transposed image, rows x cols
+  row_transforms<T>(in, out, cols, rows, inverse, threads);
+  transpose<T>(out, columns.data(), cols, rows, threads);
+  row_transforms<T>(columns.data(), columns.data(), rows, cols, inverse, threads);
+  transpose<T>(columns.data(), out, rows, cols, threads);
 }
 
-template <class T> void dft_r2c(T const* in_const, std::complex<T>* out, int32 cols, int32 rows) {
-  check_size<T>("rfft", cols, rows);
+/// The half spectrum of real input into out, whose rows are out_stride values apart.
+template <class T> void r2c_strided(T const* in_const, std::complex<T>* out, int32 cols, int32 rows, int32 out_stride) {
   T* const in = const_cast<T*>(in_const);  // out-of-place r2c leaves its input alone
   int const threads = transform_threads(std::size_t(cols) * rows);
   int32 const half = cols / 2 + 1;
+  int32 const stride_key = out_stride == half ? 0 : out_stride;
   if (threads == 1 || rows < 2 || cols < 2) {
-    auto const plan = plan_for<T>(Kind::r2c, cols, rows, 0, in, out);
+    auto const plan = plan_for<T>(Kind::r2c, cols, rows, stride_key, in, out);
     Fftw<T>::run(plan->plan, in, as_fftw(out));
     return;
   }
   in_chunks(rows, threads, 1, [&](int32 first, int32 count) {
     T* const a = in + std::size_t(first) * cols;
-    std::complex<T>* const b = out + std::size_t(first) * half;
-    auto const plan = plan_for<T>(Kind::rows_r2c, cols, 0, count, a, b);
+    std::complex<T>* const b = out + std::size_t(first) * out_stride;
+    auto const plan = plan_for<T>(Kind::rows_r2c, cols, stride_key, count, a, b);
     Fftw<T>::run(plan->plan, a, as_fftw(b));
   });
   in_chunks(half, threads, column_multiple<T>, [&](int32 first, int32 count) {
     std::complex<T>* const a = out + first;
-    auto const plan = plan_for<T>(Kind::cols_forward, half, rows, count, a, a);
+    auto const plan = plan_for<T>(Kind::cols_forward, out_stride, rows, count, a, a);
     Fftw<T>::run(plan->plan, as_fftw(a), as_fftw(a));
+  });
+}
+
+template <class T> void dft_r2c(T const* in, std::complex<T>* out, int32 cols, int32 rows) {
+  check_size<T>("rfft", cols, rows);
+  r2c_strided(in, out, cols, rows, cols / 2 + 1);
+}
+
+template <class T> void dft_r2c_full(T const* in, std::complex<T>* out, int32 cols, int32 rows) {
+  check_size<T>("fft", cols, rows);
+  int32 const half = cols / 2 + 1;
+  // The half spectrum apart, then mirrored: transforming straight into the wider rows of out
+  // would give the column FFTs a power-of-two stride for power-of-two sizes (cache thrashing).
+  // An ImageView, not a plain allocation: its huge pages make first touch cheap.
+  ImageView<std::complex<T>> spectrum(half, rows);
+  r2c_strided(in, spectrum.data(), cols, rows, half);
+  // X(u, v) = conj(X(cols - u, rows - v)) for the columns the half spectrum leaves out.
+  int const threads = transform_threads(std::size_t(cols) * rows);
+  in_chunks(rows, threads, 1, [&](int32 first, int32 count) {
+    for (int32 v = first; v < first + count; ++v) {
+      std::complex<T>* const row = out + std::size_t(v) * cols;
+      std::copy_n(&spectrum(0, v), half, row);
+      std::complex<T> const* const mirror = &spectrum(0, v == 0 ? 0 : rows - v);
+      for (int32 u = half; u < cols; ++u) row[u] = std::conj(mirror[cols - u]);
+    }
   });
 }
 
@@ -327,7 +382,8 @@ template <class T> void dft_c2r(std::complex<T> const* in, T* out, int32 cols, i
   // The complex-to-real transform overwrites its input: work on a copy.
   int32 const half = cols / 2 + 1;
   std::size_t const n = std::size_t(half) * std::size_t(rows);
-  AlignedArray<std::complex<T>> copy(n);
+  ImageView<std::complex<T>> copy_image(half, rows);
+  struct { std::complex<T>* data; } copy{copy_image.data()};
   std::copy_n(in, n, copy.data);
   int const threads = transform_threads(std::size_t(cols) * rows);
   if (threads == 1 || rows < 2 || cols < 2) {
@@ -431,6 +487,8 @@ template void dft_c2c<float>(std::complex<float> const*, std::complex<float>*, i
 template void dft_c2c<double>(std::complex<double> const*, std::complex<double>*, int32, int32, bool);
 template void dft_r2c<float>(float const*, std::complex<float>*, int32, int32);
 template void dft_r2c<double>(double const*, std::complex<double>*, int32, int32);
+template void dft_r2c_full<float>(float const*, std::complex<float>*, int32, int32);
+template void dft_r2c_full<double>(double const*, std::complex<double>*, int32, int32);
 template void dft_c2r<float>(std::complex<float> const*, float*, int32, int32);
 template void dft_c2r<double>(std::complex<double> const*, double*, int32, int32);
 template class FftKernel<float>;
@@ -443,7 +501,7 @@ template class FftKernel<double>;
 // FFT route (choose_blocks' cost unit), single-threaded, float.
 namespace {
 constexpr double spatial_ns_per_tap = 0.1;
-constexpr double fft_ns_per_unit = 1.0;
+constexpr double fft_ns_per_unit = 1.1;
 } // namespace
 
 bool fft_convolution_is_faster(int32 kernel_cols, int32 kernel_rows, int32 tile_cols, int32 tile_rows) {

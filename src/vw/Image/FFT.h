@@ -89,6 +89,8 @@ template <class T>
 void dft_c2c(std::complex<T> const* in, std::complex<T>* out, int32 cols, int32 rows, bool inverse);
 /// out has (cols / 2 + 1) x rows values.
 template <class T> void dft_r2c(T const* in, std::complex<T>* out, int32 cols, int32 rows);
+/// The full cols x rows spectrum of real input: the half spectrum, mirrored (conjugated).
+template <class T> void dft_r2c_full(T const* in, std::complex<T>* out, int32 cols, int32 rows);
 /// in has (cols / 2 + 1) x rows values, out cols x rows.
 template <class T> void dft_c2r(std::complex<T> const* in, T* out, int32 cols, int32 rows);
 
@@ -137,10 +139,15 @@ template <ImageViewConcept V> auto fft(V const& image) {
   static_assert(!IsCompound_v<P>, "fft: single-channel pixels only (use select_channel)");
   using T = detail::fft_real_t<P>;
   detail::check_fft_arguments("fft", image);
-  ImageView<std::complex<T>> const in = detail::contiguous_as<std::complex<T>>(image);
-  ImageView<std::complex<T>> out(in.cols(), in.rows(), in.planes());
-  for (int32 p = 0; p < in.planes(); ++p)
-    detail::dft_c2c<T>(&in(0, 0, p), &out(0, 0, p), in.cols(), in.rows(), false);
+  ImageView<std::complex<T>> out(image.cols(), image.rows(), image.planes());
+  if constexpr (IsComplex_v<P>) {
+    ImageView<std::complex<T>> const in = detail::contiguous_as<std::complex<T>>(image);
+    for (int32 p = 0; p < in.planes(); ++p)
+      detail::dft_c2c<T>(&in(0, 0, p), &out(0, 0, p), in.cols(), in.rows(), false);
+  } else {  // real input: the real-to-complex transform, about twice as fast
+    ImageView<T> const in = detail::contiguous_as<T>(image);
+    for (int32 p = 0; p < in.planes(); ++p) detail::dft_r2c_full<T>(&in(0, 0, p), &out(0, 0, p), in.cols(), in.rows());
+  }
   return out;
 }
 

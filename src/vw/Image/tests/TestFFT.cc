@@ -174,6 +174,14 @@ TEST(FFT, MatchesTheDefinitionOnComplexInput) {
     }
 }
 
+TEST(FFT, MatchesTheDefinitionOnRealInput) {
+  // Real input goes through the half spectrum and its conjugate mirror: check every column.
+  for (auto [c, r] : {std::pair{7, 4}, {6, 5}, {8, 6}, {1, 3}, {2, 1}}) {
+    ImageView<double> const x = ImageView<double>(random_image(c, r, unsigned(c + 10 * r)));
+    EXPECT_LT(max_abs_difference(fft(x), naive_dft(ImageView<cd>(x))), 1e-12) << c << "x" << r;
+  }
+}
+
 TEST(FFT, RoundTripsForEvenOddAndPrimeSizes) {
   for (auto [c, r] : {std::pair{16, 8}, {15, 9}, {13, 17}, {1, 7}, {7, 1}, {1, 1}, {101, 3}, {64, 97}}) {
     ImageView<float> const im = random_image(c, r, unsigned(c * 100 + r));
