@@ -498,10 +498,13 @@ template class FftKernel<double>;
 
 // Calibration (bench/Image/BenchFFT.cc, see its header): nanoseconds per kernel tap per
 // output pixel of a vectorized spatial loop, and per "value through one log2 stage" of the
-// FFT route (choose_blocks' cost unit), single-threaded, float.
+// FFT route (choose_blocks' cost unit), single-threaded, float, 2048x2048 in 32-row tiles.
+// Measured on the 2-core AVX2 build machine (loaded): spatial 0.066-0.089 ns per tap, FFT
+// 0.67-1.12 ns per unit for 63x63 ... 15x15 kernels; only their ratio matters. The crossover
+// for full-width 32-row tiles is then between 15x15 (spatial faster) and 31x31 (FFT faster).
 namespace {
-constexpr double spatial_ns_per_tap = 0.1;
-constexpr double fft_ns_per_unit = 1.1;
+constexpr double spatial_ns_per_tap = 0.08;
+constexpr double fft_ns_per_unit = 0.95;
 } // namespace
 
 bool fft_convolution_is_faster(int32 kernel_cols, int32 kernel_rows, int32 tile_cols, int32 tile_rows) {

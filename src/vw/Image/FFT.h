@@ -32,11 +32,13 @@
 //   out(x, y) = sum_{u, v} kernel(u, v) * in(x + ox - u, y + oy - v)
 //
 // a true convolution (the kernel is flipped: correlation with the 180-degree rotated
-// kernel), with the origin (ox, oy) at (kernel.cols() / 2, kernel.rows() / 2) by default and
-// `in` edge-extended by the last argument (ConstantEdgeExtension by default). The output has
-// the input's size; its pixel type is the input's with channels ProductType(channel, kernel
-// type): float images stay float, integer ones become float, double input or a double kernel
-// gives double. Multi-channel pixels (PixelRGB<float>) are convolved channel by channel. It is
+// kernel), with the origin (ox, oy) at (kernel.cols() / 2, kernel.rows() / 2) by default
+// (it must lie inside the kernel) and `in` edge-extended by the last argument
+// (ConstantEdgeExtension by default). The kernel is any single-plane image of scalar
+// weights. The output has the input's size and, like convolution_filter, the input's pixel
+// type with floating channels: double stays double, every other channel type becomes float
+// (uint8 -> float, PixelRGB<uint16> -> PixelRGB<float>); sums run in that type.
+// Multi-channel pixels (PixelRGB<float>) are convolved channel by channel. It is
 // a lazy view: prerasterize(tile) computes the edge-extended input over the tile padded by the
 // kernel extents once, convolves it by overlap-save in FFT blocks (sizes picked to minimize
 // the work; the kernel's spectrum is computed once per block size and shared by all tiles and
@@ -223,28 +225,26 @@ template <ImageViewConcept V> ImageView<view_pixel_t<V>> ifft_shift(V const& ima
 // ---- Convolution through the FFT --------------------------------------------------------
 
 /// The lazy view fft_convolution_filter returns (see the header comment).
-template <class ViewT, class KernelT, class EdgeT>
-class FFTConvolutionView : public ImageViewBase<FFTConvolutionView<ViewT, KernelT, EdgeT>> {
+template <class ViewT, class EdgeT>
+class FFTConvolutionView : public ImageViewBase<FFTConvolutionView<ViewT, EdgeT>> {
   using child_pixel = view_pixel_t<ViewT>;
   using child_channel = std::remove_cv_t<PixelChannelType_t<child_pixel>>;
-  static_assert(std::is_floating_point_v<KernelT>, "fft_convolution_filter: float or double kernels");
   static_assert(!IsComplex_v<child_channel> && !IsMasked_v<child_pixel>,
                 "fft_convolution_filter: real pixels only (no complex or masked pixels)");
-  using out_channel = ProductType_t<child_channel, KernelT>;
   static constexpr int32 num_channels = int32(PixelNumChannels_v<child_pixel>);
 
 public:
-  using pixel_type = PixelChannelCast_t<child_pixel, out_channel>;
+  /// What the sums and FFTs run in and the output's channel type: double for double
+  /// channels, float for all others (as convolution_filter).
+  using compute_type = std::conditional_t<std::is_same_v<child_channel, double>, double, float>;
+  using pixel_type = PixelChannelCast_t<child_pixel, compute_type>;
   using result_type = pixel_type;
   using prerasterize_type = BufferView<pixel_type>;
-  /// What the FFTs run in: double when the pixels or the kernel are double.
-  using compute_type =
-      std::conditional_t<std::is_same_v<out_channel, double> || std::is_same_v<child_channel, double>, double, float>;
 
-  FFTConvolutionView(ViewT child, ImageView<KernelT> const& kernel, int32 ox, int32 oy)
-      : m_extended(std::move(child)), m_kernel(checked(kernel)), m_ox(ox), m_oy(oy),
-        m_fft_kernel(std::make_shared<detail::FftKernel<compute_type>>(
-            detail::contiguous_as<compute_type>(m_kernel))) {}
+  /// kernel: non-empty, one plane; (ox, oy) inside it (fft_convolution_filter checks).
+  FFTConvolutionView(ViewT child, ImageView<compute_type> const& kernel, int32 ox, int32 oy)
+      : m_extended(std::move(child)), m_kernel(kernel), m_ox(ox), m_oy(oy),
+        m_fft_kernel(std::make_shared<detail::FftKernel<compute_type>>(kernel)) {}
 
   int32 cols() const { return m_extended.cols(); }
   int32 rows() const { return m_extended.rows(); }
@@ -259,7 +259,7 @@ public:
         for (int32 u = 0; u < m_kernel.cols(); ++u)
           sum += compute_type(m_kernel(u, v)) *
                  compute_type(compound_select_channel<child_channel>(m_extended(x + m_ox - u, y + m_oy - v, p), c));
-      compound_select_channel<out_channel&>(result, c) = out_channel(sum);
+      compound_select_channel<compute_type&>(result, c) = sum;
     }
     return result;
   }
@@ -280,19 +280,11 @@ public:
     vw::rasterize(prerasterize(bbox), dest, bbox);
   }
 
-  ImageView<KernelT> const& kernel() const { return m_kernel; }
+  ImageView<compute_type> const& kernel() const { return m_kernel; }
   int32 origin_x() const { return m_ox; }
   int32 origin_y() const { return m_oy; }
 
 private:
-  static ImageView<KernelT> const& checked(ImageView<KernelT> const& kernel) {
-    if (kernel.cols() == 0 || kernel.rows() == 0 || kernel.planes() != 1)
-      vw_throw(ArgumentErr() << "fft_convolution_filter: the kernel must be a non-empty single-plane "
-                             << "image, not " << kernel.cols() << "x" << kernel.rows() << "x"
-                             << kernel.planes());
-    return kernel;
-  }
-
   void convolve_plane(ImageView<child_pixel> const& in, ImageView<pixel_type> const& out, int32 p) const {
     using T = compute_type;
     int32 const w = out.cols(), h = out.rows();
@@ -325,32 +317,47 @@ private:
         for (int32 j = 0; j < h; ++j) {
           pixel_type* row = &out(0, j, p);
           T const* from = &out_channel_buffer(0, j);
-          for (int32 i = 0; i < w; ++i) compound_select_channel<out_channel&>(row[i], c) = out_channel(from[i]);
+          for (int32 i = 0; i < w; ++i) compound_select_channel<compute_type&>(row[i], c) = from[i];
         }
       }
     }
   }
 
   EdgeExtensionView<ViewT, EdgeT> m_extended;
-  ImageView<KernelT> m_kernel;
+  ImageView<compute_type> m_kernel;
   int32 m_ox, m_oy;
   std::shared_ptr<detail::FftKernel<compute_type>> m_fft_kernel;
 };
 
-/// Convolution of `image` with `kernel` through the FFT, origin (ox, oy) of the kernel on
-/// the output pixel, `image` extended by `edge` (see the header comment).
-template <ImageViewConcept V, class K, EdgeExtensionMode EdgeT = ConstantEdgeExtension>
-  requires std::is_floating_point_v<K>
-FFTConvolutionView<V, K, EdgeT> fft_convolution_filter(V const& image, ImageView<K> const& kernel, int32 ox,
-                                                       int32 oy, EdgeT = EdgeT()) {
-  return FFTConvolutionView<V, K, EdgeT>(image, kernel, ox, oy);
+namespace detail {
+/// The kernel, checked (non-empty, one plane, the origin inside), in the view's compute type.
+template <class V, ImageViewConcept K>
+ImageView<typename FFTConvolutionView<V, ConstantEdgeExtension>::compute_type> fft_kernel_for(K const& kernel, int32 ox,
+                                                                                             int32 oy) {
+  static_assert(std::is_arithmetic_v<view_pixel_t<K>>, "fft_convolution_filter: a kernel image has scalar pixels");
+  int32 const kc = kernel.cols(), kr = kernel.rows();
+  if (kc == 0 || kr == 0) vw_throw(ArgumentErr() << "fft_convolution_filter: empty kernel");
+  if (kernel.planes() != 1)
+    vw_throw(ArgumentErr() << "fft_convolution_filter: a kernel image has one plane, not " << kernel.planes());
+  if (ox < 0 || ox >= kc || oy < 0 || oy >= kr)
+    vw_throw(ArgumentErr() << "fft_convolution_filter: origin (" << ox << ", " << oy << ") outside the " << kc << "x"
+                           << kr << " kernel");
+  return ImageView<typename FFTConvolutionView<V, ConstantEdgeExtension>::compute_type>(kernel);
+}
+} // namespace detail
+
+/// Convolution of `image` with `kernel` (an image of scalar weights) through the FFT, the
+/// kernel's pixel (ox, oy) being the origin, `image` extended by `edge` (see the header
+/// comment). ArgumentErr for an empty kernel, one of several planes or an origin outside it.
+template <ImageViewConcept V, ImageViewConcept K, EdgeExtensionMode EdgeT = ConstantEdgeExtension>
+FFTConvolutionView<V, EdgeT> fft_convolution_filter(V const& image, K const& kernel, int32 ox, int32 oy,
+                                                    EdgeT = EdgeT()) {
+  return FFTConvolutionView<V, EdgeT>(image, detail::fft_kernel_for<V>(kernel, ox, oy), ox, oy);
 }
 /// The same with the origin at the kernel's center (cols/2, rows/2).
-template <ImageViewConcept V, class K, EdgeExtensionMode EdgeT = ConstantEdgeExtension>
-  requires std::is_floating_point_v<K>
-FFTConvolutionView<V, K, EdgeT> fft_convolution_filter(V const& image, ImageView<K> const& kernel,
-                                                       EdgeT = EdgeT()) {
-  return FFTConvolutionView<V, K, EdgeT>(image, kernel, kernel.cols() / 2, kernel.rows() / 2);
+template <ImageViewConcept V, ImageViewConcept K, EdgeExtensionMode EdgeT = ConstantEdgeExtension>
+FFTConvolutionView<V, EdgeT> fft_convolution_filter(V const& image, K const& kernel, EdgeT edge = EdgeT()) {
+  return fft_convolution_filter(image, kernel, kernel.cols() / 2, kernel.rows() / 2, edge);
 }
 
 } // namespace vw

@@ -291,8 +291,8 @@ template <class EdgeT> void expect_matches_naive(int32 kc, int32 kr, unsigned se
   // an origin off the center (and one outside the kernel)
   ImageView<float> const shifted = fft_convolution_filter(im, k, 0, kr - 1, EdgeT());
   EXPECT_LT(max_abs_difference(shifted, naive_convolution<EdgeT>(im, k, 0, kr - 1)), 1e-4);
-  ImageView<float> const outside = fft_convolution_filter(im, k, -2, kr + 1, EdgeT());
-  EXPECT_LT(max_abs_difference(outside, naive_convolution<EdgeT>(im, k, -2, kr + 1)), 1e-4);
+  ImageView<float> const corner = fft_convolution_filter(im, k, kc - 1, 0, EdgeT());
+  EXPECT_LT(max_abs_difference(corner, naive_convolution<EdgeT>(im, k, kc - 1, 0)), 1e-4);
 }
 
 template <class EdgeT> void expect_matches_naive_for_kernel_sizes(unsigned seed) {
@@ -327,10 +327,11 @@ TEST(FFTConvolution, IsAConvolutionNotACorrelation) {
   EXPECT_NEAR(out(3, 5), 0, 1e-5);
 }
 
-TEST(FFTConvolution, PixelTypesFollowTheProductRule) {
+TEST(FFTConvolution, PixelTypesAreTheInputsWithFloatingChannels) {
   static_assert(std::is_same_v<view_pixel_t<decltype(fft_convolution_filter(ImageView<float>(), ImageView<float>(1, 1)))>, float>);
   static_assert(std::is_same_v<view_pixel_t<decltype(fft_convolution_filter(ImageView<uint8>(), ImageView<float>(1, 1)))>, float>);
-  static_assert(std::is_same_v<view_pixel_t<decltype(fft_convolution_filter(ImageView<float>(), ImageView<double>(1, 1)))>, double>);
+  static_assert(std::is_same_v<view_pixel_t<decltype(fft_convolution_filter(ImageView<float>(), ImageView<double>(1, 1)))>, float>);
+  static_assert(std::is_same_v<view_pixel_t<decltype(fft_convolution_filter(ImageView<double>(), ImageView<int>(1, 1)))>, double>);
   static_assert(std::is_same_v<view_pixel_t<decltype(fft_convolution_filter(ImageView<PixelRGB<uint8>>(), ImageView<float>(1, 1)))>,
                                PixelRGB<float>>);
   ImageView<uint8> bytes(20, 10);
@@ -395,6 +396,9 @@ TEST(FFTConvolution, ArgumentErrors) {
   EXPECT_THROW(fft_convolution_filter(im, ImageView<float>()), ArgumentErr);
   EXPECT_THROW(fft_convolution_filter(im, ImageView<float>(0, 3)), ArgumentErr);
   EXPECT_THROW(fft_convolution_filter(im, ImageView<float>(3, 3, 2)), ArgumentErr);
+  EXPECT_THROW(fft_convolution_filter(im, ImageView<float>(3, 3), 3, 0), ArgumentErr);   // origin outside
+  EXPECT_THROW(fft_convolution_filter(im, ImageView<float>(3, 3), 0, -1), ArgumentErr);
+  EXPECT_NO_THROW(fft_convolution_filter(im, ImageView<float>(3, 3), 2, 2));
   // an empty image convolves to an empty image
   ImageView<float> const empty = fft_convolution_filter(ImageView<float>(0, 5), ImageView<float>(3, 3));
   EXPECT_EQ(empty.cols(), 0);
