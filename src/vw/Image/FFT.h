@@ -45,6 +45,10 @@
 // threads), and keeps the tile. Results agree with the spatial sum to float rounding (about
 // 1e-6 relative to the sum of |kernel| times the image's range), not bit for bit.
 //
+// Each tile pays for the kernel's padding (kernel rows - 1 extra rows), so tall tiles are
+// faster: on 2048x2048 with a 63x63 kernel, 256-row tiles (rasterize_parallel(view, dest,
+// {0, 256}) or block_rasterize) take half the time of the default 64K-pixel (32-row) ones.
+//
 // fft_convolution_is_faster(kernel_cols, kernel_rows, tile_cols, tile_rows) is the cost model
 // (calibrated by bench/Image/BenchFFT.cc on a 2-core x86-64 with AVX2) that says when the FFT
 // route beats a vectorized spatial loop; convolution_filter can use it to pick automatically.
