@@ -16,7 +16,7 @@
 //
 // Conventions. fft(x)(u, v) = sum_{x,y} x(x, y) exp(-2 pi i (u x / cols + v y / rows)), the
 // sign and (lack of) scaling of FFTW, numpy and cv::dft; ifft divides by cols * rows, so
-// ifft(fft(x)) == x. Real and integer images transform in single precision (complex<float>),
+// ifft(fft(x)) == x up to rounding. Real and integer images transform in single precision (complex<float>),
 // double and complex<double> ones in double. Only single-channel pixel types transform
 // (multi-channel images: fft(select_channel(rgb, 0))); each plane of a multi-plane image is
 // transformed on its own. Any size works (FFTW handles every length, fastest when it has only
