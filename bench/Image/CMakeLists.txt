@@ -18,3 +18,9 @@ if(OpenCV_FOUND)
 else()
   vw_add_benchmark(bench_filter BenchFilter.cc LIBRARIES vwImage)
 endif()
+
+# FFT and FFT convolution (<vw/Image/FFT.h>) against cv::dft and cv::filter2D.
+if(OpenCV_FOUND)
+  vw_add_benchmark(bench_fft BenchFFT.cc LIBRARIES vwImage ${OpenCV_LIBS})
+  target_include_directories(bench_fft SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
+endif()
