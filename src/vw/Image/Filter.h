@@ -36,6 +36,7 @@
 
 #include <vw/Core/Exception.h>
 #include <vw/Image/EdgeExtension.h>
+#include <vw/Image/FFT.h>
 #include <vw/Image/FilterKernels.h>
 #include <vw/Image/FilterViews.h>
 #include <vw/Image/ImageView.h>
@@ -43,6 +44,7 @@
 
 #include <algorithm>
 #include <concepts>
+#include <optional>
 #include <type_traits>
 #include <vector>
 
@@ -124,22 +126,69 @@ FilterView2D<V, EdgeT> laplacian_filter(V const& im, EdgeT = EdgeT()) {
 
 // ---- General convolution ------------------------------------------------------------------
 
-/// Convolution with an image kernel whose pixel (ox, oy) is the origin.
+/// What convolution_filter returns: the spatial FilterView2D, or, for kernels large enough
+/// that convolving through the FFT is faster (fft_convolution_is_faster for the tiles the
+/// rasterizer typically asks for), FFTConvolutionView. The choice is made once per view.
+/// Both compute the same sums; the spatial loops give identical pixels for every tiling and
+/// crop, the FFT ones agree across tilings to floating-point rounding (about 1e-7 relative),
+/// since each tile is transformed in blocks sized for it.
+template <class V, class EdgeT> class ConvolutionView : public ImageViewBase<ConvolutionView<V, EdgeT>> {
+  using Spatial = FilterView2D<V, EdgeT>;
+
+public:
+  static constexpr bool fft_capable =
+      !IsMasked_v<view_pixel_t<V>> && !IsComplex_v<std::remove_cv_t<PixelChannelType_t<view_pixel_t<V>>>>;
+  using Fft = std::conditional_t<fft_capable, FFTConvolutionView<V, EdgeT>, Spatial>;
+  using pixel_type = typename Spatial::pixel_type;
+  using result_type = pixel_type;
+  using prerasterize_type = BufferView<pixel_type>;
+
+  ConvolutionView(Spatial spatial, std::optional<Fft> fft) : m_spatial(std::move(spatial)), m_fft(std::move(fft)) {}
+
+  int32 cols() const { return m_spatial.cols(); }
+  int32 rows() const { return m_spatial.rows(); }
+  int32 planes() const { return m_spatial.planes(); }
+  pixel_type operator()(int32 x, int32 y, int32 p = 0) const { return m_fft ? (*m_fft)(x, y, p) : m_spatial(x, y, p); }
+  prerasterize_type prerasterize(BBox2i const& bbox) const {
+    return m_fft ? m_fft->prerasterize(bbox) : m_spatial.prerasterize(bbox);
+  }
+  template <class DestT> void rasterize(DestT const& dest, BBox2i const& bbox) const {
+    vw::rasterize(prerasterize(bbox), dest, bbox);
+  }
+  /// True when this view convolves through the FFT.
+  bool uses_fft() const { return m_fft.has_value(); }
+
+private:
+  Spatial m_spatial;
+  std::optional<Fft> m_fft;
+};
+
+/// Convolution with an image kernel whose pixel (ox, oy) is the origin. Large kernels
+/// (from about 25x25) are convolved through the FFT, automatically (ConvolutionView).
 template <ImageViewConcept V, ImageViewConcept K, EdgeExtensionMode EdgeT = ConstantEdgeExtension>
-FilterView2D<V, EdgeT> convolution_filter(V const& im, K const& kernel, int32 ox, int32 oy, EdgeT = EdgeT()) {
+ConvolutionView<V, EdgeT> convolution_filter(V const& im, K const& kernel, int32 ox, int32 oy, EdgeT = EdgeT()) {
   using F = detail::FilterChannel_t<V>;
+  using View = ConvolutionView<V, EdgeT>;
   int32 const kc = kernel.cols(), kr = kernel.rows();
   if (kc == 0 || kr == 0) vw_throw(ArgumentErr() << "convolution_filter: empty kernel");
   if (ox < 0 || ox >= kc || oy < 0 || oy >= kr)
     vw_throw(ArgumentErr() << "convolution_filter: origin (" << ox << ", " << oy << ") outside the "
                            << kc << "x" << kr << " kernel");
   // Reversing the row-major weights flips both axes; the origin moves with them.
-  return FilterView2D<V, EdgeT>(
+  FilterView2D<V, EdgeT> spatial(
       im, detail::Kernel2D<F>(detail::reversed(detail::kernel_image_values(kernel)), kc, kr, kc - 1 - ox, kr - 1 - oy));
+  if constexpr (View::fft_capable) {
+    // The rasterizer's tiles hold about 64K pixels: whole rows of up to a few thousand.
+    int32 const tile_cols = std::clamp(im.cols(), 1, 2048);
+    int32 const tile_rows = std::clamp(65536 / std::max(im.cols(), 1), 16, 256);
+    if (fft_convolution_is_faster(kc, kr, tile_cols, tile_rows))
+      return View(std::move(spatial), fft_convolution_filter(im, kernel, ox, oy, EdgeT()));
+  }
+  return View(std::move(spatial), std::nullopt);
 }
 /// Convolution with an image kernel whose centre pixel (cols / 2, rows / 2) is the origin.
 template <ImageViewConcept V, ImageViewConcept K, EdgeExtensionMode EdgeT = ConstantEdgeExtension>
-FilterView2D<V, EdgeT> convolution_filter(V const& im, K const& kernel, EdgeT edge = EdgeT()) {
+ConvolutionView<V, EdgeT> convolution_filter(V const& im, K const& kernel, EdgeT edge = EdgeT()) {
   return convolution_filter(im, kernel, kernel.cols() / 2, kernel.rows() / 2, edge);
 }
 
