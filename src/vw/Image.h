@@ -14,5 +14,6 @@
 #include <vw/Image/Algorithms.h>
 #include <vw/Image/ImageMath.h>
 #include <vw/Image/MaskViews.h>
+#include <vw/Image/Transform.h>
 
 #endif // VW_IMAGE_H

@@ -1,0 +1,283 @@
+// TransformView: an image warped by a transform functor (TransformFunctors.h), lazily. Pixel
+// (x, y) of the view is the edge-extended input interpolated at functor.reverse((x, y)).
+//
+//   auto warped = transform(image, HomographyTransform(H), ZeroEdgeExtension(), BicubicInterpolation());
+//   ImageView<float> out = warped;                         // same size as the input
+//   ImageView<float> part = crop(warped, -50, -50, 800, 600);   // any window of the plane
+//
+// Rasterizing a tile reverse-maps it (reverse_bbox), reads the input over the region that
+// needs (prerasterizing a lazy input there once: a tile needing a disproportionate region,
+// as under a strong rotation or perspective, is split first, and a region too large to hold
+// is read pixel by pixel instead), then runs one loop per row over raw memory: pixels whose
+// taps all lie in that memory take the check-free path, the others (near the edges, or
+// outside the region) go through the edge extension. Both paths compute the same values, so
+// results do not depend on the tiling. Positions that are not finite (w = 0 of a
+// homography, a lookup table's "no source") give zero pixels.
+#ifndef VW_IMAGE_TRANSFORMVIEW_H
+#define VW_IMAGE_TRANSFORMVIEW_H
+
+#include <vw/Image/BufferView.h>
+#include <vw/Image/EdgeExtension.h>
+#include <vw/Image/ImageView.h>
+#include <vw/Image/ImageViewBase.h>
+#include <vw/Image/Interpolation.h>
+#include <vw/Image/TransformFunctors.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstddef>
+#include <vector>
+
+namespace vw {
+
+/// What transform() needs of a functor (TransformBase supplies reverse_row and reverse_bbox).
+template <class T>
+concept TransformFunctor = requires(T const& f, int32 i, double* d, BBox2i const& b) {
+  f.reverse(Vector2());
+  f.reverse_row(i, i, i, d, d);
+  { f.reverse_bbox(b) } -> std::convertible_to<BBox2>;
+};
+
+namespace detail {
+
+/// Pixels of a region (x0, y0, w, h) of an image, in memory with strides.
+template <class P> struct SourceWindow {
+  P const* ptr = nullptr;  // pixel (x0, y0) of plane 0
+  std::ptrdiff_t cs = 1, rs = 0, ps = 0;
+  int32 x0 = 0, y0 = 0, w = 0, h = 0;
+  bool contains(int32 x, int32 y) const { return x >= x0 && x < x0 + w && y >= y0 && y < y0 + h; }
+  P const& at(int32 x, int32 y, int32 p) const { return ptr[(x - x0) * cs + (y - y0) * rs + p * ps]; }
+};
+
+template <class M> SourceWindow<typename M::pixel_type> memory_window(M const& m, int32 x0, int32 y0) {
+  return {m.data(), m.cstride(), m.rstride(), m.pstride(), x0, y0, m.cols(), m.rows()};
+}
+
+} // namespace detail
+
+template <class ViewT, TransformFunctor TransformT, InterpolationMode InterpT, EdgeExtensionMode EdgeT>
+class TransformView : public ImageViewBase<TransformView<ViewT, TransformT, InterpT, EdgeT>> {
+public:
+  using pixel_type = typename ViewT::pixel_type;
+  using result_type = pixel_type;
+  using prerasterize_type = BufferView<pixel_type>;
+
+  /// The warped `child` seen through a cols x rows window at the origin of the output plane.
+  TransformView(ViewT child, TransformT func, int32 cols, int32 rows)
+      : m_child(std::move(child)), m_func(std::move(func)), m_cols(cols), m_rows(rows) {
+    if (cols < 0 || rows < 0) vw_throw(ArgumentErr() << "transform: negative size " << cols << "x" << rows);
+    if (!std::is_same_v<EdgeT, ZeroEdgeExtension> && (m_child.cols() == 0 || m_child.rows() == 0))
+      vw_throw(ArgumentErr() << "transform: an empty image has no edge to extend");
+  }
+
+  int32 cols() const { return m_cols; }
+  int32 rows() const { return m_rows; }
+  int32 planes() const { return m_child.planes(); }
+
+  /// One pixel (computed like the rasterized ones, reading the input per tap).
+  pixel_type operator()(int32 x, int32 y, int32 p = 0) const {
+    double sx, sy;
+    m_func.reverse_row(x, y, 1, &sx, &sy);
+    if (m_child.cols() == 0 || m_child.rows() == 0) return pixel_type{};
+    return sample_edge(sx, sy, p, detail::SourceWindow<pixel_type>{});
+  }
+
+  /// The pixels of bbox (anywhere in the output plane), computed now.
+  prerasterize_type prerasterize(BBox2i const& bbox) const {
+    ImageView<pixel_type> buffer = detail::scratch_image<pixel_type>(bbox.width(), bbox.height(), planes());
+    render(bbox, buffer, bbox.min().x(), bbox.min().y());
+    return prerasterize_type(std::move(buffer), bbox.min().x(), bbox.min().y(), m_cols, m_rows);
+  }
+  template <class DestT> void rasterize(DestT const& dest, BBox2i const& bbox) const {
+    vw::rasterize(prerasterize(bbox), dest, bbox);
+  }
+
+  /// The input pixels (child coordinates, after edge extension) the pixels of `out` read;
+  /// exact for the affine functors, sampled for the others.
+  BBox2i source_bbox(BBox2i const& out) const {
+    if (out.empty() || m_child.cols() == 0 || m_child.rows() == 0) return BBox2i();
+    BBox2 const s = m_func.reverse_bbox(out);
+    if (s.empty()) return BBox2i();
+    constexpr int32 b = InterpT::pixel_buffer;
+    auto cl = [](double v) { return int32(std::clamp(std::floor(v), -1e9, 1e9)); };
+    BBox2i const raw(Vector2i(cl(s.min()[0]) - b, cl(s.min()[1]) - b),
+                     Vector2i(cl(s.max()[0]) + b + 1, cl(s.max()[1]) + b + 1));
+    BBox2i const mapped = EdgeExtensionView<ViewT, EdgeT>(m_child).source_bbox(raw);
+    return intersection(mapped, BBox2i(0, 0, m_child.cols(), m_child.rows()));
+  }
+
+  ViewT const& child() const { return m_child; }
+  TransformT const& functor() const { return m_func; }
+
+private:
+  using P = pixel_type;
+  using F = detail::InterpolationFloat_t<PixelChannelType_t<P>>;
+  using FP = PixelChannelCast_t<P, F>;
+  using Window = detail::SourceWindow<P>;
+  static constexpr bool kNearest = std::is_same_v<InterpT, NearestPixelInterpolation>;
+  static constexpr bool kBicubic = std::is_same_v<InterpT, BicubicInterpolation>;
+  static_assert(kNearest || kBicubic || std::is_same_v<InterpT, BilinearInterpolation>,
+                "transform: unknown interpolation mode");
+  // Taps before / after floor(x) (nearest: the rounded position itself).
+  static constexpr int32 kBefore = kBicubic ? 1 : 0;
+  static constexpr int32 kAfter = kNearest ? 0 : kBicubic ? 2 : 1;
+  /// Largest input region (pixels) a tile materializes; beyond it, reads are per pixel.
+  static constexpr std::size_t kMaxSourcePixels = std::size_t(1) << 22;
+
+  static FP to_float(P const& v) { return FP(pixel_channel_cast<F>(v)); }
+
+  /// Interpolation at (x, y) given a tap reader; tx, ty are the fractions.
+  template <class Tap> static P combine(F tx, F ty, Tap const& tap) {
+    if constexpr (kNearest) {
+      return tap(0, 0);
+    } else if constexpr (kBicubic) {
+      F wx[4], wy[4];
+      BicubicInterpolation::weights(tx, wx);
+      BicubicInterpolation::weights(ty, wy);
+      FP sum{};
+      for (int32 j = 0; j < 4; ++j) {
+        FP line{};
+        for (int32 i = 0; i < 4; ++i) line = FP(line + to_float(tap(i - 1, j - 1)) * wx[i]);
+        sum = FP(sum + line * wy[j]);
+      }
+      return detail::round_pixel<P>(sum);
+    } else {
+      FP const top = FP(to_float(tap(0, 0)) * (1 - tx) + to_float(tap(1, 0)) * tx);
+      FP const bot = FP(to_float(tap(0, 1)) * (1 - tx) + to_float(tap(1, 1)) * tx);
+      return detail::round_pixel<P>(FP(top * (1 - ty) + bot * ty));
+    }
+  }
+
+  /// The general path: each tap through the edge extension, from `win` when it holds it.
+  P sample_edge(double x, double y, int32 p, Window const& win) const {
+    if (!std::isfinite(x) || !std::isfinite(y)) return P{};
+    x = std::clamp(x, -1e9, 1e9);
+    y = std::clamp(y, -1e9, 1e9);
+    double const fx = kNearest ? std::floor(x + 0.5) : std::floor(x);
+    double const fy = kNearest ? std::floor(y + 0.5) : std::floor(y);
+    int32 const ix = int32(fx), iy = int32(fy);
+    int32 const nc = m_child.cols(), nr = m_child.rows();
+    auto tap = [&](int32 i, int32 j) -> P {
+      int32 const mx = EdgeT::map(ix + i, nc), my = EdgeT::map(iy + j, nr);
+      if (mx < 0 || my < 0 || mx >= nc || my >= nr) return P{};
+      if (win.contains(mx, my)) return win.at(mx, my, p);
+      return P(m_child(mx, my, p));
+    };
+    return combine(F(x - fx), F(y - fy), tap);
+  }
+
+  /// One output row: n pixels at source positions sx, sy, into out.
+  template <bool kUnit> void row_loop(double const* sx, double const* sy, int32 n, P* out, int32 p, Window const& win) const {
+    double const off = kNearest ? -0.5 : 0.0;
+    // Positions whose every tap is in win (its x0, y0 are >= 0, so truncation is floor).
+    double const xlo = win.x0 + kBefore + off, xhi = win.x0 + win.w - kAfter + off;
+    double const ylo = win.y0 + kBefore + off, yhi = win.y0 + win.h - kAfter + off;
+    std::ptrdiff_t const cs = kUnit ? 1 : win.cs, rs = win.rs;
+    P const* const base = win.ptr ? win.ptr + p * win.ps : nullptr;
+    for (int32 i = 0; i < n; ++i) {
+      double const x = sx[i], y = sy[i];
+      if (x >= xlo && x < xhi && y >= ylo && y < yhi) [[likely]] {
+        double const xr = kNearest ? x + 0.5 : x, yr = kNearest ? y + 0.5 : y;
+        int32 const ix = int32(xr), iy = int32(yr);
+        P const* const c = base + (ix - win.x0) * cs + (iy - win.y0) * rs;
+        auto tap = [c, cs, rs](int32 a, int32 b) -> P const& { return c[a * cs + b * rs]; };
+        out[i] = combine(F(x - double(ix)), F(y - double(iy)), tap);
+      } else {
+        out[i] = sample_edge(x, y, p, win);
+      }
+    }
+  }
+
+  void run(BBox2i const& bbox, ImageView<P> const& dest, int32 ox, int32 oy, Window const& win) const {
+    int32 const w = bbox.width();
+    std::vector<double> sx(w), sy(w);
+    for (int32 y = bbox.min().y(); y < bbox.max().y(); ++y) {
+      m_func.reverse_row(bbox.min().x(), y, w, sx.data(), sy.data());
+      for (int32 p = 0; p < planes(); ++p) {
+        P* const out = &dest(bbox.min().x() - ox, y - oy, p);
+        if (win.cs == 1) row_loop<true>(sx.data(), sy.data(), w, out, p, win);
+        else row_loop<false>(sx.data(), sy.data(), w, out, p, win);
+      }
+    }
+  }
+
+  /// Writes the pixels of bbox into dest, pixel (x, y) at dest(x - ox, y - oy).
+  void render(BBox2i const& bbox, ImageView<P> const& dest, int32 ox, int32 oy) const {
+    if (bbox.empty()) return;
+    if (m_child.cols() == 0 || m_child.rows() == 0) {  // zero extension of nothing
+      for (int32 p = 0; p < planes(); ++p)
+        for (int32 y = bbox.min().y(); y < bbox.max().y(); ++y)
+          std::fill_n(&dest(bbox.min().x() - ox, y - oy, p), bbox.width(), P{});
+      return;
+    }
+    if constexpr (IsMemoryView<ViewT>::value) {
+      run(bbox, dest, ox, oy, detail::memory_window(m_child, 0, 0));
+    } else {
+      BBox2i const need = source_bbox(bbox);
+      auto area_of = [](BBox2i const& b) { return b.empty() ? 0.0 : double(b.width()) * double(b.height()); };
+      double const area = area_of(need);
+      // A tile whose input region is much larger than itself (rotated rows) is split when
+      // the halves need clearly less in total.
+      if (area > 2.0 * double(bbox.width()) * bbox.height() + 16384 && (bbox.width() > 32 || bbox.height() > 32)) {
+        bool const by_x = bbox.width() >= bbox.height();
+        int32 const half = by_x ? bbox.width() / 2 : bbox.height() / 2;
+        BBox2i const a = by_x ? BBox2i(bbox.min().x(), bbox.min().y(), half, bbox.height())
+                              : BBox2i(bbox.min().x(), bbox.min().y(), bbox.width(), half);
+        BBox2i const b = by_x ? BBox2i(bbox.min().x() + half, bbox.min().y(), bbox.width() - half, bbox.height())
+                              : BBox2i(bbox.min().x(), bbox.min().y() + half, bbox.width(), bbox.height() - half);
+        BBox2i const na = source_bbox(a), nb = source_bbox(b);
+        if (area_of(na) + area_of(nb) < 0.75 * area) {
+          render(a, dest, ox, oy);
+          render(b, dest, ox, oy);
+          return;
+        }
+      }
+      if (need.empty() || area > double(kMaxSourcePixels)) {
+        run(bbox, dest, ox, oy, Window{});
+        return;
+      }
+      BufferView<P> const src = make_buffer_view(m_child, need);
+      run(bbox, dest, ox, oy, detail::memory_window(src.buffer(), need.min().x(), need.min().y()));
+    }
+  }
+
+  ViewT m_child;
+  TransformT m_func;
+  int32 m_cols, m_rows;
+};
+
+/// `image` warped by `func`: pixel (x, y) is image interpolated at func.reverse((x, y)).
+/// The output has the input's size unless cols and rows are given; crop it anywhere.
+/// Defaults: ZeroEdgeExtension (as translate(); the spec's transform(im, TranslateTransform)
+/// equals translate(im, ...)) and BilinearInterpolation.
+template <ImageViewConcept V, TransformFunctor T, EdgeExtensionMode E, InterpolationMode I>
+TransformView<V, T, I, E> transform(V const& image, T const& func, int32 cols, int32 rows, E, I) {
+  return TransformView<V, T, I, E>(image, func, cols, rows);
+}
+template <ImageViewConcept V, TransformFunctor T, EdgeExtensionMode E, InterpolationMode I>
+TransformView<V, T, I, E> transform(V const& image, T const& func, E edge, I interp) {
+  return transform(image, func, image.cols(), image.rows(), edge, interp);
+}
+template <ImageViewConcept V, TransformFunctor T, EdgeExtensionMode E>
+auto transform(V const& image, T const& func, E edge) {
+  return transform(image, func, edge, BilinearInterpolation());
+}
+template <ImageViewConcept V, TransformFunctor T, InterpolationMode I>
+auto transform(V const& image, T const& func, I interp) {
+  return transform(image, func, ZeroEdgeExtension(), interp);
+}
+template <ImageViewConcept V, TransformFunctor T> auto transform(V const& image, T const& func) {
+  return transform(image, func, ZeroEdgeExtension(), BilinearInterpolation());
+}
+template <ImageViewConcept V, TransformFunctor T, EdgeExtensionMode E>
+auto transform(V const& image, T const& func, int32 cols, int32 rows, E edge) {
+  return transform(image, func, cols, rows, edge, BilinearInterpolation());
+}
+template <ImageViewConcept V, TransformFunctor T>
+auto transform(V const& image, T const& func, int32 cols, int32 rows) {
+  return transform(image, func, cols, rows, ZeroEdgeExtension(), BilinearInterpolation());
+}
+
+} // namespace vw
+
+#endif // VW_IMAGE_TRANSFORMVIEW_H
