@@ -9,3 +9,12 @@ else()
   message(STATUS "OpenCV not found: bench_image_math runs without the OpenCV peer")
   vw_add_benchmark(bench_image_math BenchImageMath.cc LIBRARIES vwImage)
 endif()
+
+# Warps (homography, bilinear and bicubic) and the fused transform + filter chain, vs OpenCV.
+if(OpenCV_FOUND)
+  vw_add_benchmark(bench_transform BenchTransform.cc LIBRARIES vwImage ${OpenCV_LIBS})
+  target_include_directories(bench_transform SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
+  target_compile_definitions(bench_transform PRIVATE VW_BENCH_HAVE_OPENCV=1)
+else()
+  vw_add_benchmark(bench_transform BenchTransform.cc LIBRARIES vwImage)
+endif()

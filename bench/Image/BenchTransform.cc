@@ -1,0 +1,178 @@
+// Warps of a 4096x4096 float32 image at 1 and 2 threads, next to OpenCV:
+//   h  a homography (a 12 degree rotation with some perspective), bilinear and bicubic, zero
+//      borders, into a reused destination: transform(im, HomographyTransform(H)) vs
+//      cv::warpPerspective(WARP_INVERSE_MAP, BORDER_CONSTANT). (OpenCV rounds positions to
+//      1/32 pixel and interpolates with fixed tables; vw interpolates at the exact position.)
+//   f  the fused chain gaussian_filter(crop(transform(im, H), bbox), 2) * 0.5 + 0.1 rasterized
+//      once, vs OpenCV step by step (warpPerspective, ROI, GaussianBlur, convertTo with scale
+//      and offset); built when <vw/Image/Filter.h> is there.
+// Ratios are time(vw) / time(OpenCV) of the medians (--benchmark_repetitions=5) and of the
+// fastest repetitions.
+#include <vw/Core/Settings.h>
+#include <vw/Image/ImageMath.h>
+#include <vw/Image/ImageView.h>
+#include <vw/Image/Manipulation.h>
+#include <vw/Image/Rasterize.h>
+#include <vw/Image/Transform.h>
+#if __has_include(<vw/Image/Filter.h>)
+#include <vw/Image/Filter.h>
+#define VW_BENCH_HAVE_FILTER 1
+#endif
+
+#if VW_BENCH_HAVE_OPENCV
+#include <opencv2/core.hpp>
+#include <opencv2/imgproc.hpp>
+#endif
+#include <BenchRatio.h>
+#include <benchmark/benchmark.h>
+
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <random>
+#include <string>
+#include <vector>
+
+namespace {
+using namespace vw;
+
+constexpr int32 kSize = 4096;
+
+struct Inputs {
+  ImageView<float> src, dst, small_dst;
+  Matrix3x3 H;           // forward
+  Matrix3x3 M;           // reverse (OpenCV's WARP_INVERSE_MAP matrix)
+  BBox2i bbox{512, 512, 3072, 3072};
+#if VW_BENCH_HAVE_OPENCV
+  cv::Mat msrc, mdst, mtmp, mblur, mout;
+  cv::Matx33d cM;
+#endif
+  Inputs() : src(kSize, kSize), dst(kSize, kSize), small_dst(3072, 3072) {
+    // A smooth picture with some texture: values in [0, 255].
+    std::mt19937 rng(3);
+    std::uniform_real_distribution<float> u(0.0f, 32.0f);
+    for (int32 y = 0; y < kSize; ++y)
+      for (int32 x = 0; x < kSize; ++x)
+        src(x, y) = 110.0f + 80.0f * std::sin(x * 0.013f) * std::cos(y * 0.021f) + u(rng);
+    double const a = 12 * M_PI / 180, c = std::cos(a), s = std::sin(a), cx = kSize / 2.0, cy = kSize / 2.0;
+    H = Matrix3x3(c, -s, cx - c * cx + s * cy, s, c, cy - s * cx - c * cy, 2e-5, -1e-5, 1.0);
+    M = inverse(H);
+    std::fill(dst.begin(), dst.end(), 0.0f);
+    std::fill(small_dst.begin(), small_dst.end(), 0.0f);
+#if VW_BENCH_HAVE_OPENCV
+    msrc = cv::Mat(kSize, kSize, CV_32F);
+    std::memcpy(msrc.ptr<float>(), src.data(), sizeof(float) * kSize * kSize);
+    mdst = cv::Mat::zeros(kSize, kSize, CV_32F);
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < 3; ++j) cM(i, j) = M(i, j);
+#endif
+  }
+};
+Inputs& inputs() {
+  static Inputs in;
+  return in;
+}
+
+template <class InterpT> void h_vw(benchmark::State& state, int threads) {
+  Inputs& in = inputs();
+  RasterizeOptions opt;
+  opt.num_threads = threads;
+  auto view = transform(in.src, HomographyTransform(in.H), ZeroEdgeExtension(), InterpT());
+  for (auto _ : state) {
+    rasterize_parallel(view, in.dst, opt);
+    benchmark::ClobberMemory();
+  }
+}
+
+#if VW_BENCH_HAVE_OPENCV
+void h_cv(benchmark::State& state, int threads, int interp) {
+  Inputs& in = inputs();
+  cv::setNumThreads(threads);
+  for (auto _ : state) {
+    cv::warpPerspective(in.msrc, in.mdst, in.cM, in.msrc.size(), interp | cv::WARP_INVERSE_MAP,
+                        cv::BORDER_CONSTANT, cv::Scalar(0));
+    benchmark::ClobberMemory();
+  }
+}
+#endif
+
+#if VW_BENCH_HAVE_FILTER
+void f_vw(benchmark::State& state, int threads) {
+  Inputs& in = inputs();
+  RasterizeOptions opt;
+  opt.num_threads = threads;
+  auto chain = gaussian_filter(crop(transform(in.src, HomographyTransform(in.H)), in.bbox), 2.0) * 0.5f + 0.1f;
+  for (auto _ : state) {
+    rasterize_parallel(chain, in.small_dst, opt);
+    benchmark::ClobberMemory();
+  }
+}
+#if VW_BENCH_HAVE_OPENCV
+void f_cv(benchmark::State& state, int threads) {
+  Inputs& in = inputs();
+  cv::setNumThreads(threads);
+  // The same kernel size as gaussian_filter's automatic one for sigma 2.
+  int const ksize = 2 * int(std::ceil(3 * 2.0)) + 1;
+  cv::Rect const roi(in.bbox.min().x(), in.bbox.min().y(), in.bbox.width(), in.bbox.height());
+  for (auto _ : state) {
+    cv::warpPerspective(in.msrc, in.mtmp, in.cM, in.msrc.size(), cv::INTER_LINEAR | cv::WARP_INVERSE_MAP,
+                        cv::BORDER_CONSTANT, cv::Scalar(0));
+    cv::GaussianBlur(in.mtmp(roi), in.mblur, cv::Size(ksize, ksize), 2.0, 2.0, cv::BORDER_REPLICATE);
+    in.mblur.convertTo(in.mout, CV_32F, 0.5, 0.1);
+    benchmark::ClobberMemory();
+  }
+}
+#endif
+#endif
+
+using BenchFn = void (*)(benchmark::State&, int);
+std::string name_of(char const* base, int threads) { return std::string(base) + "/" + std::to_string(threads) + "t"; }
+
+} // namespace
+
+int main(int argc, char** argv) {
+  struct Entry { char const* name; BenchFn fn; };
+  std::vector<Entry> const entries = {
+      {"h_bilinear/vw", h_vw<BilinearInterpolation>},
+#if VW_BENCH_HAVE_OPENCV
+      {"h_bilinear/cv_warpPerspective", [](benchmark::State& s, int t) { h_cv(s, t, cv::INTER_LINEAR); }},
+#endif
+      {"h_bicubic/vw", h_vw<BicubicInterpolation>},
+#if VW_BENCH_HAVE_OPENCV
+      {"h_bicubic/cv_warpPerspective", [](benchmark::State& s, int t) { h_cv(s, t, cv::INTER_CUBIC); }},
+#endif
+#if VW_BENCH_HAVE_FILTER
+      {"f_chain/vw_fused", f_vw},
+#if VW_BENCH_HAVE_OPENCV
+      {"f_chain/cv_step_by_step", f_cv},
+#endif
+#endif
+  };
+  for (auto const& e : entries)
+    for (int threads : {1, 2}) {
+      auto* b = benchmark::RegisterBenchmark(name_of(e.name, threads).c_str(),
+                                             [fn = e.fn, threads](benchmark::State& s) { fn(s, threads); });
+      b->UseRealTime()->Unit(benchmark::kMillisecond)->ComputeStatistics("min", vw::bench::fastest_run);
+    }
+  benchmark::Initialize(&argc, argv);
+  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+  inputs();
+  vw::bench::RatioReporter rep;
+  benchmark::RunSpecifiedBenchmarks(&rep);
+  benchmark::Shutdown();
+
+  auto line = [&](char const* what, std::string const& x, std::string const& y, char const* goal) {
+    double const tx = rep.time(x), ty = rep.time(y), mx = rep.min_time(x), my = rep.min_time(y);
+    if (tx == 0 || ty == 0) return;
+    std::printf("%-40s %9.2f %9.2f %8.3f %8.3f   %s\n", what, tx, ty, tx / ty, mx / my, goal);
+  };
+  std::printf("\n%-40s %9s %9s %8s %8s   %s\n", "ratio = time(vw) / time(OpenCV)", "vw_ms", "cv_ms", "median",
+              "fastest", "goal");
+  for (int t : {1, 2}) {
+    std::string const T = "/" + std::to_string(t) + "t";
+    line(("homography bilinear" + T).c_str(), "h_bilinear/vw" + T, "h_bilinear/cv_warpPerspective" + T, "<= 1.2");
+    line(("homography bicubic" + T).c_str(), "h_bicubic/vw" + T, "h_bicubic/cv_warpPerspective" + T, "<= 1.2");
+    line(("fused chain" + T).c_str(), "f_chain/vw_fused" + T, "f_chain/cv_step_by_step" + T, "< 1 (report)");
+  }
+  return 0;
+}
