@@ -138,6 +138,27 @@ TEST(Transform, TiledEqualsWholeAndLazyInputEqualsMemoryInput) {
   EXPECT_EQ(max_abs_diff(a, b), 0.0);
 }
 
+TEST(Transform, HorizonAndHugeSourceRegions) {
+  ImageView<float> im = noise(40, 30, 13);
+  // Reverse map w = 0.02 x + 1: zero at x = -50, where positions are infinite.
+  Matrix3x3 const M(1, 0, 0, 0, 1, 0, 0.02, 0, 1);
+  auto t = transform(im, HomographyTransform(inverse(M)), ConstantEdgeExtension(), BicubicInterpolation());
+  ImageView<float> out = crop(t, -100, 0, 200, 30);
+  for (int32 y = 0; y < 30; ++y) EXPECT_EQ(out(50, y), 0.0f);  // x = -50
+  for (int32 y = 0; y < 30; y += 7)
+    for (int32 x = 0; x < 200; x += 3) ASSERT_EQ(out(x, y), t(x - 100, y)) << x << "," << y;
+  // A lazy input whose needed region (2400x2000 here) exceeds what a tile may hold (4M
+  // pixels) is read per pixel: the
+  // same values as from memory.
+  auto big_lazy = crop(edge_extend(im, PeriodicEdgeExtension()), 0, 0, 2400, 2000);
+  ImageView<float> big = big_lazy;
+  ResampleTransform const shrink(1 / 400.0, 1 / 400.0);
+  ImageView<float> a = transform(big_lazy, shrink, 7, 6, ConstantEdgeExtension(), BilinearInterpolation());
+  ImageView<float> b = transform(big, shrink, 7, 6, ConstantEdgeExtension(), BilinearInterpolation());
+  EXPECT_EQ(max_abs_diff(a, b), 0.0);
+  EXPECT_EQ(a(1, 2), im(400 % 40, 800 % 30));
+}
+
 TEST(Transform, TransformOfATransform) {
   ImageView<float> im = noise(50, 40, 5);
   // Two translations by integers compose exactly into one.
