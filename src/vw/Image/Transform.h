@@ -199,6 +199,13 @@ template <ImageViewConcept V, EdgeExtensionMode E, InterpolationMode I>
 auto rotate(V const& image, double angle, E edge, I interp) {
   return rotate(image, angle, Vector2((image.cols() - 1) / 2.0, (image.rows() - 1) / 2.0), edge, interp);
 }
+template <ImageViewConcept V, EdgeExtensionMode E>
+auto rotate(V const& image, double angle, Vector2 const& center, E edge) {
+  return rotate(image, angle, center, edge, BilinearInterpolation());
+}
+template <ImageViewConcept V, EdgeExtensionMode E> auto rotate(V const& image, double angle, E edge) {
+  return rotate(image, angle, edge, BilinearInterpolation());
+}
 template <ImageViewConcept V> auto rotate(V const& image, double angle, Vector2 const& center) {
   return rotate(image, angle, center, ZeroEdgeExtension(), BilinearInterpolation());
 }

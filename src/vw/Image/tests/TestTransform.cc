@@ -337,6 +337,20 @@ TEST(Transform, LookupAndOffsetTables) {
   EXPECT_LE(max_abs_diff(shifted, ref), 1e-5);
 }
 
+TEST(Transform, RotateKnownAnswers) {
+  ImageView<float> im = noise(9, 7, 17);
+  // A quarter turn about (4, 3): out(x, y) = im(4 + (y - 3), 3 - (x - 4)), +x towards +y.
+  ImageView<float> q = rotate(im, M_PI / 2, Vector2(4, 3), ConstantEdgeExtension());
+  for (int32 y = 1; y < 6; ++y)
+    for (int32 x = 2; x < 7; ++x) EXPECT_NEAR(q(x, y), im(4 + (y - 3), 3 - (x - 4)), 1e-4) << x << "," << y;
+  // About the default centre ((9 - 1) / 2, (7 - 1) / 2) = (4, 3): the same.
+  ImageView<float> d = rotate(im, M_PI / 2, ConstantEdgeExtension());
+  EXPECT_LE(max_abs_diff(d, q), 0.0);
+  // Forward of the functor: pixel (5, 3) goes to (4, 4).
+  ImageView<float> z = rotate(im, M_PI / 2);
+  EXPECT_NEAR(z(4, 4), im(5, 3), 1e-4);
+}
+
 TEST(Transform, MultiPlaneAndIntegerPixels) {
   ImageView<PixelRGB<uint8>> rgb(9, 7);
   for (int32 y = 0; y < 7; ++y)
