@@ -9,6 +9,8 @@
 #include <vw/FileIO/DiskImageResourcePNG.h>
 #include <vw/FileIO/DiskImageResourceJPEG.h>
 #include <vw/FileIO/DiskImageResourceOpenEXR.h>
+#include <vw/FileIO/PDSLabel.h>
+#include <vw/FileIO/DiskImageResourcePDS.h>
 #include <vw/FileIO/DiskImageResourceTIFF.h>
 #include <vw/FileIO/WriteOptions.h>
 #include <vw/FileIO/ReadWrite.h>

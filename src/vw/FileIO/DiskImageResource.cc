@@ -4,6 +4,7 @@
 #include <vw/FileIO/DiskImageResourceOpenEXR.h>
 #include <vw/FileIO/DiskImageResourcePNG.h>
 #include <vw/FileIO/DiskImageResourceTIFF.h>
+#include <vw/FileIO/DiskImageResourcePDS.h>
 #include <vw/Core/Exception.h>
 
 #include <cctype>
@@ -35,6 +36,7 @@ void register_builtin(Registry& r) {
   r.drivers[".jpg"] = r.drivers[".jpeg"] = Driver{&DiskImageResourceJPEG::construct_open, &DiskImageResourceJPEG::construct_create};
   r.drivers[".exr"] = Driver{&DiskImageResourceOpenEXR::construct_open, &DiskImageResourceOpenEXR::construct_create};
   r.drivers[".tif"] = r.drivers[".tiff"] = Driver{&DiskImageResourceTIFF::construct_open, &DiskImageResourceTIFF::construct_create};
+  r.drivers[".img"] = r.drivers[".lbl"] = Driver{&DiskImageResourcePDS::construct_open, &DiskImageResourcePDS::construct_create};
 }
 
 Registry& registry() {
