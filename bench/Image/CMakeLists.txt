@@ -10,6 +10,21 @@ else()
   vw_add_benchmark(bench_image_math BenchImageMath.cc LIBRARIES vwImage)
 endif()
 
+# Filters (Filter.h) against cv::GaussianBlur, filter2D and sepFilter2D.
+if(OpenCV_FOUND)
+  vw_add_benchmark(bench_filter BenchFilter.cc LIBRARIES vwImage ${OpenCV_LIBS})
+  target_include_directories(bench_filter SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
+  target_compile_definitions(bench_filter PRIVATE VW_BENCH_HAVE_OPENCV=1)
+else()
+  vw_add_benchmark(bench_filter BenchFilter.cc LIBRARIES vwImage)
+endif()
+
+# FFT and FFT convolution (<vw/Image/FFT.h>) against cv::dft and cv::filter2D.
+if(OpenCV_FOUND)
+  vw_add_benchmark(bench_fft BenchFFT.cc LIBRARIES vwImage ${OpenCV_LIBS})
+  target_include_directories(bench_fft SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
+endif()
+
 # Warps (homography, bilinear and bicubic) and the fused transform + filter chain, vs OpenCV.
 if(OpenCV_FOUND)
   vw_add_benchmark(bench_transform BenchTransform.cc LIBRARIES vwImage ${OpenCV_LIBS})

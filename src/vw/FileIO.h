@@ -13,6 +13,7 @@
 #include <vw/FileIO/DiskImageResourcePDS.h>
 #include <vw/FileIO/DiskImageResourceTIFF.h>
 #include <vw/FileIO/WriteOptions.h>
+#include <vw/FileIO/DiskImageResourceGDAL.h>
 #include <vw/FileIO/ReadWrite.h>
 #include <vw/FileIO/DiskImageView.h>
 
