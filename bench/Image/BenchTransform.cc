@@ -111,13 +111,15 @@ void f_vw(benchmark::State& state, int threads) {
 void f_cv(benchmark::State& state, int threads) {
   Inputs& in = inputs();
   cv::setNumThreads(threads);
-  // The same kernel size as gaussian_filter's automatic one for sigma 2.
-  int const ksize = 2 * int(std::ceil(3 * 2.0)) + 1;
+  // The same kernel size as gaussian_filter's automatic one for sigma 2 (17), and the same
+  // border: the crop replicated (BORDER_ISOLATED: not the warped pixels around the ROI).
+  int const ksize = gaussian_kernel_size(2.0);
   cv::Rect const roi(in.bbox.min().x(), in.bbox.min().y(), in.bbox.width(), in.bbox.height());
   for (auto _ : state) {
     cv::warpPerspective(in.msrc, in.mtmp, in.cM, in.msrc.size(), cv::INTER_LINEAR | cv::WARP_INVERSE_MAP,
                         cv::BORDER_CONSTANT, cv::Scalar(0));
-    cv::GaussianBlur(in.mtmp(roi), in.mblur, cv::Size(ksize, ksize), 2.0, 2.0, cv::BORDER_REPLICATE);
+    cv::GaussianBlur(in.mtmp(roi), in.mblur, cv::Size(ksize, ksize), 2.0, 2.0,
+                     cv::BORDER_REPLICATE | cv::BORDER_ISOLATED);
     in.mblur.convertTo(in.mout, CV_32F, 0.5, 0.1);
     benchmark::ClobberMemory();
   }
@@ -126,7 +128,11 @@ void f_cv(benchmark::State& state, int threads) {
 #endif
 
 using BenchFn = void (*)(benchmark::State&, int);
-std::string name_of(char const* base, int threads) { return std::string(base) + "/" + std::to_string(threads) + "t"; }
+std::string name_of(char const* base, int threads) {
+  char buf[96];
+  std::snprintf(buf, sizeof buf, "%s/%dt", base, threads);
+  return buf;
+}
 
 } // namespace
 
@@ -168,11 +174,19 @@ int main(int argc, char** argv) {
   };
   std::printf("\n%-40s %9s %9s %8s %8s   %s\n", "ratio = time(vw) / time(OpenCV)", "vw_ms", "cv_ms", "median",
               "fastest", "goal");
+  // (Names built with snprintf: GCC 12 warns falsely (-Wrestrict) on string temporaries.)
   for (int t : {1, 2}) {
-    std::string const T = "/" + std::to_string(t) + "t";
-    line(("homography bilinear" + T).c_str(), "h_bilinear/vw" + T, "h_bilinear/cv_warpPerspective" + T, "<= 1.2");
-    line(("homography bicubic" + T).c_str(), "h_bicubic/vw" + T, "h_bicubic/cv_warpPerspective" + T, "<= 1.2");
-    line(("fused chain" + T).c_str(), "f_chain/vw_fused" + T, "f_chain/cv_step_by_step" + T, "< 1 (report)");
+    struct Row { char const *what, *vw, *cv, *goal; };
+    Row const rows[] = {{"homography bilinear", "h_bilinear/vw", "h_bilinear/cv_warpPerspective", "<= 1.2"},
+                        {"homography bicubic", "h_bicubic/vw", "h_bicubic/cv_warpPerspective", "<= 1.2"},
+                        {"fused chain", "f_chain/vw_fused", "f_chain/cv_step_by_step", "< 1 (report)"}};
+    for (Row const& r : rows) {
+      char what[64], vw_name[64], cv_name[64];
+      std::snprintf(what, sizeof what, "%s/%dt", r.what, t);
+      std::snprintf(vw_name, sizeof vw_name, "%s/%dt", r.vw, t);
+      std::snprintf(cv_name, sizeof cv_name, "%s/%dt", r.cv, t);
+      line(what, vw_name, cv_name, r.goal);
+    }
   }
   return 0;
 }
