@@ -4,6 +4,7 @@
 // output plane, tiled versus whole rasterization, lazy versus memory inputs, errors, and
 // anti-aliased downsampling.
 #include <vw/Image/Transform.h>
+#include <vw/Image/Filter.h>
 #include <vw/Image/ImageMath.h>
 #include <vw/Image/ImageView.h>
 #include <vw/Image/Manipulation.h>
@@ -157,6 +158,23 @@ TEST(Transform, HorizonAndHugeSourceRegions) {
   ImageView<float> b = transform(big, shrink, 7, 6, ConstantEdgeExtension(), BilinearInterpolation());
   EXPECT_EQ(max_abs_diff(a, b), 0.0);
   EXPECT_EQ(a(1, 2), im(400 % 40, 800 % 30));
+}
+
+TEST(Transform, FilterOfACropOfATransformEqualsStepByStep) {
+  ImageView<float> im = noise(80, 60, 19);
+  BBox2i const box(10, -5, 50, 55);  // partly above the image
+  auto fused = gaussian_filter(crop(transform(im, HomographyTransform(homography())), box), 2.0) * 0.5f + 0.1f;
+  ImageView<float> a(50, 55);
+  RasterizeOptions opt;
+  opt.num_threads = 3;
+  opt.tile_rows = 4;
+  rasterize_parallel(fused, a, opt);
+  ImageView<float> warped = transform(im, HomographyTransform(homography()));
+  ImageView<float> cropped = crop(transform(im, HomographyTransform(homography())), box);
+  ImageView<float> blurred = gaussian_filter(cropped, 2.0);
+  ImageView<float> b = blurred * 0.5f + 0.1f;
+  EXPECT_EQ(max_abs_diff(a, b), 0.0);
+  EXPECT_EQ(cropped(5, 20), warped(15, 15));
 }
 
 TEST(Transform, TransformOfATransform) {
