@@ -24,3 +24,12 @@ if(OpenCV_FOUND)
   vw_add_benchmark(bench_fft BenchFFT.cc LIBRARIES vwImage ${OpenCV_LIBS})
   target_include_directories(bench_fft SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
 endif()
+
+# Warps (homography, bilinear and bicubic) and the fused transform + filter chain, vs OpenCV.
+if(OpenCV_FOUND)
+  vw_add_benchmark(bench_transform BenchTransform.cc LIBRARIES vwImage ${OpenCV_LIBS})
+  target_include_directories(bench_transform SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
+  target_compile_definitions(bench_transform PRIVATE VW_BENCH_HAVE_OPENCV=1)
+else()
+  vw_add_benchmark(bench_transform BenchTransform.cc LIBRARIES vwImage)
+endif()

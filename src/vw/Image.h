@@ -15,5 +15,6 @@
 #include <vw/Image/ImageMath.h>
 #include <vw/Image/MaskViews.h>
 #include <vw/Image/Filter.h>
+#include <vw/Image/Transform.h>
 
 #endif // VW_IMAGE_H
