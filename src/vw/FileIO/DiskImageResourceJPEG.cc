@@ -10,6 +10,7 @@
 // scratch buffer and convert(). There is never a whole-image temporary.
 #include <vw/FileIO/DiskImageResourceJPEG.h>
 #include <vw/FileIO/AtomicFile.h>
+#include <vw/FileIO/RowBandSource.h>
 #include <vw/Core/Exception.h>
 
 #include <cerrno>
@@ -326,31 +327,10 @@ struct ReadSink {
   }
 };
 
-// Encodes straight from the caller's buffer when it has the file's layout; otherwise
-// converts a band of rows at a time into scratch.
-struct WriteSource {
-  ImageBuffer src;
-  ImageFormat file;
-  bool direct = false;
-  std::unique_ptr<unsigned char[]> scratch;
-
-  static void rows(void* ctx, JDIMENSION y, JDIMENSION n, JSAMPROW* out) {
-    auto* s = static_cast<WriteSource*>(ctx);
-    auto* base = static_cast<unsigned char*>(s->src.data);
-    if (s->direct) {
-      for (JDIMENSION i = 0; i < n; ++i) out[i] = base + std::ptrdiff_t(y + i) * s->src.rstride;
-      return;
-    }
-    ImageBuffer band = s->src;
-    band.data = base + std::ptrdiff_t(y) * s->src.rstride;
-    band.format.rows = int32(n);
-    ImageFormat f = s->file;
-    f.rows = int32(n);
-    convert(ImageBuffer::contiguous(s->scratch.get(), f), band, true);
-    std::size_t const rowbytes = std::size_t(f.cols) * std::size_t(num_channels(f.pixel_format));
-    for (JDIMENSION i = 0; i < n; ++i) out[i] = s->scratch.get() + i * rowbytes;
-  }
-};
+// The encoder's row callback over a RowBandSource.
+void band_rows(void* ctx, JDIMENSION y, JDIMENSION n, JSAMPROW* out) {
+  static_cast<detail::RowBandSource*>(ctx)->rows(y, n, out);
+}
 
 } // namespace
 
@@ -389,13 +369,9 @@ void DiskImageResourceJPEG::write(ImageBuffer const& src, BBox2i const& bbox) {
                            << src.rows() << "x" << src.planes() << " for a " << cols() << "x"
                            << rows() << " image");
   int const components = num_channels(pixel_format());
-  WriteSource source;
-  source.src = src;
-  source.file = m_format;
-  source.direct = src.format.pixel_format == pixel_format() && src.format.channel_type == VW_CHANNEL_UINT8 &&
-                  src.cstride == std::ptrdiff_t(components);
-  if (!source.direct)
-    source.scratch.reset(new unsigned char[std::size_t(components) * std::size_t(cols()) * kBandRows]);
+  bool const direct = src.format.pixel_format == pixel_format() && src.format.channel_type == VW_CHANNEL_UINT8 &&
+                     src.cstride == std::ptrdiff_t(components);
+  detail::RowBandSource source(src, m_format, direct, kBandRows);
 
   AtomicFileWriter out(m_filename, "JPEG");
   std::setvbuf(out.file(), nullptr, _IOFBF, std::size_t(1) << 18);  // before any output
@@ -403,7 +379,7 @@ void DiskImageResourceJPEG::write(ImageBuffer const& src, BBox2i const& bbox) {
   w.st.fp = out.file();
   w.st.width = JDIMENSION(cols());
   w.st.height = JDIMENSION(rows());
-  RowSource const rs{&source, WriteSource::rows};
+  RowSource const rs{&source, band_rows};
   bool const ok = jpeg_write_c(&w.st, &rs, components, m_quality);
   w.st.fp = nullptr;  // the AtomicFileWriter owns and closes it
   std::string const message = w.st.err.message;

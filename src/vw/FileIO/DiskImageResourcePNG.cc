@@ -8,6 +8,7 @@
 // whole-image temporary except for interlaced reads, which libpng must do in one piece.
 #include <vw/FileIO/DiskImageResourcePNG.h>
 #include <vw/FileIO/AtomicFile.h>
+#include <vw/FileIO/RowBandSource.h>
 #include <vw/Core/Exception.h>
 
 #include <png.h>
@@ -291,31 +292,10 @@ struct ReadSink {
   }
 };
 
-// Encodes straight from the caller's buffer when it has the file's layout; otherwise
-// converts a band of rows at a time into scratch.
-struct WriteSource {
-  ImageBuffer src;
-  ImageFormat file;
-  std::size_t rowbytes = 0;
-  bool direct = false;
-  std::unique_ptr<unsigned char[]> scratch;
-
-  static void rows(void* ctx, png_uint_32 y, png_uint_32 n, png_bytep* out) {
-    auto* s = static_cast<WriteSource*>(ctx);
-    auto* base = static_cast<unsigned char*>(s->src.data);
-    if (s->direct) {
-      for (png_uint_32 i = 0; i < n; ++i) out[i] = base + std::ptrdiff_t(y + i) * s->src.rstride;
-      return;
-    }
-    ImageBuffer band = s->src;
-    band.data = base + std::ptrdiff_t(y) * s->src.rstride;
-    band.format.rows = int32(n);
-    ImageFormat f = s->file;
-    f.rows = int32(n);
-    convert(ImageBuffer::contiguous(s->scratch.get(), f), band, true);
-    for (png_uint_32 i = 0; i < n; ++i) out[i] = s->scratch.get() + i * s->rowbytes;
-  }
-};
+// The encoder's row callback over a RowBandSource.
+void band_rows(void* ctx, png_uint_32 y, png_uint_32 n, png_bytep* out) {
+  static_cast<detail::RowBandSource*>(ctx)->rows(y, n, out);
+}
 
 } // namespace
 
@@ -352,13 +332,8 @@ void DiskImageResourcePNG::write(ImageBuffer const& src, BBox2i const& bbox) {
     vw_throw(ArgumentErr() << "PNG file \"" << m_filename << "\": source is " << src.cols() << "x"
                            << src.rows() << "x" << src.planes() << " for a " << cols() << "x"
                            << rows() << " image");
-  WriteSource source;
-  source.src = src;
-  source.file = m_format;
   std::size_t const px = channel_size(channel_type()) * std::size_t(num_channels(pixel_format()));
-  source.rowbytes = px * std::size_t(cols());
-  source.direct = packed_as(src, m_format, px);
-  if (!source.direct) source.scratch.reset(new unsigned char[source.rowbytes * kBandRows]);
+  detail::RowBandSource source(src, m_format, packed_as(src, m_format, px), kBandRows);
 
   AtomicFileWriter out(m_filename, "PNG");
   std::setvbuf(out.file(), nullptr, _IOFBF, std::size_t(1) << 18);  // before any output
@@ -374,7 +349,7 @@ void DiskImageResourcePNG::write(ImageBuffer const& src, BBox2i const& bbox) {
     case VW_PIXEL_RGBA: color = PNG_COLOR_TYPE_RGBA; break;
     default: break;
   }
-  RowSource const rs{&source, WriteSource::rows};
+  RowSource const rs{&source, band_rows};
   bool const ok = png_write_c(&st, &rs, color, m_compression_level);
   if (st.png) png_destroy_write_struct(&st.png, st.info ? &st.info : nullptr);
   if (!ok) out.fail(st.message);
