@@ -6,6 +6,8 @@
 #include <vw/Core/Exception.h>
 
 #include <gtest/gtest.h>
+
+#include "ScratchDirTest.h"
 #include <gdal.h>
 #include <cpl_string.h>
 #include <ogr_srs_api.h>
@@ -27,19 +29,13 @@ namespace fs = std::filesystem;
 
 namespace {
 
-class GDALTest : public ::testing::Test {
+class GDALTest : public ScratchDirTest {
 protected:
+  GDALTest() : ScratchDirTest("gdal") {}
   void SetUp() override {
     GDALAllRegister();
-    auto const* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    dir = fs::temp_directory_path() /
-          ("vw_gdal_" + std::string(info->name()) + "_" + std::to_string(::getpid()));
-    fs::remove_all(dir);
-    fs::create_directories(dir);
+    ScratchDirTest::SetUp();
   }
-  void TearDown() override { fs::remove_all(dir); }
-  std::string path(std::string const& name) const { return (dir / name).string(); }
-  fs::path dir;
 };
 
 // The value fixtures store at (x, y) of band b (0-based): distinct, and signed for signed types.

@@ -7,6 +7,8 @@
 
 #include <gtest/gtest.h>
 
+#include "ScratchDirTest.h"
+
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -22,18 +24,9 @@ namespace fs = std::filesystem;
 
 namespace {
 
-class JPEGTest : public ::testing::Test {
+class JPEGTest : public ScratchDirTest {
 protected:
-  void SetUp() override {
-    auto const* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    dir = fs::temp_directory_path() /
-          ("vw_jpeg_" + std::string(info->name()) + "_" + std::to_string(::getpid()));
-    fs::remove_all(dir);
-    fs::create_directories(dir);
-  }
-  void TearDown() override { fs::remove_all(dir); }
-  std::string path(std::string const& name) const { return (dir / name).string(); }
-  fs::path dir;
+  JPEGTest() : ScratchDirTest("jpeg") {}
 };
 
 ImageView<PixelRGB<uint8>> rgb_gradient(int cols, int rows) {

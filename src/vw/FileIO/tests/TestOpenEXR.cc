@@ -8,6 +8,8 @@
 
 #include <gtest/gtest.h>
 
+#include "ScratchDirTest.h"
+
 #include <Imath/half.h>
 #include <ImfChannelList.h>
 #include <ImfFrameBuffer.h>
@@ -37,23 +39,9 @@ namespace fs = std::filesystem;
 
 namespace {
 
-class OpenEXRTest : public ::testing::Test {
+class OpenEXRTest : public ScratchDirTest {
 protected:
-  void SetUp() override {
-    auto const* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    dir = fs::temp_directory_path() /
-          ("vw_exr_" + std::string(info->name()) + "_" + std::to_string(::getpid()));
-    fs::remove_all(dir);
-    fs::create_directories(dir);
-  }
-  void TearDown() override { fs::remove_all(dir); }
-  std::string path(std::string const& name) const { return (dir / name).string(); }
-  int entries() const {
-    int n = 0;
-    for (auto const& e : fs::directory_iterator(dir)) (void)e, ++n;
-    return n;
-  }
-  fs::path dir;
+  OpenEXRTest() : ScratchDirTest("exr") {}
 };
 
 // Values exactly representable in half: multiples of 1/256 in -8..8.

@@ -7,6 +7,8 @@
 
 #include <gtest/gtest.h>
 
+#include "ScratchDirTest.h"
+
 #include <bit>
 #include <cstdio>
 #include <cstdlib>
@@ -25,18 +27,9 @@ namespace fs = std::filesystem;
 
 namespace {
 
-class PDSTest : public ::testing::Test {
+class PDSTest : public ScratchDirTest {
 protected:
-  void SetUp() override {
-    auto const* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    dir = fs::temp_directory_path() /
-          ("vw_pds_" + std::string(info->name()) + "_" + std::to_string(::getpid()));
-    fs::remove_all(dir);
-    fs::create_directories(dir);
-  }
-  void TearDown() override { fs::remove_all(dir); }
-  std::string path(std::string const& name) const { return (dir / name).string(); }
-  fs::path dir;
+  PDSTest() : ScratchDirTest("pds") {}
 };
 
 void write_file(std::string const& file, std::string const& bytes) {

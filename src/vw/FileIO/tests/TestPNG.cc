@@ -5,6 +5,8 @@
 #include <vw/Core/Exception.h>
 
 #include <gtest/gtest.h>
+
+#include "ScratchDirTest.h"
 #include <png.h>
 
 #include <csetjmp>
@@ -23,18 +25,9 @@ namespace fs = std::filesystem;
 
 namespace {
 
-class PNGTest : public ::testing::Test {
+class PNGTest : public ScratchDirTest {
 protected:
-  void SetUp() override {
-    auto const* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    dir = fs::temp_directory_path() /
-          ("vw_png_" + std::string(info->name()) + "_" + std::to_string(::getpid()));
-    fs::remove_all(dir);
-    fs::create_directories(dir);
-  }
-  void TearDown() override { fs::remove_all(dir); }
-  std::string path(std::string const& name) const { return (dir / name).string(); }
-  fs::path dir;
+  PNGTest() : ScratchDirTest("png") {}
 };
 
 template <class P> ImageView<P> noise_image(int cols, int rows, unsigned seed) {

@@ -7,6 +7,8 @@
 #include <vw/Core/Exception.h>
 
 #include <gtest/gtest.h>
+
+#include "ScratchDirTest.h"
 #define TIFF_DISABLE_DEPRECATED  // libtiff's int32 etc. would clash with vw's
 #include <tiffio.h>
 
@@ -44,17 +46,9 @@ fs::path make_temp_dir(std::string const& tag) {
   return dir;
 }
 
-class TIFFTest : public ::testing::Test {
-public:
-  void SetUp() override { dir = make_temp_dir("t"); }
-  void TearDown() override { fs::remove_all(dir); }
-  std::string path(std::string const& name) const { return (dir / name).string(); }
-  int entries() const {
-    int n = 0;
-    for (auto const& e : fs::directory_iterator(dir)) (void)e, ++n;
-    return n;
-  }
-  fs::path dir;
+class TIFFTest : public ScratchDirTest {
+protected:
+  TIFFTest() : ScratchDirTest("tiff") {}
 };
 
 // An owned image of any format, contiguous (ImageBuffer::contiguous layout).
