@@ -219,6 +219,36 @@ template <class T> void difference_row(unsigned char* row, std::size_t n, std::s
   for (std::size_t i = n; i-- > spp;) v[i] = T(v[i] - v[i - spp]);
 }
 
+/// zlib's deflate of n bytes into out (a zlib stream, as TIFF's deflate compression holds),
+/// reusing one compressor per thread: setting one up costs more than a small block.
+int deflate_block(unsigned char const* data, std::size_t n, int level, std::vector<unsigned char>& out, uLong& size) {
+  struct Compressor {
+    z_stream z{};
+    int level = -2;
+    ~Compressor() {
+      if (level != -2) deflateEnd(&z);
+    }
+  };
+  static thread_local Compressor c;
+  if (c.level != level) {
+    if (c.level != -2) deflateEnd(&c.z);
+    c.z = z_stream{};
+    c.level = -2;
+    if (deflateInit(&c.z, level) != Z_OK) return Z_MEM_ERROR;
+    c.level = level;
+  } else if (deflateReset(&c.z) != Z_OK) {
+    return Z_STREAM_ERROR;
+  }
+  out.resize(deflateBound(&c.z, uLong(n)));
+  c.z.next_in = const_cast<unsigned char*>(data);
+  c.z.avail_in = uInt(n);
+  c.z.next_out = out.data();
+  c.z.avail_out = uInt(out.size());
+  int const r = deflate(&c.z, Z_FINISH);
+  size = c.z.total_out;
+  return r == Z_STREAM_END ? Z_OK : r;
+}
+
 } // namespace
 
 void Writer::compress_block(ImageBuffer const& src, BBox2i const& bbox, uint32 bx, uint32 by) {
@@ -251,9 +281,8 @@ void Writer::compress_block(ImageBuffer const& src, BBox2i const& bbox, uint32 b
           default: difference_row<uint64>(row, values, spp); break;
         }
       }
-    uLongf size = compressBound(uLong(encoded));
-    packed.resize(size);
-    int const z = compress2(packed.data(), &size, plane, uLong(encoded), m_level < 0 ? Z_DEFAULT_COMPRESSION : m_level);
+    uLong size = 0;
+    int const z = deflate_block(plane, encoded, m_level < 0 ? Z_DEFAULT_COMPRESSION : m_level, packed, size);
     std::lock_guard lock(m_mutex);
     if (m_failed)
       vw_throw(IOErr() << "Error writing TIFF file \"" << m_filename << "\": an earlier write failed");
