@@ -4,6 +4,7 @@
 
 #include <vw/Core/ThreadPool.h>
 
+#include <algorithm>
 #include <cstddef>
 #include <memory>
 #include <mutex>
@@ -83,28 +84,35 @@ void copy_resource(DiskImageResource& dst, DiskImageResource const& src, Rasteri
   }
   // One full-width band of destination blocks at a time: the band is read from src in
   // parallel (each source block decoded once), then its blocks are written. Memory: a band.
+  // A source that decodes only from the top (PNG, JPEG: its block is the whole image) is
+  // read once, as one band, rather than once per band.
   BlockGrid const grid(dst.cols(), dst.rows(), block);
+  Vector2i const src_block = src.native_block_size();
+  bool const whole_source = src_block.x() >= src.cols() && src_block.y() >= src.rows();
+  int32 const band_rows = whole_source ? dst.rows() : block.y();
   RasterizeOptions quiet = options;
   quiet.progress = nullptr;
-  for (int32 j = 0; j < grid.blocks_y(); ++j) {
+  for (int32 y0 = 0; y0 < dst.rows(); y0 += band_rows) {
     if (options.progress && options.progress->abort_requested()) {
       options.progress->report_aborted();
       vw_throw(Aborted() << "Copy of \"" << src.filename() << "\" to \"" << dst.filename() << "\" aborted");
     }
-    BBox2i const band(0, grid.bbox(0, j).min().y(), dst.cols(), grid.bbox(0, j).height());
+    BBox2i const band(0, y0, dst.cols(), std::min(band_rows, dst.rows() - y0));
     ImageFormat bf = f;
     bf.cols = band.width();
     bf.rows = band.height();
     auto pixels = allocate(bf);
     ImageBuffer const buf = ImageBuffer::contiguous(pixels.get(), bf);
     read_region(buf, src, band, quiet);
-    auto write_block = [&](std::size_t i) {
-      BBox2i const b = grid.bbox(int32(i), j);
+    int32 const j0 = grid.block_row(y0), nj = grid.block_row(band.max().y() - 1) - j0 + 1;
+    auto write_block = [&](std::size_t k) {
+      BBox2i const b = grid.bbox(int32(k % std::size_t(grid.blocks_x())), j0 + int32(k / std::size_t(grid.blocks_x())));
       dst.write(window(buf, b - band.min()), b);
     };
-    if (dst.concurrent_writes()) parallel_for(std::size_t(grid.blocks_x()), write_block, options.num_threads);
-    else for (int32 i = 0; i < grid.blocks_x(); ++i) write_block(std::size_t(i));
-    if (options.progress) options.progress->report_progress(double(j + 1) / grid.blocks_y());
+    std::size_t const count = std::size_t(grid.blocks_x()) * std::size_t(nj);
+    if (dst.concurrent_writes()) parallel_for(count, write_block, options.num_threads);
+    else for (std::size_t k = 0; k < count; ++k) write_block(k);
+    if (options.progress) options.progress->report_progress(double(band.max().y()) / dst.rows());
   }
   dst.flush();
   if (options.progress) options.progress->report_finished();
