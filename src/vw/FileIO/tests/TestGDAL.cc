@@ -515,13 +515,8 @@ TEST_F(GDALTest, GeoreferencingIsWritten) {
   EXPECT_THROW(back.set_geo_info(geo), ArgumentErr);
 }
 
-// Also run under ThreadSanitizer (the suite name ends in Concurrency). GDAL itself (not
-// instrumented, its own mutexes) takes its internal locks in orders TSan flags as potential
-// deadlocks even in one thread; those reports, wholly inside libgdal, are suppressed. Data
-// races are not.
-#if defined(__SANITIZE_THREAD__)
-extern "C" char const* __tsan_default_suppressions() { return "deadlock:libgdal.so\n"; }
-#endif
+// Also run under ThreadSanitizer (the suite name ends in Concurrency); GDAL's own lock-order
+// reports are suppressed for every test by cmake/tsan-suppressions.txt (the tsan preset).
 class GDALConcurrency : public GDALTest {};
 
 TEST_F(GDALConcurrency, ConcurrentReadsAgreeWithOneRead) {
