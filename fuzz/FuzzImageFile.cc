@@ -6,37 +6,18 @@
 #include <vw/FileIO/DiskImageResource.h>
 #include <vw/Core/Exception.h>
 
+#include "FuzzInputFile.h"
+
 #include <cstddef>
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
-#include <filesystem>
 #include <string>
 #include <vector>
 
-#include <unistd.h>
-
-namespace {
-
-std::string const& temp_file() {
-  static std::string const name = (std::filesystem::temp_directory_path() /
-                                   ("vw_fuzz_" + std::to_string(::getpid()) + VW_FUZZ_EXTENSION)).string();
-  return name;
-}
-
-struct RemoveAtExit {
-  ~RemoveAtExit() { std::remove(temp_file().c_str()); }
-};
-
-} // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
-  static RemoveAtExit cleanup;
-  std::string const& file = temp_file();
-  std::FILE* fp = std::fopen(file.c_str(), "wb");
-  if (!fp) std::abort();
-  if (size && std::fwrite(data, 1, size, fp) != size) std::abort();
-  if (std::fclose(fp) != 0) std::abort();
+  std::string const& file = vw::fuzz::write_input_file(data, size, VW_FUZZ_EXTENSION);
   try {
     auto res = vw::DiskImageResource::open(file);
     if (res->cols() <= 0 || res->rows() <= 0 || res->planes() <= 0) std::abort();

@@ -6,28 +6,19 @@
 #include <vw/FileIO/DiskImageResource.h>
 #include <vw/Core/Exception.h>
 
+#include "FuzzInputFile.h"
+
 #include <algorithm>
 #include <cstddef>
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
-#include <filesystem>
 #include <string>
 #include <vector>
 
-#include <unistd.h>
 
 namespace {
 
-std::string const& temp_file() {
-  static std::string const name = (std::filesystem::temp_directory_path() /
-                                   ("vw_fuzz_" + std::to_string(::getpid()) + ".tif")).string();
-  return name;
-}
-
-struct RemoveAtExit {
-  ~RemoveAtExit() { std::remove(temp_file().c_str()); }
-};
 
 constexpr std::size_t max_bytes = std::size_t(16) << 20;
 
@@ -46,12 +37,7 @@ void read_region(vw::DiskImageResource const& res, vw::BBox2i const& bbox) {
 } // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
-  static RemoveAtExit cleanup;
-  std::string const& file = temp_file();
-  std::FILE* fp = std::fopen(file.c_str(), "wb");
-  if (!fp) std::abort();
-  if (size && std::fwrite(data, 1, size, fp) != size) std::abort();
-  if (std::fclose(fp) != 0) std::abort();
+  std::string const& file = vw::fuzz::write_input_file(data, size, ".tif");
   try {
     auto res = vw::DiskImageResource::open(file);
     int32_t const cols = res->cols(), rows = res->rows();

@@ -1,0 +1,35 @@
+// For the fuzz targets of file drivers: the input bytes saved as a file with the extension
+// the driver is registered for, one file per process, removed at exit.
+#ifndef VW_FUZZ_FUZZINPUTFILE_H
+#define VW_FUZZ_FUZZINPUTFILE_H
+
+#include <cstddef>
+#include <cstdint>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <string>
+
+#include <unistd.h>
+
+namespace vw::fuzz {
+
+/// Writes data to "<tmp>/vw_fuzz_<pid><extension>" and returns that name (aborts if the
+/// file cannot be written: that is the harness failing, not the code under test).
+inline std::string const& write_input_file(uint8_t const* data, std::size_t size, char const* extension) {
+  static std::string const name =
+      (std::filesystem::temp_directory_path() / ("vw_fuzz_" + std::to_string(::getpid()) + extension)).string();
+  struct RemoveAtExit {
+    ~RemoveAtExit() { std::remove(name.c_str()); }
+  };
+  static RemoveAtExit cleanup;
+  std::FILE* fp = std::fopen(name.c_str(), "wb");
+  if (!fp) std::abort();
+  if (size && std::fwrite(data, 1, size, fp) != size) std::abort();
+  if (std::fclose(fp) != 0) std::abort();
+  return name;
+}
+
+} // namespace vw::fuzz
+
+#endif // VW_FUZZ_FUZZINPUTFILE_H
