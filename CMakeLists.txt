@@ -32,7 +32,7 @@ set(VW_TEST_DATA_DIR "${CMAKE_CURRENT_SOURCE_DIR}/testdata/debian" CACHE PATH "R
 set(VW_DEBUG_LEVEL "" CACHE STRING "VW_DEBUG_LEVEL; empty means 0 with NDEBUG, else 1")
 
 # Module switches (chapter 2.4's --enable-module-foo), bottom-up.
-set(VW_ALL_MODULES Core Math Image FileIO)
+set(VW_ALL_MODULES Core Math Image FileIO Camera)
 foreach(module IN LISTS VW_ALL_MODULES)
   string(TOUPPER "${module}" upper)
   option(VW_ENABLE_MODULE_${upper} "Build the ${module} module" ON)

@@ -5,6 +5,7 @@
 #include <vw/Math/BBox.h>
 #include <vw/Math/LinearAlgebra.h>
 #include <vw/Math/Matrix.h>
+#include <vw/Math/Quaternion.h>
 #include <vw/Math/Vector.h>
 
 #endif // VW_MATH_H

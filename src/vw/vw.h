@@ -6,5 +6,6 @@
 #include <vw/Math.h>
 #include <vw/Image.h>
 #include <vw/FileIO.h>
+#include <vw/Camera.h>
 
 #endif

@@ -1,0 +1,7 @@
+// Umbrella header of the Camera module (guide chapter 7).
+#ifndef VW_CAMERA_H
+#define VW_CAMERA_H
+
+#include <vw/Camera/CameraModel.h>
+
+#endif // VW_CAMERA_H
