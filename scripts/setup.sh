@@ -19,6 +19,7 @@ packages=(
   libpng-dev libjpeg62-turbo-dev        # PNG and JPEG files (FileIO)
   libtiff-dev libopenexr-dev libgdal-dev  # TIFF, OpenEXR, GDAL files (FileIO)
   gdal-bin                              # gdal_translate: peer the FileIO tests compare with
+  libimage-exiftool-perl                # exiftool: peer the EXIF tests compare with
   libopencv-dev                         # OpenCV: peer the Test*OpenCV.cc comparisons run against
   libboost-program-options-dev          # command-line tools
   clang libclang-rt-14-dev              # libFuzzer and sanitizer runtimes

@@ -1,0 +1,15 @@
+# Camera benchmarks: one program per Bench*.cc, timed next to OpenCV (the peer) when it is
+# installed; every program here needs it, so none is built without it.
+find_package(OpenCV QUIET COMPONENTS core imgproc calib3d)
+if(OpenCV_FOUND)
+  file(GLOB _vw_camera_benches CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/Bench*.cc")
+  foreach(source IN LISTS _vw_camera_benches)
+    get_filename_component(stem "${source}" NAME_WE)
+    string(REGEX REPLACE "^Bench" "" name "${stem}")
+    string(TOLOWER "${name}" name)
+    vw_add_benchmark(bench_camera_${name} ${source} LIBRARIES vwCamera ${OpenCV_LIBS})
+    target_include_directories(bench_camera_${name} SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
+  endforeach()
+else()
+  message(STATUS "OpenCV not found: the Camera benchmarks (bench/Camera) are not built")
+endif()
