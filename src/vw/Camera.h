@@ -3,5 +3,8 @@
 #define VW_CAMERA_H
 
 #include <vw/Camera/CameraModel.h>
+#include <vw/Camera/CAHVModel.h>
+#include <vw/Camera/CAHVORModel.h>
+#include <vw/Camera/CAHVEpipolar.h>
 
 #endif // VW_CAMERA_H

@@ -1,0 +1,133 @@
+// JPL camera model text files: see CAHVFile.h for the format accepted.
+#include <vw/Camera/CAHVFile.h>
+
+#include <vw/Camera/CameraModel.h>
+#include <vw/Core/Exception.h>
+
+#include <algorithm>
+#include <charconv>
+#include <cmath>
+#include <fstream>
+#include <sstream>
+
+namespace vw::camera::detail {
+namespace {
+
+std::string trim(std::string const& s) {
+  auto const b = s.find_first_not_of(" \t\r\n");
+  if (b == std::string::npos) return {};
+  return s.substr(b, s.find_last_not_of(" \t\r\n") - b + 1);
+}
+
+// Every whitespace-separated token of `text` as a number; false when one is not a number.
+// Non-finite values count as numbers here (the caller rejects them with the line).
+bool parse_numbers(std::string const& text, std::vector<double>& out) {
+  out.clear();
+  std::istringstream tokens(text);
+  std::string tok;
+  while (tokens >> tok) {
+    char const* first = tok.data();
+    char const* last = tok.data() + tok.size();
+    if (*first == '+') ++first;
+    double x = 0;
+    auto const [ptr, ec] = std::from_chars(first, last, x);
+    if (ec != std::errc() || ptr != last) return false;
+    out.push_back(x);
+  }
+  return true;
+}
+
+} // namespace
+
+CmodFile::CmodFile(std::string const& filename, std::vector<std::string> const& numeric_keys)
+    : m_filename(filename) {
+  std::ifstream in(filename);
+  if (!in) vw_throw(IOErr() << filename << ": cannot open the camera model file");
+  auto const is_numeric_key = [&](std::string const& k) {
+    return std::find(numeric_keys.begin(), numeric_keys.end(), k) != numeric_keys.end();
+  };
+  auto const error = [&](int line, std::string const& what) {
+    vw_throw(ArgumentErr() << filename << ": line " << line << ": " << what);
+  };
+
+  std::string raw, previous_key;
+  std::vector<double> numbers;
+  int line = 0;
+  while (std::getline(in, raw)) {
+    ++line;
+    std::string text = trim(raw.substr(0, raw.find('#')));
+    if (text.empty()) continue;
+    auto const eq = text.find('=');
+    if (eq == std::string::npos) {
+      // A row of a block (e.g. the covariance after "S ="): numbers after a key that is not
+      // one of the model's own vectors.
+      if (!parse_numbers(text, numbers))
+        error(line, "expected 'Key = values', got '" + text + "'");
+      if (previous_key.empty() || is_numeric_key(previous_key))
+        error(line, "a row of numbers that belongs to no block entry (such as 'S =')");
+      continue;
+    }
+    std::string const key = trim(text.substr(0, eq));
+    std::string const value = trim(text.substr(eq + 1));
+    if (key.empty()) error(line, "an entry without a key: '" + text + "'");
+    if (auto it = m_entries.find(key); it != m_entries.end())
+      error(line, "'" + key + "' is given twice (first on line " + std::to_string(it->second.line) + ")");
+    CmodEntry entry;
+    entry.line = line;
+    entry.numeric = parse_numbers(value, entry.values);
+    if (!entry.numeric) {
+      entry.values.clear();
+      if (is_numeric_key(key)) error(line, "'" + key + "' needs numbers, got '" + value + "'");
+    }
+    for (double x : entry.values)
+      if (!std::isfinite(x)) error(line, "'" + key + "' has a non-finite value");
+    m_entries.emplace(key, std::move(entry));
+    previous_key = key;
+  }
+  if (in.bad()) vw_throw(IOErr() << filename << ": read error");
+}
+
+Vector3 CmodFile::vector3(std::string const& key) const {
+  auto const it = m_entries.find(key);
+  if (it == m_entries.end()) fail("", "the '" + key + "' entry is missing");
+  if (it->second.values.size() != 3)
+    fail(key, "'" + key + "' needs 3 numbers, has " + std::to_string(it->second.values.size()));
+  return Vector3(it->second.values[0], it->second.values[1], it->second.values[2]);
+}
+
+void CmodFile::fail(std::string const& key, std::string const& message) const {
+  auto const it = m_entries.find(key);
+  if (it == m_entries.end()) vw_throw(ArgumentErr() << m_filename << ": " << message);
+  vw_throw(ArgumentErr() << m_filename << ": line " << it->second.line << ": " << message);
+}
+
+namespace {
+void write_number(std::ostream& os, double x) {
+  char buf[32];
+  auto const r = std::to_chars(buf, buf + sizeof buf, x);  // shortest round-trip form
+  os.write(buf, r.ptr - buf);
+}
+} // namespace
+
+void write_cmod_vector(std::ostream& os, char const* key, Vector3 const& v) {
+  os << key << " =";
+  for (int i = 0; i < 3; ++i) {
+    os << ' ';
+    write_number(os, v[i]);
+  }
+  os << '\n';
+}
+
+void write_cmod_scalar(std::ostream& os, char const* key, double x) {
+  os << key << " = ";
+  write_number(os, x);
+  os << '\n';
+}
+
+void throw_point_behind(char const* model, Vector3 const& point, double depth) {
+  vw_throw(PointToPixelErr() << model << " camera model: the point (" << point[0] << ", "
+                             << point[1] << ", " << point[2]
+                             << ") is not in front of the camera (depth " << depth << ")");
+}
+
+} // namespace vw::camera::detail

@@ -1,0 +1,133 @@
+// CAHVModel: construction, validation, derived intrinsics, pose, and the .cahv file.
+#include <vw/Camera/CAHVModel.h>
+
+#include <vw/Camera/CAHVFile.h>
+#include <vw/Math/Matrix.h>
+
+#include <fstream>
+#include <ostream>
+
+namespace vw::camera {
+namespace {
+
+// u = p.H / p.A = p.(H/|A|) / p.a with a = A/|A|: the intrinsics are those of (a, H/|A|).
+struct Axis {
+  double center, scale;
+  Vector3 unit;
+};
+Axis derive_axis(Vector3 const& A, Vector3 const& X) {
+  double const n = norm_2(A);
+  Vector3 const a = A / n, x = X / n;
+  double const center = dot_prod(a, x);
+  Vector3 const perp = x - a * center;
+  double const scale = norm_2(perp);
+  return {center, scale, perp / scale};
+}
+
+void check_cahv(Vector3 const& C, Vector3 const& A, Vector3 const& H, Vector3 const& V,
+                char const* where) {
+  for (Vector3 const* x : {&C, &A, &H, &V})
+    for (int i = 0; i < 3; ++i)
+      if (!std::isfinite((*x)[i])) vw_throw(ArgumentErr() << where << ": a non-finite parameter");
+  double const na = norm_2(A), nh = norm_2(H), nv = norm_2(V);
+  if (!(na > 0)) vw_throw(ArgumentErr() << where << ": A is the zero vector");
+  // A, H, V must span space: otherwise there is no image plane (every ray is ambiguous).
+  if (!(std::abs(dot_prod(A, cross_prod(H, V))) > 1e-12 * na * nh * nv))
+    vw_throw(ArgumentErr() << where << ": A, H and V are linearly dependent (A = " << A
+                           << ", H = " << H << ", V = " << V << ")");
+}
+
+} // namespace
+
+CAHVModel::CAHVModel(Vector3 const& c, Vector3 const& a, Vector3 const& h, Vector3 const& v)
+    : C(c), A(a), H(h), V(v) {
+  check_cahv(C, A, H, V, "CAHVModel");
+}
+
+CAHVModel::CAHVModel(double focal_length, Vector2 const& pixel_size, double principal_point_h,
+                     double principal_point_v, Vector3 const& camera_center,
+                     Vector3 const& pointing_vector, Vector3 const& horizontal_vector,
+                     Vector3 const& vertical_vector)
+    : C(camera_center) {
+  if (!(focal_length > 0) || !(pixel_size[0] > 0) || !(pixel_size[1] > 0) ||
+      !std::isfinite(focal_length / pixel_size[0]) || !std::isfinite(focal_length / pixel_size[1]))
+    vw_throw(ArgumentErr() << "CAHVModel: the focal length (" << focal_length
+                           << ") and pixel size (" << pixel_size << ") must be positive");
+  double const na = norm_2(pointing_vector);
+  if (!(na > 0)) vw_throw(ArgumentErr() << "CAHVModel: the pointing vector is zero");
+  A = pointing_vector / na;
+  auto const axis = [&](Vector3 const& dir, char const* name) {
+    Vector3 const perp = dir - A * dot_prod(A, dir);
+    double const n = norm_2(perp);
+    if (!(n > 1e-9 * norm_2(dir)))
+      vw_throw(ArgumentErr() << "CAHVModel: the " << name << " vector " << dir
+                             << " is zero or parallel to the pointing vector");
+    return perp / n;
+  };
+  Vector3 const hp = axis(horizontal_vector, "horizontal"), vp = axis(vertical_vector, "vertical");
+  H = hp * (focal_length / pixel_size[0]) + A * principal_point_h;
+  V = vp * (focal_length / pixel_size[1]) + A * principal_point_v;
+  check_cahv(C, A, H, V, "CAHVModel");
+}
+
+CAHVModel::CAHVModel(std::string const& filename) {
+  detail::CmodFile const f(filename, {"C", "A", "H", "V", "O", "R", "E", "Dimensions", "Hs",
+                                      "Hc", "Vs", "Vc", "Theta"});
+  for (char const* key : {"O", "R", "E"})
+    if (f.has(key))
+      f.fail(key, std::string("has the distortion term '") + key +
+                      "': this is a CAHVOR(E) model, not a CAHV one");
+  C = f.vector3("C");
+  A = f.vector3("A");
+  H = f.vector3("H");
+  V = f.vector3("V");
+  try {
+    check_cahv(C, A, H, V, "CAHV");
+  } catch (ArgumentErr const& e) {
+    vw_throw(ArgumentErr() << filename << ": " << e.what());
+  }
+}
+
+void CAHVModel::write_cahv(std::string const& filename) const {
+  std::ofstream out(filename);
+  if (!out) vw_throw(IOErr() << filename << ": cannot create the camera model file");
+  out << "# CAHV camera model (JPL's text format)\n";
+  out << "Model = CAHV = perspective, linear\n";
+  detail::write_cmod_vector(out, "C", C);
+  detail::write_cmod_vector(out, "A", A);
+  detail::write_cmod_vector(out, "H", H);
+  detail::write_cmod_vector(out, "V", V);
+  detail::write_cmod_scalar(out, "Hs", hs());
+  detail::write_cmod_scalar(out, "Hc", hc());
+  detail::write_cmod_scalar(out, "Vs", vs());
+  detail::write_cmod_scalar(out, "Vc", vc());
+  out.flush();
+  if (!out) vw_throw(IOErr() << filename << ": write error");
+}
+
+double CAHVModel::hc() const { return derive_axis(A, H).center; }
+double CAHVModel::vc() const { return derive_axis(A, V).center; }
+double CAHVModel::hs() const { return derive_axis(A, H).scale; }
+double CAHVModel::vs() const { return derive_axis(A, V).scale; }
+Vector3 CAHVModel::hprime() const { return derive_axis(A, H).unit; }
+Vector3 CAHVModel::vprime() const { return derive_axis(A, V).unit; }
+
+Quat CAHVModel::camera_pose(Vector2 const&) const {
+  Vector3 const z = normalize(A), x = hprime(), y = cross_prod(z, x);
+  if (dot_prod(cross_prod(x, vprime()), z) < 0)
+    vw_throw(NoImplErr() << "CAHV camera model: camera_pose is not defined for mirrored image "
+                            "axes ((H' x V').A < 0)");
+  Matrix3x3 R;
+  for (int i = 0; i < 3; ++i) {
+    R(i, 0) = x[i];
+    R(i, 1) = y[i];
+    R(i, 2) = z[i];
+  }
+  return Quat(R);
+}
+
+std::ostream& operator<<(std::ostream& os, CAHVModel const& m) {
+  return os << "CAHV(C = " << m.C << ", A = " << m.A << ", H = " << m.H << ", V = " << m.V << ")";
+}
+
+} // namespace vw::camera
