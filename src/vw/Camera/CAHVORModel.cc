@@ -153,9 +153,13 @@ Vector3 CAHVORModel::pixel_to_vector(Vector2 const& pix) const {
     double const f = map.value(t) - tp;
     if (f == 0) break;
     (f < 0 ? lo : hi) = t;
-    double next = t - f / map.slope(t);
-    if (!(next > lo && next < hi)) next = 0.5 * (lo + hi);
-    converged = std::abs(next - t) <= 1e-13 * next;
+    double const step = f / map.slope(t);
+    // Converged when the step is at rounding level (it may then not move t off the bracket
+    // end it just set: test it before the bracket does).
+    bool const tiny_step = std::abs(step) <= 1e-14 * t;
+    double next = t - step;
+    if (!tiny_step && !(next > lo && next < hi)) next = 0.5 * (lo + hi);
+    converged = tiny_step || hi - lo <= 1e-15 * hi;
     t = next;
   }
   if (!converged && map.value(t) != tp)
