@@ -176,9 +176,10 @@ std::ostream& operator<<(std::ostream& os, CAHVORModel const& m) {
 }
 
 CAHVModel linearize_camera(CAHVORModel const& model, int cols, int rows, double* max_residual) {
-  if (cols <= 0 || rows <= 0)
+  // A single row or column of rays does not fix the other axis of the image plane.
+  if (cols < 2 || rows < 2)
     vw_throw(ArgumentErr() << "linearize_camera: the image size " << cols << "x" << rows
-                           << " is empty");
+                           << " is too small (at least 2x2 pixels)");
   // The rays of a grid over the image, corners included.
   struct Sample {
     double u, v;
@@ -200,38 +201,48 @@ CAHVModel linearize_camera(CAHVORModel const& model, int cols, int rows, double*
     vw_throw(ArgumentErr() << "linearize_camera: only " << samples.size()
                            << " pixels of the grid have a ray; cannot fit a CAHV");
 
-  // Normalized pixel coordinates x = (u - cu) / s keep the normal equations well conditioned.
+  // Normalized pixel coordinates x = (u - cu) / s keep the problem well scaled.
   double const cu = (cols - 1) / 2.0, cv = (rows - 1) / 2.0, s = std::max(cols, rows) / 2.0;
-  // For unit-free rays e with e.A = 1, x (e.A) - e.Hn is the error in x. For a fixed A,
-  // Hn = G^-1 Bx A minimizes it (G = sum e e^T, Bx = sum x e e^T), leaving the error
-  // A^T (Cx - Bx G^-1 Bx) A with Cx = sum x^2 e e^T; with the same for y, the best unit A is
-  // the eigenvector of the smallest eigenvalue. The weights 1 / (d.A) use the previous A, so
-  // the iteration converges to the pixel-error least squares.
+  // For rays e scaled so that e.A = 1, x (e.A) - e.Hn is the error in x. Stack the rays as
+  // the rows of E (n x 3) and the rows x_i e_i as XE: for a fixed A, the best Hn is the
+  // least-squares solution of E Hn = XE A, which leaves the error P XE A, P the projection
+  // off E's column space (from E's SVD, without forming normal equations). With the same for
+  // y, the best unit A is the right singular vector of [P XE; P YE] of the smallest singular
+  // value. The scaling 1 / (d.A) uses the previous A, so repeating converges to the least
+  // squares of the pixel errors.
+  std::size_t const n = samples.size();
   Vector3 a = normalize(model.A), hn, vn;
   for (int iter = 0; iter < 20; ++iter) {
-    Matrix3x3 G, Bx, By, Cx, Cy;
-    for (Sample const& smp : samples) {
-      Vector3 const e = smp.d / dot_prod(smp.d, a);
-      double const x = (smp.u - cu) / s, y = (smp.v - cv) / s;
-      for (int r = 0; r < 3; ++r)
-        for (int c = 0; c < 3; ++c) {
-          double const ee = e[r] * e[c];
-          G(r, c) += ee;
-          Bx(r, c) += x * ee;
-          By(r, c) += y * ee;
-          Cx(r, c) += x * x * ee;
-          Cy(r, c) += y * y * ee;
-        }
+    Matrix<double> E(n, 3), XE(n, 3), YE(n, 3);
+    for (std::size_t i = 0; i < n; ++i) {
+      Vector3 const e = samples[i].d / dot_prod(samples[i].d, a);
+      double const x = (samples[i].u - cu) / s, y = (samples[i].v - cv) / s;
+      for (int c = 0; c < 3; ++c) {
+        E(i, c) = e[c];
+        XE(i, c) = x * e[c];
+        YE(i, c) = y * e[c];
+      }
     }
-    Matrix3x3 const Gi = inverse(G);
-    Matrix3x3 const Q = Cx - Bx * Gi * Bx + Cy - By * Gi * By;
-    Vector<double> evals;
-    Matrix<double> evecs;
-    sym_eigen(Q, evals, evecs);
-    Vector3 next(evecs(0, 0), evecs(1, 0), evecs(2, 0));
+    Matrix<double> U, VT;
+    Vector<double> sv;
+    svd(E, U, sv, VT);
+    if (!(sv[2] > 1e-12 * sv[0]))
+      vw_throw(ArgumentErr() << "linearize_camera: the rays of the grid are coplanar");
+    Matrix<double> const Ut = transpose(U);
+    Matrix<double> const PX = XE - U * (Ut * XE), PY = YE - U * (Ut * YE);
+    Matrix<double> W(2 * n, 3);
+    for (std::size_t i = 0; i < n; ++i)
+      for (int c = 0; c < 3; ++c) {
+        W(i, c) = PX(i, c);
+        W(n + i, c) = PY(i, c);
+      }
+    Matrix<double> U2, VT2;
+    Vector<double> sv2;
+    svd(W, U2, sv2, VT2);
+    Vector3 next(VT2(2, 0), VT2(2, 1), VT2(2, 2));
     if (dot_prod(next, model.A) < 0) next = -next;
-    hn = Gi * (Bx * next);
-    vn = Gi * (By * next);
+    hn = least_squares(E, XE * next);
+    vn = least_squares(E, YE * next);
     double const change = norm_2(next - a);
     a = next;
     if (change < 1e-15) break;

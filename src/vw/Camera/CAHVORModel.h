@@ -102,7 +102,8 @@ std::ostream& operator<<(std::ostream& os, CAHVORModel const& m);
 /// squares solve, re-weighted until the algebraic error equals the pixel error). When
 /// `max_residual` is given it receives the largest such distance over the grid, in pixels
 /// (0 up to rounding for a model whose distortion is only r0, which is linear). Grid pixels
-/// without a ray are left out; ArgumentErr for an empty image or when too few have one.
+/// without a ray are left out; ArgumentErr for an image smaller than 2x2 or when too few
+/// have one.
 CAHVModel linearize_camera(CAHVORModel const& model, int cols, int rows,
                            double* max_residual = nullptr);
 

@@ -238,6 +238,11 @@ TEST(CAHVORModel, LinearizeCamera) {
                    Vector2(511.5, 511.5)), 2.0);
 
   EXPECT_THROW(linearize_camera(nav, 0, 10), ArgumentErr);
+  EXPECT_THROW(linearize_camera(nav, 1, 1024), ArgumentErr);  // one column fixes no H
+  // The smallest image: its 8 rays are nearly parallel (an ill-conditioned fit), and the
+  // distortion over 4 pixels is linear to about 1e-4 px (its curvature there is ~3e-4 / px).
+  lin = linearize_camera(nav, 2, 4, &residual);
+  EXPECT_LT(residual, 2e-4);
   // Every grid pixel beyond the fold: nothing to fit.
   CAHVORModel const folded(Vector3(), Vector3(0, 0, 1), Vector3(1000, 0, 5000), Vector3(0, 1000, 5000),
                            Vector3(0, 0, 1), Vector3(0, -0.5, 0));
