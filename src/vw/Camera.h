@@ -3,5 +3,6 @@
 #define VW_CAMERA_H
 
 #include <vw/Camera/CameraModel.h>
+#include <vw/Camera/CameraTransform.h>
 
 #endif // VW_CAMERA_H
