@@ -18,6 +18,7 @@ packages=(
   libfftw3-dev                          # FFTW3, float and double (Image/FFT)
   libpng-dev libjpeg62-turbo-dev        # PNG and JPEG files (FileIO)
   libtiff-dev libopenexr-dev libgdal-dev  # TIFF, OpenEXR, GDAL files (FileIO)
+  libdeflate-dev                        # libdeflate: the TIFF writer's parallel deflate
   gdal-bin                              # gdal_translate: peer the FileIO tests compare with
   libimage-exiftool-perl                # exiftool: peer the EXIF tests compare with
   libopencv-dev                         # OpenCV: peer the Test*OpenCV.cc comparisons run against

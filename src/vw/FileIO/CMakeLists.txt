@@ -3,11 +3,13 @@
 find_package(PNG REQUIRED)
 find_package(JPEG REQUIRED)
 find_package(TIFF REQUIRED)
-find_package(ZLIB REQUIRED)   # the TIFF writer compresses deflate blocks itself, in parallel
+find_package(PkgConfig REQUIRED)
+# libdeflate: the TIFF writer compresses deflate blocks itself, in parallel.
+pkg_check_modules(LIBDEFLATE REQUIRED IMPORTED_TARGET libdeflate)
 find_package(OpenEXR CONFIG REQUIRED)
 find_package(GDAL CONFIG REQUIRED)
 vw_add_module(FileIO DEPENDS Image
-  PRIVATE_LIBRARIES PNG::PNG JPEG::JPEG TIFF::TIFF ZLIB::ZLIB OpenEXR::OpenEXR GDAL::GDAL)
+  PRIVATE_LIBRARIES PNG::PNG JPEG::JPEG TIFF::TIFF PkgConfig::LIBDEFLATE OpenEXR::OpenEXR GDAL::GDAL)
 # Tests that make their fixtures with the format libraries directly.
 foreach(pair "TestPNG;PNG::PNG" "TestTIFF;TIFF::TIFF" "TestOpenEXR;OpenEXR::OpenEXR" "TestGDAL;GDAL::GDAL" "TestRealFiles;GDAL::GDAL")
   list(GET pair 0 test)

@@ -93,7 +93,7 @@ public:
   void write(ImageBuffer const& src, BBox2i const& bbox);
   void flush();
   /// True when write() may run on several threads at once: deflate with no predictor or
-  /// the horizontal one, which this writer compresses itself (zlib) outside its lock, and
+  /// the horizontal one, which this writer compresses itself (libdeflate) outside its lock, and
   /// hands libtiff only the compressed bytes.
   bool concurrent() const;
 

@@ -11,7 +11,7 @@
 #include <tiffio.h>
 
 #include <unistd.h>
-#include <zlib.h>
+#include <libdeflate.h>
 
 #include <algorithm>
 #include <cctype>
@@ -219,34 +219,27 @@ template <class T> void difference_row(unsigned char* row, std::size_t n, std::s
   for (std::size_t i = n; i-- > spp;) v[i] = T(v[i] - v[i - spp]);
 }
 
-/// zlib's deflate of n bytes into out (a zlib stream, as TIFF's deflate compression holds),
-/// reusing one compressor per thread: setting one up costs more than a small block.
-int deflate_block(unsigned char const* data, std::size_t n, int level, std::vector<unsigned char>& out, uLong& size) {
+/// The deflate of n bytes into out as a zlib stream (what TIFF's deflate compression holds),
+/// by libdeflate: whole-buffer compression, about twice zlib's speed at the same level (libtiff
+/// itself uses it when built with it, as Debian's is). One compressor per thread and level:
+/// allocating one costs more than compressing a small block. False only when out of memory.
+bool deflate_block(unsigned char const* data, std::size_t n, int level, std::vector<unsigned char>& out,
+                   std::size_t& size) {
   struct Compressor {
-    z_stream z{};
-    int level = -2;
-    ~Compressor() {
-      if (level != -2) deflateEnd(&z);
-    }
+    libdeflate_compressor* c = nullptr;
+    int level = -1;
+    ~Compressor() { libdeflate_free_compressor(c); }
   };
-  static thread_local Compressor c;
-  if (c.level != level) {
-    if (c.level != -2) deflateEnd(&c.z);
-    c.z = z_stream{};
-    c.level = -2;
-    if (deflateInit(&c.z, level) != Z_OK) return Z_MEM_ERROR;
-    c.level = level;
-  } else if (deflateReset(&c.z) != Z_OK) {
-    return Z_STREAM_ERROR;
+  static thread_local Compressor z;
+  if (!z.c || z.level != level) {
+    libdeflate_free_compressor(z.c);
+    z.c = libdeflate_alloc_compressor(level);
+    z.level = level;
+    if (!z.c) return false;
   }
-  out.resize(deflateBound(&c.z, uLong(n)));
-  c.z.next_in = const_cast<unsigned char*>(data);
-  c.z.avail_in = uInt(n);
-  c.z.next_out = out.data();
-  c.z.avail_out = uInt(out.size());
-  int const r = deflate(&c.z, Z_FINISH);
-  size = c.z.total_out;
-  return r == Z_STREAM_END ? Z_OK : r;
+  out.resize(libdeflate_zlib_compress_bound(z.c, n));
+  size = libdeflate_zlib_compress(z.c, data, n, out.data(), out.size());
+  return size > 0;  // the bound makes room for any input
 }
 
 } // namespace
@@ -281,12 +274,12 @@ void Writer::compress_block(ImageBuffer const& src, BBox2i const& bbox, uint32 b
           default: difference_row<uint64>(row, values, spp); break;
         }
       }
-    uLong size = 0;
-    int const z = deflate_block(plane, encoded, m_level < 0 ? Z_DEFAULT_COMPRESSION : m_level, packed, size);
+    std::size_t size = 0;
+    bool const compressed = deflate_block(plane, encoded, m_level < 0 ? 6 : m_level, packed, size);
     std::lock_guard lock(m_mutex);
     if (m_failed)
       vw_throw(IOErr() << "Error writing TIFF file \"" << m_filename << "\": an earlier write failed");
-    if (z != Z_OK) fail("zlib cannot compress a block");
+    if (!compressed) fail("out of memory compressing a block");
     uint32 const index = m_tiled ? TIFFComputeTile(m_tif, uint32(bx0), uint32(by0), 0, uint16(p))
                                  : TIFFComputeStrip(m_tif, uint32(by0), uint16(p));
     m_sink->clear();
