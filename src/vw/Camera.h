@@ -6,5 +6,6 @@
 #include <vw/Camera/CAHVModel.h>
 #include <vw/Camera/CAHVORModel.h>
 #include <vw/Camera/CAHVEpipolar.h>
+#include <vw/Camera/CameraTransform.h>
 
 #endif // VW_CAMERA_H
