@@ -126,6 +126,11 @@ Quat CAHVModel::camera_pose(Vector2 const&) const {
   return Quat(R);
 }
 
+CAHVModel linearize_camera(CAHVModel const& model, int, int, double* max_residual) {
+  if (max_residual) *max_residual = 0;
+  return model;
+}
+
 std::ostream& operator<<(std::ostream& os, CAHVModel const& m) {
   return os << "CAHV(C = " << m.C << ", A = " << m.A << ", H = " << m.H << ", V = " << m.V << ")";
 }

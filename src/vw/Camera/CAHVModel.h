@@ -107,6 +107,10 @@ public:
 
 std::ostream& operator<<(std::ostream& os, CAHVModel const& m);
 
+/// A CAHV is already linear: `model` itself, for generic code such as
+/// linearize_camera_transform. `max_residual`, when given, receives 0.
+CAHVModel linearize_camera(CAHVModel const& model, int cols, int rows, double* max_residual = nullptr);
+
 } // namespace camera
 } // namespace vw
 

@@ -228,3 +228,12 @@ TEST(CAHVModel, MalformedFilesNameFileAndLine) {
   EXPECT_NE(msg.find("linearly dependent"), std::string::npos) << msg;
   EXPECT_THROW(CAHVModel(temp_path("does-not-exist.cahv")), IOErr);
 }
+
+TEST(CAHVModel, LinearizeIsTheModelItself) {
+  CAHVModel const cam = tilted_camera();
+  double residual = -1;
+  CAHVModel const lin = linearize_camera(cam, 1024, 768, &residual);
+  EXPECT_EQ(residual, 0);
+  EXPECT_EQ(lin.H, cam.H);
+  EXPECT_EQ(lin.V, cam.V);
+}

@@ -2,6 +2,8 @@
 // projection (round trip over a whole 1024x1024 navcam-like image, the fold of the
 // distortion), the .cahvor file, and linearize_camera with its residual.
 #include <vw/Camera/CAHVORModel.h>
+#include <vw/Camera/CameraTransform.h>
+#include <vw/Image/ImageView.h>
 
 #include <gtest/gtest.h>
 
@@ -247,4 +249,49 @@ TEST(CAHVORModel, LinearizeCamera) {
   CAHVORModel const folded(Vector3(), Vector3(0, 0, 1), Vector3(1000, 0, 5000), Vector3(0, 1000, 5000),
                            Vector3(0, 0, 1), Vector3(0, -0.5, 0));
   EXPECT_THROW(linearize_camera(folded, 100, 100), ArgumentErr);
+}
+
+namespace {
+// What a camera centred at the origin looking down +z sees of the plane z = 10 painted with
+// f(X, Y) = 128 + 60 sin(X) cos(Y) (periods of ~40 pixels at this scale).
+template <class Model> ImageView<float> render_plane(Model const& cam, int cols, int rows) {
+  ImageView<float> im(cols, rows);
+  for (int y = 0; y < rows; ++y)
+    for (int x = 0; x < cols; ++x) {
+      Vector3 const d = cam.pixel_to_vector(Vector2(x, y));
+      Vector3 const P = d * (10.0 / d[2]);
+      im(x, y) = float(128 + 60 * std::sin(P[0] * 1.5) * std::cos(P[1] * 1.5));
+    }
+  return im;
+}
+} // namespace
+
+TEST(CAHVORModel, LinearizeCameraTransformOfARenderedPlane) {
+  // A 192x160 CAHVOR with strong barrel distortion (7 px at the corners).
+  CAHVORModel const cam(Vector3(), Vector3(0, 0, 1), Vector3(250, 0, 95.5), Vector3(0, 250, 79.5),
+                        normalize(Vector3(0.01, 0, 1)), Vector3(0, -0.25, 0.05));
+  int const cols = 192, rows = 160;
+  ImageView<float> const distorted = render_plane(cam, cols, rows);
+  CAHVModel const lin = linearize_camera(cam, cols, rows);
+  // The transform's map: each linear pixel reads the distorted pixel of the same ray.
+  CameraTransform<CAHVORModel, CAHVModel> const ctx(cam, lin);
+  Vector2 const p(20, 150);
+  Vector2 const q = ctx.reverse(p);
+  EXPECT_LT(norm_2(cam.point_to_pixel(lin.pixel_to_vector(p) * 3.0) - q), 1e-9);
+  EXPECT_LT(norm_2(ctx.forward(q) - p), 1e-6);
+
+  ImageView<float> const linear = linearize_camera_transform(distorted, cam);
+  ImageView<float> const expected = render_plane(lin, cols, rows);
+  double worst = 0, worst_unfixed = 0;
+  for (int y = 12; y < rows - 12; ++y)
+    for (int x = 12; x < cols - 12; ++x) {
+      worst = std::max(worst, double(std::abs(linear(x, y) - expected(x, y))));
+      worst_unfixed = std::max(worst_unfixed, double(std::abs(distorted(x, y) - expected(x, y))));
+    }
+  // Only bilinear interpolation error remains (a sinusoid of a ~40 px period, amplitude 60,
+  // is interpolated to ~0.2 gray levels); without the transform the images differ by more.
+  std::cout << "linearized vs rendered: max " << worst << " gray levels (" << worst_unfixed
+            << " before the transform)\n";
+  EXPECT_LT(worst, 0.2);
+  EXPECT_GT(worst_unfixed, 10 * worst);
 }
