@@ -32,7 +32,18 @@ namespace camera {
 
 namespace detail {
 [[noreturn]] void throw_point_behind(char const* model, Vector3 const& point, double depth);
+
+/// The unit ray through pixel (u, v) of the CAHV (A, H, V): along (V - v A) x (H - u A),
+/// signed so that its A component is positive.
+inline Vector3 cahv_ray(Vector3 const& A, Vector3 const& H, Vector3 const& V, double u, double v) {
+  double const h0 = H[0] - u * A[0], h1 = H[1] - u * A[1], h2 = H[2] - u * A[2];
+  double const v0 = V[0] - v * A[0], v1 = V[1] - v * A[1], v2 = V[2] - v * A[2];
+  double const d0 = v1 * h2 - v2 * h1, d1 = v2 * h0 - v0 * h2, d2 = v0 * h1 - v1 * h0;
+  double const along = d0 * A[0] + d1 * A[1] + d2 * A[2];
+  double const s = (along < 0 ? -1.0 : 1.0) / std::sqrt(d0 * d0 + d1 * d1 + d2 * d2);
+  return Vector3(d0 * s, d1 * s, d2 * s);
 }
+} // namespace detail
 
 class CAHVModel final : public CameraModel {
 public:
@@ -80,13 +91,7 @@ public:
   /// The unit direction of the ray through `pix`, oriented so that its A component is
   /// positive. Defined for every pixel.
   Vector3 pixel_to_vector(Vector2 const& pix) const override {
-    double const u = pix[0], v = pix[1];
-    double const h0 = H[0] - u * A[0], h1 = H[1] - u * A[1], h2 = H[2] - u * A[2];
-    double const v0 = V[0] - v * A[0], v1 = V[1] - v * A[1], v2 = V[2] - v * A[2];
-    double const d0 = v1 * h2 - v2 * h1, d1 = v2 * h0 - v0 * h2, d2 = v0 * h1 - v1 * h0;
-    double const along = d0 * A[0] + d1 * A[1] + d2 * A[2];
-    double const s = (along < 0 ? -1.0 : 1.0) / std::sqrt(d0 * d0 + d1 * d1 + d2 * d2);
-    return Vector3(d0 * s, d1 * s, d2 * s);
+    return detail::cahv_ray(A, H, V, pix[0], pix[1]);
   }
 
   Vector3 camera_center(Vector2 const& = Vector2()) const override { return C; }

@@ -115,11 +115,7 @@ Quat CAHVORModel::camera_pose(Vector2 const& pix) const { return cahv().camera_p
 
 Vector3 CAHVORModel::pixel_to_vector(Vector2 const& pix) const {
   // The CAHV ray of the pixel: a point d of the distorted ray (see CAHVModel.h).
-  double const u = pix[0], v = pix[1];
-  Vector3 const hu = H - A * u, vv = V - A * v;
-  Vector3 d = cross_prod(vv, hu);
-  if (dot_prod(d, A) < 0) d = -d;
-  d = d / norm_2(d);
+  Vector3 const d = detail::cahv_ray(A, H, V, pix[0], pix[1]);
   double const zeta = dot_prod(d, O);
   if (!(zeta > 0))
     vw_throw(PixelToRayErr() << "CAHVOR camera model: pixel " << pix
@@ -147,7 +143,8 @@ Vector3 CAHVORModel::pixel_to_vector(Vector2 const& pix) const {
       hi *= 2;
     }
   }
-  double t = std::clamp(tp / map.k0, lo, hi);
+  // Start from the tangent the distortion at t' would give: near the root for mild lenses.
+  double t = std::clamp(tp / (map.value(tp) / tp), lo, hi);
   bool converged = false;
   for (int iter = 0; iter < 100 && !converged; ++iter) {
     double const f = map.value(t) - tp;

@@ -16,7 +16,7 @@
 //
 // Back projection: the CAHV ray d' of the pixel gives zeta and t' (scale free: d' is any
 // point on it); t solves t (1 + r0 + r1 t^2 + r2 t^4) = t' by Newton's method starting at
-// t'/(1 + r0), and the ray is zeta O + (t / t') l'. PixelToRayErr when the polynomial is not
+// t' / (1 + r0 + r1 t'^2 + r2 t'^4), and the ray is zeta O + (t / t') l'. PixelToRayErr when the polynomial is not
 // increasing on [0, t] (the distortion folds back: the pixel is beyond what the lens images,
 // or sees two directions) or when the iteration does not converge.
 //
