@@ -32,6 +32,20 @@ struct Registry {
   std::map<std::string, Driver> drivers;
 };
 
+// ".img" is PDS's extension and also ERDAS Imagine's and others' that GDAL reads: a file
+// with no PDS label goes to GDAL when GDAL recognizes it, else to PDS (whose error says
+// that the label is missing).
+std::unique_ptr<DiskImageResource> open_img(std::string const& filename) {
+  if (!DiskImageResourcePDS::has_label(filename) && DiskImageResourceGDAL::supports(filename)) {
+    try {
+      return DiskImageResourceGDAL::construct_open(filename);
+    } catch (IOErr const& e) {
+      vw_throw(IOErr() << "\"" << filename << "\": no PDS label, and GDAL cannot read it either: " << e.what());
+    }
+  }
+  return DiskImageResourcePDS::construct_open(filename);
+}
+
 void register_builtin(Registry& r) {
   // GDAL first: it never lists a native driver's extension, and a native line below wins anyway.
   for (std::string const& ext : DiskImageResourceGDAL::extensions())
@@ -40,7 +54,8 @@ void register_builtin(Registry& r) {
   r.drivers[".jpg"] = r.drivers[".jpeg"] = Driver{&DiskImageResourceJPEG::construct_open, &DiskImageResourceJPEG::construct_create};
   r.drivers[".exr"] = Driver{&DiskImageResourceOpenEXR::construct_open, &DiskImageResourceOpenEXR::construct_create};
   r.drivers[".tif"] = r.drivers[".tiff"] = Driver{&DiskImageResourceTIFF::construct_open, &DiskImageResourceTIFF::construct_create};
-  r.drivers[".img"] = r.drivers[".lbl"] = Driver{&DiskImageResourcePDS::construct_open, &DiskImageResourcePDS::construct_create};
+  r.drivers[".img"] = Driver{&open_img, &DiskImageResourcePDS::construct_create};
+  r.drivers[".lbl"] = Driver{&DiskImageResourcePDS::construct_open, &DiskImageResourcePDS::construct_create};
 }
 
 Registry& registry() {

@@ -578,6 +578,29 @@ void DiskImageResourcePDS::write(ImageBuffer const& src, BBox2i const& bbox) {
   }
 }
 
+bool DiskImageResourcePDS::has_label(std::string const& filename) {
+  fs::path const path(filename);
+  std::error_code ec;
+  if (!fs::is_regular_file(path, ec)) return false;
+  if (upper(path.extension().string()) == ".LBL") return true;
+  for (char const* ext : {".lbl", ".LBL"}) {
+    fs::path p = path;
+    if (fs::is_regular_file(p.replace_extension(ext), ec)) return true;
+  }
+  try {
+    int const fd = open_readonly(filename);
+    bool found = false;
+    try {
+      found = starts_like_label(read_head(fd, filename, file_size(fd, filename), 64));
+    } catch (Exception const&) {
+    }
+    ::close(fd);
+    return found;
+  } catch (Exception const&) {
+    return false;
+  }
+}
+
 std::unique_ptr<DiskImageResource> DiskImageResourcePDS::construct_open(std::string const& filename) {
   return std::make_unique<DiskImageResourcePDS>(filename);
 }

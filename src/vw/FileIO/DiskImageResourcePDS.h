@@ -71,6 +71,10 @@ public:
   /// For a file being created, before the first write(): MSB (true) or LSB samples.
   void set_big_endian(bool big);
 
+  /// True when filename is a PDS label or has one: it starts with PDS_VERSION_ID (or the
+  /// ODL/SFDU forms), or is a .lbl, or a .lbl lies beside it. Never throws.
+  static bool has_label(std::string const& filename);
+
   static std::unique_ptr<DiskImageResource> construct_open(std::string const& filename);
   static std::unique_ptr<DiskImageResource> construct_create(std::string const& filename,
                                                              ImageFormat const& format,

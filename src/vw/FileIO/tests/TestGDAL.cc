@@ -262,6 +262,38 @@ TEST_F(GDALTest, RegistryGivesGDALOnlyExtensionsNativeDriversDoNotOwn) {
   EXPECT_FALSE(DiskImageResourceGDAL::supports(path("missing.vrt")));
 }
 
+TEST_F(GDALTest, ImgWithoutPDSLabelGoesToGDAL) {
+  // ".img" is PDS's extension and ERDAS Imagine's: an HFA file made by GDAL reads through
+  // the registry (GDAL's HFA driver), a PDS one through the PDS driver.
+  make_tiff(path("e.tif"), 7, 5, 1, GDT_UInt16);
+  GDALDatasetH src = GDALOpen(path("e.tif").c_str(), GA_ReadOnly);
+  ASSERT_NE(src, nullptr);
+  GDALClose(GDALCreateCopy(GDALGetDriverByName("HFA"), path("erdas.img").c_str(), src, FALSE, nullptr, nullptr, nullptr));
+  GDALClose(src);
+  auto res = DiskImageResource::open(path("erdas.img"));
+  auto* gdal = dynamic_cast<DiskImageResourceGDAL*>(res.get());
+  ASSERT_NE(gdal, nullptr);
+  EXPECT_EQ(gdal->gdal_driver_name(), "HFA");
+  ImageView<PixelGray<uint16>> im;
+  read_image(im, path("erdas.img"));
+  ASSERT_EQ(im.cols(), 7);
+  for (int y = 0; y < 5; ++y)
+    for (int x = 0; x < 7; ++x) EXPECT_EQ(im(x, y).v(), fixture_value(x, y, 0, GDT_UInt16));
+
+  write_image(path("pds.img"), ImageView<PixelGray<uint8>>(3, 2));
+  EXPECT_NE(dynamic_cast<DiskImageResourcePDS*>(DiskImageResource::open(path("pds.img")).get()), nullptr);
+
+  // Neither PDS nor anything GDAL knows: the PDS driver's error, naming the file.
+  std::ofstream(path("junk.img")) << "not an image at all";
+  try {
+    DiskImageResource::open(path("junk.img"));
+    FAIL() << "junk.img opened";
+  } catch (IOErr const& e) {
+    EXPECT_NE(std::string(e.what()).find("junk.img"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("PDS label"), std::string::npos) << e.what();
+  }
+}
+
 template <class P> void expect_gtiff_round_trip(std::string const& file, ImageWriteOptions const& opts) {
   using T = PixelChannelType_t<P>;
   ImageView<P> img(45, 38);
