@@ -1121,13 +1121,13 @@ TEST_F(TIFFTest, GDALReadsWhatWeWrite) {
   }
 }
 
-// Writes the fuzz corpus (fuzz/corpus/tiff/): tiny files of each layout this driver reads.
-// Run by hand: VW_TIFF_CORPUS=fuzz/corpus/tiff vwFileIO_TestTIFF --gtest_also_run_disabled_tests
-//   --gtest_filter=*WriteFuzzCorpus
-TEST(TIFFCorpus, DISABLED_WriteFuzzCorpus) {
+// Makes the seeds of the fuzz corpus (fuzz/corpus/tiff/): tiny files of each layout this
+// driver reads, and checks that every one decodes. They go to a scratch folder, or to
+// $VW_TIFF_CORPUS when set, which regenerates the committed corpus:
+//   VW_TIFF_CORPUS=fuzz/corpus/tiff vwFileIO_TestTIFF --gtest_filter=TIFFTest.FuzzCorpusSeedsDecode
+TEST_F(TIFFTest, FuzzCorpusSeedsDecode) {
   char const* out = std::getenv("VW_TIFF_CORPUS");
-  if (!out) GTEST_SKIP() << "set VW_TIFF_CORPUS to the corpus folder";
-  fs::path const dir(out);
+  fs::path const dir = out ? fs::path(out) : fs::path(path("corpus"));
   fs::create_directories(dir);
   auto file = [&](char const* name) { return (dir / name).string(); };
   struct Ours { char const* name; ImageFormat f; char const* compression; bool tiled; bool big; };
@@ -1171,4 +1171,10 @@ TEST(TIFFCorpus, DISABLED_WriteFuzzCorpus) {
     run("gdal_translate -co COMPRESS=JPEG -co PHOTOMETRIC=YCBCR '" + png + "' '" + file("jpeg_ycbcr.tif") + "'");
     fs::remove(png);
   }
+  int seeds = 0;
+  for (auto const& entry : fs::directory_iterator(dir)) {
+    EXPECT_NO_THROW(read_all(*DiskImageResource::open(entry.path().string()))) << entry.path();
+    ++seeds;
+  }
+  EXPECT_GE(seeds, 12);
 }
