@@ -3,5 +3,8 @@
 #define VW_CAMERA_H
 
 #include <vw/Camera/CameraModel.h>
+#include <vw/Camera/LinearPushbroomModel.h>
+#include <vw/Camera/LinescanModel.h>
+#include <vw/Camera/OrbitingPushbroomModel.h>
 
 #endif // VW_CAMERA_H
