@@ -9,8 +9,9 @@
 //   (central (p_k+1 - p_k-1) / 2dt inside, the three-point one-sided formula at the ends,
 //   the chord with only two samples). The curve passes through every sample, is C1 (one
 //   velocity per sample), and reproduces quadratic motion exactly (cubic motion too when
-//   the velocities are given); its error on a circular orbit of angular step w dt between
-//   samples is about r (w dt)^3 / 30, e.g. ~5 cm at r = 3600 km sampled every 5 s.
+//   the velocities are given). On a circular orbit of radius r and angular step w dt
+//   between samples its error is about r (w dt)^3 / 60 with estimated velocities (3 mm at
+//   r = 3600 km sampled every 4 s) and r (w dt)^4 / 384 with the true ones (2 um).
 // - rotations follow slerp from q_k to q_k+1 (the shorter arc, constant angular speed),
 //   evaluated as q_k * exp(s * log(q_k^-1 q_k+1)) with the logarithm from atan2, which
 //   stays exact for the small steps between samples.

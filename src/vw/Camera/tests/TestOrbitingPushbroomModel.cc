@@ -1,0 +1,249 @@
+// Tests of vw/Camera/OrbitingPushbroomModel.h on a Mars orbiter: a circular orbit of radius
+// 3600 km sampled every 4 s, with a nadir pointing that slowly rolls and yaws, sampled every
+// 2 s. Round trips over the whole image, interpolation through the samples and against the
+// true orbit, slerp, agreement with the linear pushbroom on a straight path, and errors.
+#include <vw/Camera/LinearPushbroomModel.h>
+#include <vw/Camera/OrbitingPushbroomModel.h>
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <string>
+#include <vector>
+
+using namespace vw;
+using namespace vw::camera;
+
+namespace {
+
+struct MarsOrbit {
+  double r = 3.6e6;                          // m: ~210 km above Mars' 3390 km radius
+  double w = std::sqrt(4.2828e13 / (r * r * r));  // rad/s, Mars' GM: a ~6600 s orbit
+  double incl = 1.2;                         // rad
+  Vector3 e1{1, 0, 0}, e2{0, std::cos(incl), std::sin(incl)};
+
+  Vector3 pos(double t) const { return (e1 * std::cos(w * t) + e2 * std::sin(w * t)) * r; }
+  Vector3 vel(double t) const { return (e1 * -std::sin(w * t) + e2 * std::cos(w * t)) * (r * w); }
+  // Camera +Z to nadir, +Y along the velocity, +X = Y x Z; then a roll about Y and a yaw
+  // about Z that change slowly with time.
+  Quat pose(double t) const {
+    Vector3 const z = normalize(-pos(t)), y = normalize(vel(t)), x = cross_prod(y, z);
+    Quat const nadir(Matrix3x3(x(0), y(0), z(0), x(1), y(1), z(1), x(2), y(2), z(2)));
+    return nadir * Quat::from_axis_angle(Vector3(0, 1, 0), 0.05 + 2e-3 * t) *
+           Quat::from_axis_angle(Vector3(0, 0, 1), 0.01 - 1e-3 * t);
+  }
+};
+
+LinescanSensor orbiter_sensor() {
+  LinescanSensor s;
+  s.lines = 4000;
+  s.samples = 2000;
+  s.line_period = 5e-3;  // 20 s of image from t = 0
+  s.focal_length = 5000;
+  s.principal_sample = 1002.5;
+  return s;
+}
+
+constexpr double kPosT0 = -60, kPosDt = 4, kPoseT0 = -50, kPoseDt = 2;
+
+OrbitingPushbroomModel orbiter(LinescanSensor const& s = orbiter_sensor(), bool exact_velocities = false) {
+  MarsOrbit const o;
+  std::vector<Vector3> pos, vel;
+  std::vector<Quat> poses;
+  for (int k = 0; k < 36; ++k) {
+    pos.push_back(o.pos(kPosT0 + kPosDt * k));
+    vel.push_back(o.vel(kPosT0 + kPosDt * k));
+  }
+  for (int k = 0; k < 61; ++k) poses.push_back(o.pose(kPoseT0 + kPoseDt * k));
+  if (!exact_velocities) vel.clear();
+  return OrbitingPushbroomModel(s, kPosT0, kPosDt, pos, kPoseT0, kPoseDt, poses, vel);
+}
+
+double rotation_difference(Quat const& a, Quat const& b) {
+  Vector3 axis;
+  double angle;
+  (a.conj() * b).axis_angle(axis, angle);
+  return angle;
+}
+
+} // namespace
+
+TEST(OrbitingPushbroomModel, RoundTripOverTheWholeImage) {
+  LinescanSensor ahead = orbiter_sensor();
+  ahead.along_track_offset = 400;  // a second line looking ~4.6 degrees forward
+  for (LinescanSensor const& s : {orbiter_sensor(), ahead}) {
+    OrbitingPushbroomModel const cam = orbiter(s);
+    EXPECT_EQ(cam.type(), "OrbitingPushbroom");
+    double worst = 0;
+    for (int j = 0; j <= 24; ++j)
+      for (int i = 0; i <= 16; ++i) {
+        Vector2 const pix(1999.0 * i / 16, 3999.0 * j / 24);
+        for (double range : {150e3, 210e3, 400e3}) {
+          Vector3 const p = cam.camera_center(pix) + cam.pixel_to_vector(pix) * range;
+          worst = std::max(worst, norm_2(cam.point_to_pixel(p) - pix));
+        }
+      }
+    EXPECT_LT(worst, 1e-6) << "along-track offset " << s.along_track_offset;
+    std::printf("round trip, along-track offset %g: worst %.3g px\n", s.along_track_offset, worst);
+  }
+}
+
+TEST(OrbitingPushbroomModel, InterpolationPassesThroughTheSamples) {
+  OrbitingPushbroomModel const cam = orbiter();
+  MarsOrbit const o;
+  for (int k = 0; k < 36; ++k) {
+    double const t = kPosT0 + kPosDt * k;
+    EXPECT_LT(norm_2(cam.camera_center_at_time(t) - cam.positions()[k]), 1e-8) << k;
+    EXPECT_LT(norm_2(cam.positions()[k] - o.pos(t)), 1e-9);
+  }
+  for (int k = 0; k < 61; ++k) {
+    double const t = kPoseT0 + kPoseDt * k;
+    EXPECT_LT(rotation_difference(cam.camera_pose_at_time(t), o.pose(t)), 1e-14) << k;
+  }
+  // The estimated velocities are close to the orbit's (central differences: r w^3 dt^2 / 6).
+  for (int k = 1; k < 35; ++k)
+    EXPECT_LT(norm_2(cam.velocities()[k] - o.vel(kPosT0 + kPosDt * k)), 1e-2) << k;
+}
+
+TEST(OrbitingPushbroomModel, InterpolationAccuracyOnTheOrbit) {
+  // Between samples, against the true circular motion: millimetres with estimated velocities
+  // (the Hermite curve's error from O(dt^2) tangents, ~ r (w dt)^3 / 60), micrometres with the
+  // true ones (O(dt^4)); the slerp pose within ~1e-6 rad of the true one.
+  OrbitingPushbroomModel const est = orbiter(), exact = orbiter(orbiter_sensor(), true);
+  MarsOrbit const o;
+  double worst_est = 0, worst_exact = 0, worst_pose = 0;
+  for (double t = -50; t <= 70; t += 0.37) {
+    worst_est = std::max(worst_est, norm_2(est.camera_center_at_time(t) - o.pos(t)));
+    worst_exact = std::max(worst_exact, norm_2(exact.camera_center_at_time(t) - o.pos(t)));
+    worst_pose = std::max(worst_pose, rotation_difference(est.camera_pose_at_time(t), o.pose(t)));
+  }
+  double const wdt = o.w * kPosDt;
+  EXPECT_LT(worst_est, o.r * wdt * wdt * wdt / 30);
+  EXPECT_GT(worst_est, o.r * wdt * wdt * wdt / 300);  // the error model is the right one
+  EXPECT_LT(worst_exact, 1e-5);
+  EXPECT_LT(worst_pose, 1e-5);
+  std::printf("orbit interpolation error: %.3g m (estimated velocities), %.3g m (exact), "
+              "pose %.3g rad\n", worst_est, worst_exact, worst_pose);
+}
+
+TEST(OrbitingPushbroomModel, VelocityIsTheDerivativeAndContinuous) {
+  OrbitingPushbroomModel const cam = orbiter();
+  for (double t : {-3.3, 0.0, 1.0, 7.9, 12.0, 19.5}) {
+    double const h = 1e-3;
+    Vector3 const numeric = (cam.camera_center_at_time(t + h) - cam.camera_center_at_time(t - h)) / (2 * h);
+    EXPECT_LT(norm_2(cam.camera_velocity_at_time(t) - numeric), 1e-4) << t;
+  }
+  // C1 at a sample: the same velocity from both sides (4 s is a sample time).
+  EXPECT_LT(norm_2(cam.camera_velocity_at_time(4 - 1e-9) - cam.camera_velocity_at_time(4 + 1e-9)), 1e-6);
+}
+
+TEST(OrbitingPushbroomModel, OrientationIsSlerp) {
+  // Two poses 40 degrees apart (far from slerp's linear fallback): the model's pose at 30%
+  // of the interval is slerp(0.3, q0, q1). With q1 given with its sign flipped, the shorter
+  // arc is still taken.
+  Quat const q0 = Quat::from_axis_angle(Vector3(0.2, 1, -0.4), 0.3);
+  Quat const q1 = q0 * Quat::from_axis_angle(Vector3(1, -0.5, 0.25), 40 * M_PI / 180);
+  LinescanSensor const s = orbiter_sensor();
+  std::vector<Vector3> const pos = {Vector3(0, 0, 1000), Vector3(0, 100, 1000)};
+  OrbitingPushbroomModel const cam(s, 0, 10, pos, 5, 10, {q0, -q1});
+  Quat const want = slerp(0.3, q0, q1), got = cam.camera_pose_at_time(8);
+  EXPECT_LT(rotation_difference(got, want), 1e-14);
+  Quat const g = dot_prod(got, want) < 0 ? -got : got;
+  for (int i = 0; i < 4; ++i) EXPECT_NEAR(g[i], want[i], 1e-14);
+  // Halfway, the rotation is 20 degrees from each sample.
+  EXPECT_NEAR(rotation_difference(q0, cam.camera_pose_at_time(10)), 20 * M_PI / 180, 1e-14);
+}
+
+TEST(OrbitingPushbroomModel, QuadraticMotionIsReproducedExactly) {
+  Vector3 const a(1000, -200, 3e5), b(-50, 3400, 7), c(0.6, -1.5, 0.25);
+  auto p = [&](double t) { return a + b * t + c * (t * t); };
+  std::vector<Vector3> pos;
+  for (int k = 0; k < 6; ++k) pos.push_back(p(-4 + 3.0 * k));
+  OrbitingPushbroomModel const cam(orbiter_sensor(), -4, 3, pos, -4, 15, {Quat(), Quat()});
+  for (double t : {-5.0, -3.1, 0.0, 2.2, 7.77, 11.0, 12.5}) {
+    EXPECT_LT(norm_2(cam.camera_center_at_time(t) - p(t)), 1e-8) << t;
+    EXPECT_LT(norm_2(cam.camera_velocity_at_time(t) - (b + c * (2 * t))), 1e-9) << t;
+  }
+}
+
+TEST(OrbitingPushbroomModel, StraightPathAgreesWithTheLinearPushbroom) {
+  LinescanSensor const s = orbiter_sensor();
+  Vector3 const c0(2e5, -3e5, 3.6e6), v(120, 3400, -15);
+  Quat const pose = Quat::from_axis_angle(Vector3(0.1, 0.9, 0.2), 2.9);
+  LinearPushbroomModel const lin(s, c0, v, pose);
+  std::vector<Vector3> pos;
+  for (int k = 0; k < 21; ++k) pos.push_back(c0 + v * (-30 + 5.0 * k));
+  OrbitingPushbroomModel const orb(s, -30, 5, pos, -30, 10, std::vector<Quat>(8, pose));
+  double worst_pix = 0, worst_dir = 0, worst_centre = 0;
+  for (int j = 0; j <= 12; ++j)
+    for (int i = 0; i <= 12; ++i) {
+      Vector2 const pix(1999.0 * i / 12, 3999.0 * j / 12);
+      Vector3 const p = lin.camera_center(pix) + lin.pixel_to_vector(pix) * 2.5e5;
+      worst_pix = std::max(worst_pix, norm_2(orb.point_to_pixel(p) - lin.point_to_pixel(p)));
+      worst_dir = std::max(worst_dir, norm_2(orb.pixel_to_vector(pix) - lin.pixel_to_vector(pix)));
+      worst_centre = std::max(worst_centre, norm_2(orb.camera_center(pix) - lin.camera_center(pix)));
+    }
+  EXPECT_LT(worst_pix, 1e-6);
+  EXPECT_LT(worst_dir, 1e-14);
+  EXPECT_LT(worst_centre, 1e-8);
+}
+
+TEST(OrbitingPushbroomModel, PointsNotSeenThrow) {
+  OrbitingPushbroomModel cam = orbiter();
+  MarsOrbit const o;
+  try {
+    cam.point_to_pixel(o.pos(300) * 0.94);  // on the ground track, 4 minutes later
+    FAIL() << "a point the image never reaches should throw";
+  } catch (PointToPixelErr const& e) {
+    EXPECT_NE(std::string(e.what()).find("never"), std::string::npos) << e.what();
+  }
+  try {
+    cam.point_to_pixel(o.pos(10) * 1.05);  // 180 km above the spacecraft
+    FAIL() << "a point above a nadir-looking orbiter should throw";
+  } catch (PointToPixelErr const& e) {
+    EXPECT_NE(std::string(e.what()).find("behind"), std::string::npos) << e.what();
+  }
+  // A point imaged 300 lines before the first one is found in the search margin, and not
+  // without it.
+  Vector2 const early(1000, -300);
+  Vector3 const p = cam.camera_center(early) + cam.pixel_to_vector(early) * 2.1e5;
+  EXPECT_LT(norm_2(cam.point_to_pixel(p) - early), 1e-6);
+  cam.set_search_margin_lines(0);
+  EXPECT_THROW(cam.point_to_pixel(p), PointToPixelErr);
+}
+
+TEST(OrbitingPushbroomModel, InvalidSamples) {
+  LinescanSensor const s = orbiter_sensor();
+  std::vector<Vector3> const two = {Vector3(0, 0, 1), Vector3(0, 1, 1)};
+  std::vector<Quat> const q2 = {Quat(), Quat()};
+  auto message = [&](auto make) {
+    try {
+      make();
+    } catch (ArgumentErr const& e) {
+      return std::string(e.what());
+    }
+    return std::string("no ArgumentErr");
+  };
+  EXPECT_NO_THROW(OrbitingPushbroomModel(s, 0, 1, two, 0, 1, q2));
+  EXPECT_NE(message([&] { OrbitingPushbroomModel(s, 0, 1, {Vector3()}, 0, 1, q2); }).find("two position"),
+            std::string::npos);
+  EXPECT_NE(message([&] { OrbitingPushbroomModel(s, 0, 1, two, 0, 1, {Quat()}); }).find("two pose"),
+            std::string::npos);
+  EXPECT_NE(message([&] { OrbitingPushbroomModel(s, 0, 0, two, 0, 1, q2); }).find("dt"), std::string::npos);
+  EXPECT_THROW(OrbitingPushbroomModel(s, 0, 1, two, 0, -2, q2), ArgumentErr);
+  EXPECT_THROW(OrbitingPushbroomModel(s, NAN, 1, two, 0, 1, q2), ArgumentErr);
+  EXPECT_THROW(OrbitingPushbroomModel(s, 0, INFINITY, two, 0, 1, q2), ArgumentErr);
+  EXPECT_NE(message([&] { OrbitingPushbroomModel(s, 0, 1, two, 0, 1, q2, {Vector3()}); }).find("1 velocities"),
+            std::string::npos);
+  EXPECT_NE(message([&] { OrbitingPushbroomModel(s, 0, 1, {Vector3(), Vector3(NAN, 0, 0)}, 0, 1, q2); })
+                .find("position sample 1"),
+            std::string::npos);
+  EXPECT_NE(message([&] { OrbitingPushbroomModel(s, 0, 1, two, 0, 1, {Quat(), Quat(0, 0, 0, 0)}); })
+                .find("pose sample 1"),
+            std::string::npos);
+  EXPECT_THROW(OrbitingPushbroomModel(s, 0, 1, two, 0, 1, q2, {Vector3(), Vector3(0, NAN, 0)}), ArgumentErr);
+  LinescanSensor bad = s;
+  bad.samples = 0;
+  EXPECT_THROW(OrbitingPushbroomModel(bad, 0, 1, two, 0, 1, q2), ArgumentErr);
+}
