@@ -158,7 +158,9 @@ Vector2 LinescanModel::point_to_pixel(Vector3 const& point) const {
   if (!finite3(point))
     vw_throw(PointToPixelErr() << type() << " camera model: the point " << point << " is not finite");
   double const lo = -m_margin_lines, hi = m_sensor.lines - 1 + m_margin_lines;
-  double const last_line = m_sensor.lines - 1;
+  // The image covers rows -0.5 to lines - 0.5 (pixel centres 0 to lines - 1), so a point on
+  // the first or last line is inside whatever the round-off of its root.
+  double const first_row = -0.5, last_row = m_sensor.lines - 0.5;
 
   // Evaluates a root: its column if the point is in front there.
   auto image_at = [&](double v, double& u) {
@@ -173,7 +175,7 @@ Vector2 LinescanModel::point_to_pixel(Vector3 const& point) const {
     double v, u;
     if (solve_in(point, lo, glo, hi, ghi, v)) {
       bool const front = image_at(v, u);
-      if (front && v >= 0 && v <= last_line) return Vector2(u, v);
+      if (front && v >= first_row && v <= last_row) return Vector2(u, v);
       if (!front) seen_behind = true, behind_line = v;
     }
   }
@@ -188,7 +190,7 @@ Vector2 LinescanModel::point_to_pixel(Vector3 const& point) const {
       seen_behind = true;
       return;
     }
-    double const gap = std::max({0.0, -v, v - last_line});
+    double const gap = std::max({0.0, first_row - v, v - last_row});
     if (gap < best_gap) best_gap = gap, best_u = u, best_v = v;
   };
   double x0 = lo, g0 = glo;

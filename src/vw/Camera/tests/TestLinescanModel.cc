@@ -169,7 +169,8 @@ TEST(LinescanModel, PointSeenSeveralTimes) {
   WobblingScanner cam;
   double const t_lo = cam.line_to_time(-cam.search_margin_lines());
   double const t_hi = cam.line_to_time(cam.number_of_lines() - 1 + cam.search_margin_lines());
-  double const last = cam.line_to_time(cam.number_of_lines() - 1);
+  // The image's rows span -0.5 to lines - 0.5.
+  double const first = cam.line_to_time(-0.5), last = cam.line_to_time(cam.number_of_lines() - 0.5);
   for (double y : {-150.0, -100.0, 30.0, 60.0, 120.0, 200.0}) {
     std::vector<double> const roots = sightings(y, t_lo, t_hi);
     ASSERT_FALSE(roots.empty()) << y;
@@ -179,7 +180,7 @@ TEST(LinescanModel, PointSeenSeveralTimes) {
     double const t = cam.line_to_time(pix(1));
     std::vector<double> inside;
     for (double r : roots)
-      if (r >= 0 && r <= last) inside.push_back(r);
+      if (r >= first && r <= last) inside.push_back(r);
     if (roots.size() % 2 == 0) {
       // The ends of the range do not bracket: the scan takes the earliest sighting within
       // the image, or the one nearest the image when none is inside.

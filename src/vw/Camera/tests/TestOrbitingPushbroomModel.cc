@@ -247,3 +247,34 @@ TEST(OrbitingPushbroomModel, InvalidSamples) {
   bad.samples = 0;
   EXPECT_THROW(OrbitingPushbroomModel(bad, 0, 1, two, 0, 1, q2), ArgumentErr);
 }
+
+TEST(OrbitingPushbroomModel, TimeSolveTakesFewEvaluations) {
+  // The fast path (the ends bracket, Brent converges) on every point of the image: the
+  // count of trajectory evaluations per point_to_pixel, two of them for the bracket's ends
+  // and one for the final column.
+  struct Counting : OrbitingPushbroomModel {
+    using OrbitingPushbroomModel::OrbitingPushbroomModel;
+    mutable int poses = 0;
+    Quat camera_pose_at_time(double t) const override {
+      ++poses;
+      return OrbitingPushbroomModel::camera_pose_at_time(t);
+    }
+  };
+  OrbitingPushbroomModel const base = orbiter();
+  Counting const cam(base.sensor(), base.position_t0(), base.position_dt(), base.positions(),
+                     base.pose_t0(), base.pose_dt(), base.poses());
+  int worst = 0, total = 0, n = 0;
+  for (int j = 0; j <= 10; ++j)
+    for (int i = 0; i <= 10; ++i) {
+      Vector2 const pix(1999.0 * i / 10, 3999.0 * j / 10);
+      Vector3 const p = cam.camera_center(pix) + cam.pixel_to_vector(pix) * 2.1e5;
+      cam.poses = 0;
+      EXPECT_LT(norm_2(cam.point_to_pixel(p) - pix), 1e-6);
+      worst = std::max(worst, cam.poses);
+      total += cam.poses;
+      ++n;
+    }
+  std::printf("time solve: %.1f pose evaluations per point on average, %d at worst\n",
+              double(total) / n, worst);
+  EXPECT_LE(worst, 16);
+}
