@@ -47,6 +47,19 @@ OrbitingPushbroomModel::OrbitingPushbroomModel(LinescanSensor const& sensor, dou
       m_pose_dt(pose_dt), m_positions(std::move(positions)), m_poses(std::move(poses)) {
   check_series("position", m_pos_t0, m_pos_dt, m_positions.size());
   check_series("pose", m_pose_t0, m_pose_dt, m_poses.size());
+  // Both series must span the image's lines: outside them the model only extrapolates (for
+  // the search margin), and a series that misses the image is usually a t0 or dt in the
+  // wrong unit or epoch.
+  double const first = line_to_time(0), last = line_to_time(sensor.lines - 1);
+  auto check_cover = [&](char const* what, double t0, double dt, std::size_t n) {
+    double const end = t0 + dt * double(n - 1), slack = 1e-9 * (end - t0);
+    if (t0 > first + slack || end < last - slack)
+      vw_throw(ArgumentErr() << "OrbitingPushbroomModel: the " << what << " samples span times "
+                             << t0 << " to " << end << " s, which does not cover the image's lines ("
+                             << first << " to " << last << " s)");
+  };
+  check_cover("position", m_pos_t0, m_pos_dt, m_positions.size());
+  check_cover("pose", m_pose_t0, m_pose_dt, m_poses.size());
   for (std::size_t k = 0; k < m_positions.size(); ++k)
     if (!finite3(m_positions[k]))
       vw_throw(ArgumentErr() << "OrbitingPushbroomModel: position sample " << k << " "

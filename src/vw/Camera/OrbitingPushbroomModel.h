@@ -15,7 +15,8 @@
 // - rotations follow slerp from q_k to q_k+1 (the shorter arc, constant angular speed),
 //   evaluated as q_k * exp(s * log(q_k^-1 q_k+1)) with the logarithm from atan2, which
 //   stays exact for the small steps between samples.
-// Times before the first or after the last sample extrapolate the first or last piece.
+// Both series must cover the image's lines; times before the first or after the last
+// sample (in the time solve's search margin) extrapolate the first or last piece.
 //
 //   LinescanSensor s;  s.lines = 4000;  s.samples = 2000;  s.line_period = 5e-3;
 //   s.focal_length = 5000;  s.principal_sample = 999.5;
@@ -34,8 +35,9 @@ namespace camera {
 class OrbitingPushbroomModel : public LinescanModel {
 public:
   /// ArgumentErr for bad sensor parameters (see LinescanModel), fewer than two samples in
-  /// either series, a non-positive or non-finite dt or t0, non-finite samples, a zero
-  /// quaternion, or `velocities` neither empty nor one per position.
+  /// either series, a non-positive or non-finite dt or t0, a series whose times do not
+  /// cover the image's lines, non-finite samples, a zero quaternion, or `velocities` neither
+  /// empty nor one per position.
   OrbitingPushbroomModel(LinescanSensor const& sensor, double position_t0, double position_dt,
                          std::vector<Vector3> positions, double pose_t0, double pose_dt,
                          std::vector<Quat> poses, std::vector<Vector3> velocities = {});

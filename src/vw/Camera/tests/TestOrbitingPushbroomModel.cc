@@ -144,9 +144,11 @@ TEST(OrbitingPushbroomModel, OrientationIsSlerp) {
   // arc is still taken.
   Quat const q0 = Quat::from_axis_angle(Vector3(0.2, 1, -0.4), 0.3);
   Quat const q1 = q0 * Quat::from_axis_angle(Vector3(1, -0.5, 0.25), 40 * M_PI / 180);
-  LinescanSensor const s = orbiter_sensor();
+  LinescanSensor s = orbiter_sensor();
+  s.first_line_time = 6;
+  s.lines = 1000;  // 6 to 11 s
   std::vector<Vector3> const pos = {Vector3(0, 0, 1000), Vector3(0, 100, 1000)};
-  OrbitingPushbroomModel const cam(s, 0, 10, pos, 5, 10, {q0, -q1});
+  OrbitingPushbroomModel const cam(s, 0, 20, pos, 5, 10, {q0, -q1});
   Quat const want = slerp(0.3, q0, q1), got = cam.camera_pose_at_time(8);
   EXPECT_LT(rotation_difference(got, want), 1e-14);
   Quat const g = dot_prod(got, want) < 0 ? -got : got;
@@ -159,9 +161,9 @@ TEST(OrbitingPushbroomModel, QuadraticMotionIsReproducedExactly) {
   Vector3 const a(1000, -200, 3e5), b(-50, 3400, 7), c(0.6, -1.5, 0.25);
   auto p = [&](double t) { return a + b * t + c * (t * t); };
   std::vector<Vector3> pos;
-  for (int k = 0; k < 6; ++k) pos.push_back(p(-4 + 3.0 * k));
-  OrbitingPushbroomModel const cam(orbiter_sensor(), -4, 3, pos, -4, 15, {Quat(), Quat()});
-  for (double t : {-5.0, -3.1, 0.0, 2.2, 7.77, 11.0, 12.5}) {
+  for (int k = 0; k < 9; ++k) pos.push_back(p(-4 + 3.0 * k));  // -4 to 20 s, the image's span
+  OrbitingPushbroomModel const cam(orbiter_sensor(), -4, 3, pos, -4, 30, {Quat(), Quat()});
+  for (double t : {-5.0, -3.1, 0.0, 2.2, 7.77, 11.0, 19.9, 21.5}) {  // extrapolation exact too
     EXPECT_LT(norm_2(cam.camera_center_at_time(t) - p(t)), 1e-8) << t;
     EXPECT_LT(norm_2(cam.camera_velocity_at_time(t) - (b + c * (2 * t))), 1e-9) << t;
   }
@@ -214,7 +216,8 @@ TEST(OrbitingPushbroomModel, PointsNotSeenThrow) {
 }
 
 TEST(OrbitingPushbroomModel, InvalidSamples) {
-  LinescanSensor const s = orbiter_sensor();
+  LinescanSensor s = orbiter_sensor();
+  s.lines = 200;  // 0 to 0.995 s
   std::vector<Vector3> const two = {Vector3(0, 0, 1), Vector3(0, 1, 1)};
   std::vector<Quat> const q2 = {Quat(), Quat()};
   auto message = [&](auto make) {
@@ -243,6 +246,11 @@ TEST(OrbitingPushbroomModel, InvalidSamples) {
                 .find("pose sample 1"),
             std::string::npos);
   EXPECT_THROW(OrbitingPushbroomModel(s, 0, 1, two, 0, 1, q2, {Vector3(), Vector3(0, NAN, 0)}), ArgumentErr);
+  // Series that miss the image (t0 in the wrong epoch, dt in the wrong unit).
+  EXPECT_NE(message([&] { OrbitingPushbroomModel(s, 0.5, 1, two, 0, 1, q2); }).find("does not cover"),
+            std::string::npos);
+  EXPECT_NE(message([&] { OrbitingPushbroomModel(s, 0, 1, two, 0, 1e-3, q2); }).find("pose samples span"),
+            std::string::npos);
   LinescanSensor bad = s;
   bad.samples = 0;
   EXPECT_THROW(OrbitingPushbroomModel(bad, 0, 1, two, 0, 1, q2), ArgumentErr);
