@@ -96,7 +96,7 @@ TEST(LinearPushbroomModel, RoundTripOverTheWholeImage) {
   EXPECT_LT(worst, 1e-6);
 }
 
-TEST(LinearPushbroomModel, AlongTrackIsAffineAcrossTrackIsPerspective) {
+TEST(LinearPushbroomModel, ClosedFormIsAffineAlongTrackAndMatchesTheTimeSolve) {
   // Gupta & Hartley: v is an affine function of the world point, u is not.
   LinearPushbroomModel const cam = general_camera();
   Vector3 const a(300, -900, 40), b(-150, -2500, -60);
@@ -104,10 +104,8 @@ TEST(LinearPushbroomModel, AlongTrackIsAffineAcrossTrackIsPerspective) {
   Vector2 const pm = cam.point_to_pixel((a + b) * 0.5);
   EXPECT_NEAR(pm(1), 0.5 * (pa(1) + pb(1)), 1e-9);
   EXPECT_GT(std::abs(pm(0) - 0.5 * (pa(0) + pb(0))), 1e-3);
-}
 
-TEST(LinearPushbroomModel, ClosedFormAgreesWithTheTimeSolve) {
-  LinearPushbroomModel const cam = general_camera();
+  // The closed form agrees with the base class's time solve.
   for (int j = 0; j <= 8; ++j)
     for (int i = 0; i <= 8; ++i) {
       Vector2 const pix(999.0 * i / 8, 1999.0 * j / 8);
