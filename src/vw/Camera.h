@@ -3,6 +3,7 @@
 #define VW_CAMERA_H
 
 #include <vw/Camera/CameraModel.h>
+#include <vw/Camera/CameraTransform.h>
 #include <vw/Camera/LinearPushbroomModel.h>
 #include <vw/Camera/LinescanModel.h>
 #include <vw/Camera/OrbitingPushbroomModel.h>
