@@ -36,6 +36,10 @@ Vector3 LinearPushbroomModel::camera_center_at_time(double t) const {
   return m_position + m_velocity * (t - sensor().first_line_time);
 }
 
+Vector3 LinearPushbroomModel::camera_center_at_line(double v) const {
+  return m_position + m_velocity * (v * sensor().line_period);
+}
+
 // The point P is in the sensor plane at line v when n . (P - C(v)) = 0 with
 // C(v) = position + velocity * v * line_period, a linear equation in v:
 //   v = n . (P - position) / (n . velocity * line_period),
@@ -46,7 +50,7 @@ Vector2 LinearPushbroomModel::point_to_pixel(Vector3 const& point) const {
     vw_throw(PointToPixelErr() << type() << " camera model: the point " << point << " is not finite");
   double const v = dot_prod(m_normal, point - m_position) * m_lines_per_metre;
   double u;
-  if (!column_at(point, camera_center_at_time(line_to_time(v)), m_pose, u)) throw_behind(point, v);
+  if (!column_at(point, camera_center_at_line(v), m_pose, u)) throw_behind(point, v);
   return Vector2(u, v);
 }
 

@@ -37,6 +37,8 @@ public:
 
   Vector3 camera_center_at_time(double t) const override;
   Quat camera_pose_at_time(double) const override { return m_pose; }
+  Vector3 camera_center_at_line(double v) const override;
+  Quat camera_pose_at_line(double) const override { return m_pose; }
 
   /// Closed form: every point crosses the sensor plane exactly once, at any line (no search
   /// range). PointToPixelErr if it is behind the sensor then, or not finite.

@@ -62,17 +62,17 @@ Vector3 LinescanModel::direction_camera(double u) const {
 }
 
 Vector3 LinescanModel::camera_center(Vector2 const& pix) const {
-  return camera_center_at_time(line_to_time(pix(1)));
+  return camera_center_at_line(pix(1));
 }
 
 Quat LinescanModel::camera_pose(Vector2 const& pix) const {
-  return camera_pose_at_time(line_to_time(pix(1)));
+  return camera_pose_at_line(pix(1));
 }
 
 Vector3 LinescanModel::pixel_to_vector(Vector2 const& pix) const {
   if (!std::isfinite(pix(0)) || !std::isfinite(pix(1)))
     vw_throw(PixelToRayErr() << type() << " camera model: pixel " << pix << " is not finite");
-  Quat const pose = camera_pose_at_time(line_to_time(pix(1)));
+  Quat const pose = camera_pose_at_line(pix(1));
   return normalize(pose.rotate(direction_camera(pix(0))));
 }
 
@@ -93,9 +93,8 @@ void LinescanModel::throw_behind(Vector3 const& point, double v) const {
 }
 
 double LinescanModel::plane_distance(Vector3 const& point, double v) const {
-  double const t = line_to_time(v);
-  Vector3 const n = camera_pose_at_time(t).rotate(m_normal_cam);
-  return dot_prod(n, point - camera_center_at_time(t));
+  Vector3 const n = camera_pose_at_line(v).rotate(m_normal_cam);
+  return dot_prod(n, point - camera_center_at_line(v));
 }
 
 // Brent's method on [a, b], g(a) and g(b) of opposite signs: keeps a bracket [b, c] around
@@ -164,8 +163,7 @@ Vector2 LinescanModel::point_to_pixel(Vector3 const& point) const {
 
   // Evaluates a root: its column if the point is in front there.
   auto image_at = [&](double v, double& u) {
-    double const t = line_to_time(v);
-    return column_at(point, camera_center_at_time(t), camera_pose_at_time(t), u);
+    return column_at(point, camera_center_at_line(v), camera_pose_at_line(v), u);
   };
 
   double const glo = plane_distance(point, lo), ghi = plane_distance(point, hi);

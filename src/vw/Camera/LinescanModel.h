@@ -60,6 +60,13 @@ public:
   virtual Vector3 camera_center_at_time(double t) const = 0;
   virtual Quat camera_pose_at_time(double t) const = 0;
 
+  /// The same when line v is read; everything in this class goes through these. By default
+  /// the *_at_time of line_to_time(v); the models here override them to work in time since
+  /// the first line, which keeps full precision with large times such as seconds since
+  /// J2000 (at 6e8 s a double resolves only 1e-7 s, 2e-5 of a 5 ms line).
+  virtual Vector3 camera_center_at_line(double v) const { return camera_center_at_time(line_to_time(v)); }
+  virtual Quat camera_pose_at_line(double v) const { return camera_pose_at_time(line_to_time(v)); }
+
   /// At the time of line pix(1); the column does not matter.
   Vector3 camera_center(Vector2 const& pix = Vector2()) const override;
   Quat camera_pose(Vector2 const& pix = Vector2()) const override;

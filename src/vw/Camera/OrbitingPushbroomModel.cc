@@ -50,16 +50,20 @@ OrbitingPushbroomModel::OrbitingPushbroomModel(LinescanSensor const& sensor, dou
   // Both series must span the image's lines: outside them the model only extrapolates (for
   // the search margin), and a series that misses the image is usually a t0 or dt in the
   // wrong unit or epoch.
-  double const first = line_to_time(0), last = line_to_time(sensor.lines - 1);
+  double const span = (sensor.lines - 1) * sensor.line_period;  // of the image's lines
   auto check_cover = [&](char const* what, double t0, double dt, std::size_t n) {
-    double const end = t0 + dt * double(n - 1), slack = 1e-9 * (end - t0);
-    if (t0 > first + slack || end < last - slack)
+    double const start = sensor.first_line_time - t0, end = dt * double(n - 1);  // since t0
+    double const slack = 1e-9 * end;
+    if (start < -slack || start + span > end + slack)
       vw_throw(ArgumentErr() << "OrbitingPushbroomModel: the " << what << " samples span times "
-                             << t0 << " to " << end << " s, which does not cover the image's lines ("
-                             << first << " to " << last << " s)");
+                             << t0 << " to " << t0 + end << " s, which does not cover the image's lines ("
+                             << sensor.first_line_time << " to " << sensor.first_line_time + span << " s)");
   };
   check_cover("position", m_pos_t0, m_pos_dt, m_positions.size());
   check_cover("pose", m_pose_t0, m_pose_dt, m_poses.size());
+  // Exact when the series start near the first line (Sterbenz), however large the times.
+  m_line0_after_pos_t0 = sensor.first_line_time - m_pos_t0;
+  m_line0_after_pose_t0 = sensor.first_line_time - m_pose_t0;
   for (std::size_t k = 0; k < m_positions.size(); ++k)
     if (!finite3(m_positions[k]))
       vw_throw(ArgumentErr() << "OrbitingPushbroomModel: position sample " << k << " "
@@ -97,8 +101,8 @@ OrbitingPushbroomModel::OrbitingPushbroomModel(LinescanSensor const& sensor, dou
   }
 }
 
-std::size_t OrbitingPushbroomModel::piece(double t, double t0, double dt, std::size_t n, double& x) {
-  double const s = (t - t0) / dt;
+std::size_t OrbitingPushbroomModel::piece(double elapsed, double dt, std::size_t n, double& x) {
+  double const s = elapsed / dt;
   double const k = std::clamp(std::floor(s), 0.0, double(n - 2));  // NaN-safe below
   std::size_t const i = std::isfinite(k) ? std::size_t(k) : 0;
   x = s - double(i);
@@ -108,9 +112,15 @@ std::size_t OrbitingPushbroomModel::piece(double t, double t0, double dt, std::s
 // Cubic Hermite on [k, k+1] in the unit parameter x: p(x) = h00 p_k + h10 dt v_k + h01 p_k+1
 // + h11 dt v_k+1 with h00 = 2x^3 - 3x^2 + 1, h10 = x^3 - 2x^2 + x, h01 = 3x^2 - 2x^3 and
 // h11 = x^3 - x^2: h00 and h01 give the end values, h10 and h11 the end slopes.
-Vector3 OrbitingPushbroomModel::camera_center_at_time(double t) const {
+Vector3 OrbitingPushbroomModel::camera_center_at_time(double t) const { return position_at(t - m_pos_t0); }
+
+Vector3 OrbitingPushbroomModel::camera_center_at_line(double v) const {
+  return position_at(m_line0_after_pos_t0 + v * sensor().line_period);
+}
+
+Vector3 OrbitingPushbroomModel::position_at(double elapsed) const {
   double x;
-  std::size_t const k = piece(t, m_pos_t0, m_pos_dt, m_positions.size(), x);
+  std::size_t const k = piece(elapsed, m_pos_dt, m_positions.size(), x);
   double const x2 = x * x, x3 = x2 * x;
   double const h00 = 2 * x3 - 3 * x2 + 1, h10 = x3 - 2 * x2 + x, h01 = 3 * x2 - 2 * x3, h11 = x3 - x2;
   return m_positions[k] * h00 + m_positions[k + 1] * h01 +
@@ -119,7 +129,7 @@ Vector3 OrbitingPushbroomModel::camera_center_at_time(double t) const {
 
 Vector3 OrbitingPushbroomModel::camera_velocity_at_time(double t) const {
   double x;
-  std::size_t const k = piece(t, m_pos_t0, m_pos_dt, m_positions.size(), x);
+  std::size_t const k = piece(t - m_pos_t0, m_pos_dt, m_positions.size(), x);
   double const x2 = x * x;
   // d/dx of the Hermite basis; d/dt = d/dx / dt.
   double const d00 = 6 * x2 - 6 * x, d10 = 3 * x2 - 4 * x + 1, d11 = 3 * x2 - 2 * x;
@@ -128,9 +138,15 @@ Vector3 OrbitingPushbroomModel::camera_velocity_at_time(double t) const {
 }
 
 // slerp(x, q_k, q_k+1) = q_k * (cos(x a / 2), sin(x a / 2) axis).
-Quat OrbitingPushbroomModel::camera_pose_at_time(double t) const {
+Quat OrbitingPushbroomModel::camera_pose_at_time(double t) const { return pose_at(t - m_pose_t0); }
+
+Quat OrbitingPushbroomModel::camera_pose_at_line(double v) const {
+  return pose_at(m_line0_after_pose_t0 + v * sensor().line_period);
+}
+
+Quat OrbitingPushbroomModel::pose_at(double elapsed) const {
   double x;
-  std::size_t const k = piece(t, m_pose_t0, m_pose_dt, m_poses.size(), x);
+  std::size_t const k = piece(elapsed, m_pose_dt, m_poses.size(), x);
   double const half = 0.5 * x * m_step_angle[k];
   double const s = std::sin(half);
   Vector3 const& a = m_step_axis[k];

@@ -46,6 +46,8 @@ public:
 
   Vector3 camera_center_at_time(double t) const override;
   Quat camera_pose_at_time(double t) const override;
+  Vector3 camera_center_at_line(double v) const override;
+  Quat camera_pose_at_line(double v) const override;
   /// The derivative of the interpolated position.
   Vector3 camera_velocity_at_time(double t) const;
 
@@ -60,11 +62,15 @@ public:
   std::vector<Quat> const& poses() const { return m_poses; }
 
 private:
-  // The sample interval [k, k+1] that serves time t, and t's place x in it (0 at k, 1 at k+1,
-  // outside [0, 1] when extrapolating).
-  static std::size_t piece(double t, double t0, double dt, std::size_t n, double& x);
+  // The sample interval [k, k+1] that serves the time `elapsed` after a series' t0, and its
+  // place x in it (0 at k, 1 at k+1, outside [0, 1] when extrapolating).
+  static std::size_t piece(double elapsed, double dt, std::size_t n, double& x);
+  // The interpolants, at a time since the series' t0.
+  Vector3 position_at(double elapsed) const;
+  Quat pose_at(double elapsed) const;
 
   double m_pos_t0, m_pos_dt, m_pose_t0, m_pose_dt;
+  double m_line0_after_pos_t0, m_line0_after_pose_t0;  // first_line_time - t0, per series
   std::vector<Vector3> m_positions, m_velocities;
   std::vector<Quat> m_poses;
   std::vector<Vector3> m_step_axis;   // unit axis of q_k^-1 q_k+1 (any unit vector if angle 0)

@@ -71,10 +71,12 @@ TEST(LinearPushbroomModel, HandDerivedPixels) {
 }
 
 namespace {
-// An oblique, rotated camera with a forward-looking line and a velocity off the normal.
+// An oblique, rotated camera with a forward-looking line and a velocity off the normal,
+// its times counted from J2000 (at 6.5e8 s a double resolves 1.2e-7 s: the model works in
+// time since the first line, so the round trips stay exact).
 LinearPushbroomModel general_camera() {
   LinescanSensor s = sensor();
-  s.first_line_time = 4;
+  s.first_line_time = 6.5e8;
   s.along_track_offset = -40;
   s.principal_sample = 487.25;
   Quat const pose = down() * Quat::from_axis_angle(Vector3(0.3, -0.2, 1), 0.4);

@@ -47,7 +47,10 @@ LinescanSensor orbiter_sensor() {
 
 constexpr double kPosT0 = -60, kPosDt = 4, kPoseT0 = -50, kPoseDt = 2;
 
-OrbitingPushbroomModel orbiter(LinescanSensor const& s = orbiter_sensor(), bool exact_velocities = false) {
+// The orbiter's camera; `epoch` is added to every time given to the model (the orbit itself
+// is the same), e.g. 6.5e8 for seconds since J2000 as SPICE counts them.
+OrbitingPushbroomModel orbiter(LinescanSensor s = orbiter_sensor(), bool exact_velocities = false,
+                               double epoch = 0) {
   MarsOrbit const o;
   std::vector<Vector3> pos, vel;
   std::vector<Quat> poses;
@@ -57,7 +60,8 @@ OrbitingPushbroomModel orbiter(LinescanSensor const& s = orbiter_sensor(), bool 
   }
   for (int k = 0; k < 61; ++k) poses.push_back(o.pose(kPoseT0 + kPoseDt * k));
   if (!exact_velocities) vel.clear();
-  return OrbitingPushbroomModel(s, kPosT0, kPosDt, pos, kPoseT0, kPoseDt, poses, vel);
+  s.first_line_time += epoch;
+  return OrbitingPushbroomModel(s, epoch + kPosT0, kPosDt, pos, epoch + kPoseT0, kPoseDt, poses, vel);
 }
 
 double rotation_difference(Quat const& a, Quat const& b) {
@@ -87,6 +91,24 @@ TEST(OrbitingPushbroomModel, RoundTripOverTheWholeImage) {
     EXPECT_LT(worst, 1e-6) << "along-track offset " << s.along_track_offset;
     std::printf("round trip, along-track offset %g: worst %.3g px\n", s.along_track_offset, worst);
   }
+}
+
+TEST(OrbitingPushbroomModel, LargeTimesKeepFullPrecision) {
+  // At 6.5e8 s a double resolves 1.2e-7 s, 2.4e-5 of a line: the model works in time since
+  // the first line, so the round trip and the trajectory are as precise as near t = 0.
+  OrbitingPushbroomModel const near0 = orbiter(), far = orbiter(orbiter_sensor(), false, 6.5e8);
+  double worst = 0, worst_centre = 0, worst_dir = 0;
+  for (int j = 0; j <= 12; ++j)
+    for (int i = 0; i <= 8; ++i) {
+      Vector2 const pix(1999.0 * i / 8, 3999.0 * j / 12 + 0.37);
+      Vector3 const p = far.camera_center(pix) + far.pixel_to_vector(pix) * 2.1e5;
+      worst = std::max(worst, norm_2(far.point_to_pixel(p) - pix));
+      worst_centre = std::max(worst_centre, norm_2(far.camera_center(pix) - near0.camera_center(pix)));
+      worst_dir = std::max(worst_dir, norm_2(far.pixel_to_vector(pix) - near0.pixel_to_vector(pix)));
+    }
+  EXPECT_LT(worst, 1e-6);
+  EXPECT_LT(worst_centre, 1e-6);  // m: 1.2e-7 s of a 3.4 km/s orbit would be 4e-4 m
+  EXPECT_LT(worst_dir, 1e-12);
 }
 
 TEST(OrbitingPushbroomModel, InterpolationPassesThroughTheSamples) {
@@ -263,9 +285,9 @@ TEST(OrbitingPushbroomModel, TimeSolveTakesFewEvaluations) {
   struct Counting : OrbitingPushbroomModel {
     using OrbitingPushbroomModel::OrbitingPushbroomModel;
     mutable int poses = 0;
-    Quat camera_pose_at_time(double t) const override {
+    Quat camera_pose_at_line(double v) const override {
       ++poses;
-      return OrbitingPushbroomModel::camera_pose_at_time(t);
+      return OrbitingPushbroomModel::camera_pose_at_line(v);
     }
   };
   OrbitingPushbroomModel const base = orbiter();
@@ -285,4 +307,5 @@ TEST(OrbitingPushbroomModel, TimeSolveTakesFewEvaluations) {
   std::printf("time solve: %.1f pose evaluations per point on average, %d at worst\n",
               double(total) / n, worst);
   EXPECT_LE(worst, 16);
+  EXPECT_GE(total, 3 * n);  // the counter sees the evaluations: ends and column at least
 }
