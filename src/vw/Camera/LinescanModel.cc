@@ -179,7 +179,7 @@ Vector2 LinescanModel::point_to_pixel(Vector3 const& point) const {
   }
 
   // Every sign change over kScanPieces pieces of the range (and exact zeros at the nodes);
-  // of the roots in front, the one nearest the image's lines, the earliest on a tie.
+  // of the roots in front, the one nearest the image's rows, the earliest on a tie.
   double best_u = 0, best_v = 0, best_gap = std::numeric_limits<double>::infinity();
   auto consider = [&](double v) {
     double u;

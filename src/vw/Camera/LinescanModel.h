@@ -79,13 +79,13 @@ public:
   /// g(v) = n(v) . (point - C(v)), n the plane's normal), searching lines
   /// [-margin, lines - 1 + margin]. Fast path: the two ends of that range bracket a root,
   /// Brent's method refines it, and it is taken if the point is in front of the sensor there
-  /// and the line is within the image (rows -0.5 to lines - 0.5). Otherwise the range is scanned in 64 pieces for
-  /// every sign change, each refined by Brent, and of the roots in front of the sensor the
-  /// one nearest the image's rows wins (the earliest on a tie). A physical pushbroom's plane
-  /// sweeps past each point once; a pointing that swings back faster than the platform
-  /// advances sees a point several times, and then any of its sightings within the image may
-  /// be returned. PointToPixelErr when the point is never in the sensor plane in the range,
-  /// or only behind the sensor.
+  /// and the line is within the image (rows -0.5 to lines - 0.5). Otherwise the range is
+  /// scanned in 64 pieces for every sign change, each refined by Brent, and of the roots in
+  /// front of the sensor the one nearest the image's rows wins (the earliest on a tie).
+  /// A physical pushbroom's plane sweeps past each point once; a pointing that swings back
+  /// faster than the platform advances sees a point several times, and then any of its
+  /// sightings within the image may be returned. PointToPixelErr when the point is never in
+  /// the sensor plane in the range, or only behind the sensor.
   Vector2 point_to_pixel(Vector3 const& point) const override;
 
   /// Lines searched before line 0 and after the last line (default: half the image's lines,
