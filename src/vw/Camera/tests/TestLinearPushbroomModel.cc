@@ -99,13 +99,23 @@ TEST(LinearPushbroomModel, RoundTripOverTheWholeImage) {
 }
 
 TEST(LinearPushbroomModel, ClosedFormIsAffineAlongTrackAndMatchesTheTimeSolve) {
-  // Gupta & Hartley: v is an affine function of the world point, u is not.
+  // Gupta & Hartley: v is an affine function of the world point (orthographic), u is not.
   LinearPushbroomModel const cam = general_camera();
   Vector3 const a(300, -900, 40), b(-150, -2500, -60);
   Vector2 const pa = cam.point_to_pixel(a), pb = cam.point_to_pixel(b);
   Vector2 const pm = cam.point_to_pixel((a + b) * 0.5);
   EXPECT_NEAR(pm(1), 0.5 * (pa(1) + pb(1)), 1e-9);
   EXPECT_GT(std::abs(pm(0) - 0.5 * (pa(0) + pb(0))), 1e-3);
+  // In their model u is a ratio of two affine functions of the point (the camera matrix's
+  // rows), so along any line P(s) = a + s (b - a), u(s) is a Moebius map of s and keeps the
+  // cross-ratio of four points.
+  auto cross_ratio = [](double x1, double x2, double x3, double x4) {
+    return ((x3 - x1) * (x4 - x2)) / ((x3 - x2) * (x4 - x1));
+  };
+  double const s[4] = {0, 0.7, 1.3, 2.2};
+  double u[4];
+  for (int i = 0; i < 4; ++i) u[i] = cam.point_to_pixel(a + (b - a) * s[i])(0);
+  EXPECT_NEAR(cross_ratio(u[0], u[1], u[2], u[3]), cross_ratio(s[0], s[1], s[2], s[3]), 1e-9);
 
   // The closed form agrees with the base class's time solve.
   for (int j = 0; j <= 8; ++j)
