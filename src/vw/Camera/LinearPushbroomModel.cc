@@ -29,7 +29,7 @@ LinearPushbroomModel::LinearPushbroomModel(LinescanSensor const& sensor, Vector3
     vw_throw(ArgumentErr() << "LinearPushbroomModel: the velocity " << velocity
                            << " is zero or lies in the sensor's plane (normal " << m_normal
                            << "), so the sensor never sweeps across the scene");
-  m_lines_per_metre = 1 / (sweep * sensor.line_period);
+  m_lines_per_unit = 1 / (sweep * sensor.line_period);
 }
 
 Vector3 LinearPushbroomModel::camera_center_at_time(double t) const {
@@ -48,7 +48,7 @@ Vector3 LinearPushbroomModel::camera_center_at_line(double v) const {
 Vector2 LinearPushbroomModel::point_to_pixel(Vector3 const& point) const {
   if (!finite3(point))
     vw_throw(PointToPixelErr() << type() << " camera model: the point " << point << " is not finite");
-  double const v = dot_prod(m_normal, point - m_position) * m_lines_per_metre;
+  double const v = dot_prod(m_normal, point - m_position) * m_lines_per_unit;
   double u;
   if (!column_at(point, camera_center_at_line(v), m_pose, u)) throw_behind(point, v);
   return Vector2(u, v);

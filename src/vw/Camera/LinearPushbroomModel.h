@@ -48,7 +48,7 @@ private:
   Vector3 m_position, m_velocity;
   Quat m_pose;
   Vector3 m_normal;          // sensor-plane normal in world coordinates
-  double m_lines_per_metre;  // 1 / (n . velocity * line_period)
+  double m_lines_per_unit;  // 1 / (n . velocity * line_period): lines per unit of distance along n
 };
 
 } // namespace camera

@@ -16,7 +16,9 @@
 //   evaluated as q_k * exp(s * log(q_k^-1 q_k+1)) with the logarithm from atan2, which
 //   stays exact for the small steps between samples.
 // Both series must cover the image's lines; times before the first or after the last
-// sample (in the time solve's search margin) extrapolate the first or last piece.
+// sample (in the time solve's search margin) extrapolate the first or last piece. Per line,
+// the interpolants take the time since each series' t0 (first_line_time - t0 is exact when
+// they are close), so times counted from J2000 lose no precision.
 //
 //   LinescanSensor s;  s.lines = 4000;  s.samples = 2000;  s.line_period = 5e-3;
 //   s.focal_length = 5000;  s.principal_sample = 999.5;
