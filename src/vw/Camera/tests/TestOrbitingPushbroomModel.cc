@@ -9,6 +9,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <random>
 #include <string>
 #include <vector>
 
@@ -308,4 +309,33 @@ TEST(OrbitingPushbroomModel, TimeSolveTakesFewEvaluations) {
               double(total) / n, worst);
   EXPECT_LE(worst, 16);
   EXPECT_GE(total, 3 * n);  // the counter sees the evaluations: ends and column at least
+}
+
+TEST(OrbitingPushbroomModel, RandomPointsGiveAPixelOnTheirRayOrAnError) {
+  // Points anywhere around the planet, in front, behind, far along the orbit, at the
+  // spacecraft, not finite: each gives a finite pixel whose ray passes through the point
+  // (in front of the sensor), or PointToPixelErr; never anything else.
+  OrbitingPushbroomModel const cam = orbiter();
+  MarsOrbit const o;
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> t(-80, 100), scale(0.9, 1.1), off(-3e5, 3e5);
+  int seen = 0, not_seen = 0;
+  for (int i = 0; i < 600; ++i) {
+    Vector3 p = o.pos(t(rng)) * scale(rng) + Vector3(off(rng), off(rng), off(rng));
+    if (i % 100 == 7) p = cam.camera_center(Vector2(3, 1000));
+    if (i % 100 == 8) p(1) = NAN;
+    try {
+      Vector2 const pix = cam.point_to_pixel(p);
+      ASSERT_TRUE(std::isfinite(pix(0)) && std::isfinite(pix(1))) << p;
+      Vector3 const c = cam.camera_center(pix), d = cam.pixel_to_vector(pix);
+      EXPECT_GT(dot_prod(p - c, d), 0) << p;
+      EXPECT_LT(norm_2(cross_prod(p - c, d)), 1e-6 * norm_2(p - c)) << p;
+      ++seen;
+    } catch (PointToPixelErr const&) {
+      ++not_seen;
+    }
+  }
+  std::printf("random points: %d seen, %d not seen\n", seen, not_seen);
+  EXPECT_GT(seen, 20);
+  EXPECT_GT(not_seen, 20);
 }
