@@ -4,5 +4,8 @@
 
 #include <vw/Camera/CameraModel.h>
 #include <vw/Camera/CameraTransform.h>
+#include <vw/Camera/LinearPushbroomModel.h>
+#include <vw/Camera/LinescanModel.h>
+#include <vw/Camera/OrbitingPushbroomModel.h>
 
 #endif // VW_CAMERA_H
