@@ -7,5 +7,8 @@
 #include <vw/Camera/CAHVORModel.h>
 #include <vw/Camera/CAHVEpipolar.h>
 #include <vw/Camera/CameraTransform.h>
+#include <vw/Camera/LinearPushbroomModel.h>
+#include <vw/Camera/LinescanModel.h>
+#include <vw/Camera/OrbitingPushbroomModel.h>
 
 #endif // VW_CAMERA_H
