@@ -2,6 +2,7 @@
 #ifndef VW_CAMERA_H
 #define VW_CAMERA_H
 
+#include <vw/Camera/BayerFilter.h>
 #include <vw/Camera/CameraModel.h>
 
 #endif // VW_CAMERA_H
