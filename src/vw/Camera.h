@@ -4,5 +4,6 @@
 
 #include <vw/Camera/BayerFilter.h>
 #include <vw/Camera/CameraModel.h>
+#include <vw/Camera/Exif.h>
 
 #endif // VW_CAMERA_H
