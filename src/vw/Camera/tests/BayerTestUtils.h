@@ -5,6 +5,7 @@
 
 #include <vw/Camera/BayerFilter.h>
 #include <vw/Image/ImageView.h>
+#include <vw/Image/PixelArithmetic.h>
 #include <vw/Image/PixelColor.h>
 
 #include <cmath>
