@@ -84,10 +84,12 @@ using BayerAcc_t = std::conditional_t<
                                           std::conditional_t<sizeof(T) == 4, int64_t, double>>>>;
 
 /// Demosaics a w x h tile whose top-left pixel is (x0, y0) of the mosaic. `src` holds the
-/// mosaic over the tile padded by 2 on every side (already edge-extended), row stride
-/// `sstride`; out rows are `ostride` pixels apart.
+/// mosaic's rows y0 - 2 .. y0 + h + 1 (already edge-extended), each split by column parity:
+/// row j's columns ex0 + 2m are at src[(2j) * L + m], its columns ex0 + 2m + 1 at
+/// src[(2j + 1) * L + m], for m < L (ex0 even, at most x0 - 2; L covering x0 + w + 1). Out
+/// rows are `ostride` pixels apart.
 template <class T>
-void bayer_demosaic_tile(BayerAcc_t<T> const* src, std::ptrdiff_t sstride, int32 w, int32 h, int32 x0,
+void bayer_demosaic_tile(BayerAcc_t<T> const* src, std::ptrdiff_t L, int32 ex0, int32 w, int32 h, int32 x0,
                          int32 y0, BayerPattern pattern, PixelRGB<T>* out, std::ptrdiff_t ostride);
 
 // Defined in BayerFilter.cc for the channel types int8 .. uint64, float and double.
@@ -143,22 +145,49 @@ private:
     int32 const W = cols(), H = rows();
     if (W == 0 || H == 0) vw_throw(ArgumentErr() << "inverse_bayer_filter: an empty mosaic has no pixels");
     int32 const x0 = bbox.min().x(), y0 = bbox.min().y(), w = bbox.width(), h = bbox.height();
-    // The child region the padded tile reads (reflection stays inside it).
-    int32 const sx0 = std::max(0, x0 - 2), sx1 = std::min(W, bbox.max().x() + 2);
-    int32 const sy0 = std::max(0, y0 - 2), sy1 = std::min(H, bbox.max().y() + 2);
+    // The extended rows y0 - 2 .. y0 + h + 1 over the columns ex0 .. ex0 + 2L - 1, split by
+    // column parity so that every tap of the kernels is a unit-stride read.
+    int32 const ex0 = (x0 - 2) & ~int32(1);
+    std::ptrdiff_t const L = (std::ptrdiff_t(x0) + w + 2 - ex0 + 1) / 2 + 1;
+    static thread_local std::vector<int32> xs;
+    xs.resize(std::size_t(2 * L));
+    int32 sx0 = W, sx1 = 0;
+    for (std::ptrdiff_t i = 0; i < 2 * L; ++i) {
+      xs[i] = ReflectEdgeExtension::map(ex0 + int32(i), W);
+      sx0 = std::min(sx0, xs[i]), sx1 = std::max(sx1, xs[i] + 1);
+    }
+    int32 sy0 = H, sy1 = 0;
+    for (int32 j = 0; j < h + 4; ++j) {
+      int32 const my = ReflectEdgeExtension::map(y0 - 2 + j, H);
+      sy0 = std::min(sy0, my), sy1 = std::max(sy1, my + 1);
+    }
     auto const pre = m_child.prerasterize(BBox2i(sx0, sy0, sx1 - sx0, sy1 - sy0));
-    std::ptrdiff_t const pw = std::ptrdiff_t(w) + 4;
     static thread_local std::vector<Acc> padded;
-    padded.resize(std::size_t(pw) * std::size_t(h + 4));
-    std::vector<int32> xs(static_cast<std::size_t>(pw));
-    for (std::ptrdiff_t i = 0; i < pw; ++i) xs[i] = ReflectEdgeExtension::map(x0 - 2 + int32(i), W);
+    padded.resize(std::size_t(2 * L) * std::size_t(h + 4));
     for (int32 j = 0; j < h + 4; ++j) {
       int32 const my = ReflectEdgeExtension::map(y0 - 2 + j, H);
       auto const row = pre.row(my, 0);
-      Acc* p = padded.data() + std::ptrdiff_t(j) * pw;
-      for (std::ptrdiff_t i = 0; i < pw; ++i) p[i] = Acc(detail::bayer_value(row[xs[i]]));
+      Acc* e = padded.data() + std::ptrdiff_t(2 * j) * L;
+      Acc* o = e + L;
+      // Columns inside the image are read straight (the loop vectorizes); only the few
+      // reflected ones at the edges go through the index table.
+      std::ptrdiff_t const m0 = std::clamp<std::ptrdiff_t>((-ex0 + 1) / 2, 0, L);
+      std::ptrdiff_t const m1 = std::clamp<std::ptrdiff_t>((std::ptrdiff_t(W) - ex0) / 2, m0, L);
+      for (std::ptrdiff_t m = 0; m < m0; ++m) {
+        e[m] = Acc(detail::bayer_value(row[xs[2 * m]]));
+        o[m] = Acc(detail::bayer_value(row[xs[2 * m + 1]]));
+      }
+      for (std::ptrdiff_t m = m0; m < m1; ++m) {
+        int32 const x = ex0 + 2 * int32(m);
+        e[m] = Acc(detail::bayer_value(row[x]));
+        o[m] = Acc(detail::bayer_value(row[x + 1]));
+      }
+      for (std::ptrdiff_t m = m1; m < L; ++m) {
+        e[m] = Acc(detail::bayer_value(row[xs[2 * m]]));
+        o[m] = Acc(detail::bayer_value(row[xs[2 * m + 1]]));
+      }
     }
-    detail::bayer_demosaic_tile<channel_type>(padded.data(), pw, w, h, x0, y0, m_pattern, out.data(),
+    detail::bayer_demosaic_tile<channel_type>(padded.data(), L, ex0, w, h, x0, y0, m_pattern, out.data(),
                                               out.rstride());
   }
 

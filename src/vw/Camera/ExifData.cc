@@ -232,7 +232,7 @@ private:
       return warn(where + " skipped: a value of " + std::to_string(bytes) + " bytes");
     std::vector<uint8_t> v(static_cast<std::size_t>(bytes));
     if (bytes <= 4) {
-      std::memcpy(v.data(), e + 8, v.size());
+      if (!v.empty()) std::memcpy(v.data(), e + 8, v.size());
     } else {
       uint64 const at = u32(e + 8);
       if (at + bytes > m_src.size())
