@@ -96,7 +96,8 @@ TEST(Exif, FallsBackBetweenRedundantTags) {
   // ISO 65535 ("or more") with ISOSpeed 102400; no FocalLength, no Make.
   TiffIfd ifd0{{b.pointer(0x8769, 1)}};
   TiffIfd exif{{b.rational(0x829D, 0, 0), b.short_(0x8827, 65535), b.long_(0x8833, 102400),
-                b.rational(0x9201, 8, 1, true), b.rational(0x9202, 3, 1), b.ascii(0x9004, "2001:02:03 04:05:06")}};
+                b.rational(0x9201, 8, 1, true), b.rational(0x9202, 3, 1), b.ascii(0x9004, "2001:02:03 04:05:06"),
+                TiffEntry{0x920A, 5, 0, {}}}};  // a FocalLength of no components
   TempFile f("fallback.jpg", jpeg_with_exif(b.build({ifd0, exif})));
   ExifView v(f.name);
   ASSERT_TRUE(v.has_exif());
