@@ -5,5 +5,12 @@
 #include <vw/Camera/BayerFilter.h>
 #include <vw/Camera/CameraModel.h>
 #include <vw/Camera/Exif.h>
+#include <vw/Camera/CAHVModel.h>
+#include <vw/Camera/CAHVORModel.h>
+#include <vw/Camera/CAHVEpipolar.h>
+#include <vw/Camera/CameraTransform.h>
+#include <vw/Camera/LinearPushbroomModel.h>
+#include <vw/Camera/LinescanModel.h>
+#include <vw/Camera/OrbitingPushbroomModel.h>
 
 #endif // VW_CAMERA_H
