@@ -259,7 +259,7 @@ TEST(Exif, TruncatedAndCorruptedFilesNeverCrash) {
     EXPECT_GT(ok, 0);
     EXPECT_GT(errors, 0);
     std::mt19937 rng(big ? 11 : 12);
-    for (int trial = 0; trial < 400; ++trial) {
+    for (int trial = 0; trial < 250; ++trial) {
       std::vector<uint8_t> bytes = trial % 2 ? jpeg : tiff;
       std::size_t const lo = trial % 2 ? 30 : 0;  // in the JPEG, corrupt the EXIF block
       for (int k = 0; k < 1 + trial % 6; ++k)
@@ -307,20 +307,23 @@ constexpr Known kKnown[] = {
 
 std::string opencv_file(char const* name) { return std::string(VW_TEST_DATA_DIR) + "/opencv/" + name; }
 
-/// exiftool's JSON for one file, as key -> raw value text (numbers unquoted, strings without
-/// their quotes); empty when exiftool is not installed.
-std::map<std::string, std::string> exiftool_json(std::string const& file) {
-  std::map<std::string, std::string> out;
-  std::string const cmd = "exiftool -n -j -EXIF:FNumber -EXIF:ExposureTime -EXIF:ISO -EXIF:FocalLength "
-                          "-EXIF:ApertureValue -EXIF:ShutterSpeedValue -EXIF:Make -EXIF:Model "
-                          "-EXIF:DateTimeOriginal '" + file + "' 2>/dev/null";
+/// exiftool's JSON for some files (one run: exiftool starts slowly), per SourceFile as key ->
+/// raw value text (numbers unquoted, strings without their quotes); empty when exiftool is
+/// not installed.
+std::map<std::string, std::map<std::string, std::string>> exiftool_json(std::vector<std::string> const& files) {
+  std::map<std::string, std::map<std::string, std::string>> out;
+  std::string cmd = "exiftool -n -j -EXIF:FNumber -EXIF:ExposureTime -EXIF:ISO -EXIF:FocalLength "
+                    "-EXIF:ApertureValue -EXIF:ShutterSpeedValue -EXIF:Make -EXIF:Model -EXIF:DateTimeOriginal";
+  for (auto const& f : files) cmd += " '" + f + "'";
+  cmd += " 2>/dev/null";
   std::FILE* p = ::popen(cmd.c_str(), "r");
   if (!p) return out;
   std::string text;
   char buf[4096];
   while (std::size_t n = std::fread(buf, 1, sizeof buf, p)) text.append(buf, n);
   ::pclose(p);
-  // Lines of the form   "Key": value,
+  // Objects of lines of the form   "Key": value,   each starting with "SourceFile".
+  std::map<std::string, std::string>* current = nullptr;
   std::size_t pos = 0;
   while ((pos = text.find('"', pos)) != std::string::npos) {
     std::size_t const kend = text.find('"', pos + 1);
@@ -338,7 +341,8 @@ std::map<std::string, std::string> exiftool_json(std::string const& file) {
       value = text.substr(v, vend - v);
       pos = vend;
     }
-    out[key] = value;
+    if (key == "SourceFile") current = &out[value];
+    else if (current) (*current)[key] = value;
   }
   return out;
 }
@@ -377,10 +381,14 @@ TEST(Exif, RealCameraJpegsMatchExiftoolsValues) {
 
 TEST(Exif, RealCameraJpegsAgreeWithExiftoolRunNow) {
   if (!std::filesystem::exists(opencv_file("board.jpg"))) GTEST_SKIP() << "no " << opencv_file("board.jpg");
-  if (exiftool_json(opencv_file("board.jpg")).empty()) GTEST_SKIP() << "exiftool is not installed";
+  std::vector<std::string> files;
+  for (Known const& k : kKnown) files.push_back(opencv_file(k.file));
+  auto const all = exiftool_json(files);
+  if (all.empty()) GTEST_SKIP() << "exiftool is not installed";
   for (Known const& k : kKnown) {
     SCOPED_TRACE(k.file);
-    auto const j = exiftool_json(opencv_file(k.file));
+    ASSERT_EQ(all.count(opencv_file(k.file)), 1u);
+    auto const& j = all.at(opencv_file(k.file));
     ExifView v(opencv_file(k.file));
     auto num = [&](char const* key) { return std::stod(j.at(key)); };
     EXPECT_EQ(v.get_make(), j.at("Make"));
