@@ -37,10 +37,11 @@
 // So the corrections are -(1/2), -(3/4) and -(3/4) times the curvature of the sampled
 // colour, where exact cancellation of the bilinear error on quadratics would take -(1/4),
 // -(1/2), -(1/2). The larger gains are Malvar et al.'s (their alpha = 1/2, beta = 5/8,
-// gamma = 3/4 on the Laplacians above), fitted by least squares to real photographs, where
-// they beat the Taylor gains (the distance-2 Laplacian presumably underestimates curvature at
-// the high frequencies where the bilinear average errs most). Each kernel's weights sum to
-// 16, so a flat colour comes out exactly.
+// gamma = 3/4 on the Laplacians above), fitted by least squares to the Kodak photographs. On
+// the opencv-doc JPEGs of the tests (whose chroma is subsampled) the Taylor gains score about
+// the same, +0.5 dB on fruits.jpg and building.jpg, -0.4 dB on baboon.jpg; we keep the
+// published ones, measured on uncompressed images. Each kernel's weights sum to 16, so a flat
+// colour comes out exactly.
 // Edges are extended by reflection about the border pixel (-1 reads 1, n reads n - 2), which
 // keeps the Bayer phase.
 #ifndef VW_CAMERA_BAYERFILTER_H
