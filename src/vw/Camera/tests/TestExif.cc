@@ -408,3 +408,49 @@ TEST(Exif, RealCameraJpegsAgreeWithExiftoolRunNow) {
     }
   }
 }
+
+// Real TIFF files (scikit-image test data) of both byte orders: no Exif IFD, so load_exif
+// says false, but the IFD0 tags are read as `exiftool -n -j -ImageWidth -ImageHeight
+// -BitsPerSample` reports them (200 x 200, 16 bits; 10 x 10, 64 64 64 and Software
+// "tifffile.py").
+TEST(Exif, RealTiffFilesBothByteOrders) {
+  std::string const dir = std::string(VW_TEST_DATA_DIR) + "/skimage/";
+  if (!std::filesystem::exists(dir + "chessboard_GRAY_U16.tif")) GTEST_SKIP() << "no " << dir;
+  for (char const* name : {"chessboard_GRAY_U16.tif", "chessboard_GRAY_U16B.tif"}) {
+    ExifData d;
+    EXPECT_FALSE(read_exif_file(dir + name, d)) << name;
+    EXPECT_EQ(d.big_endian(), std::string(name).find("U16B") != std::string::npos) << name;
+    ASSERT_NE(d.find(ExifIfd::Primary, 0x0100), nullptr) << name;
+    EXPECT_EQ(d.find(ExifIfd::Primary, 0x0100)->number(), 200);
+    EXPECT_EQ(d.find(ExifIfd::Primary, 0x0101)->number(), 200);
+    EXPECT_EQ(d.find(ExifIfd::Primary, 0x0102)->number(), 16);
+    EXPECT_TRUE(d.warnings().empty()) << d.warnings().front();
+  }
+  ExifData d;
+  EXPECT_FALSE(read_exif_file(dir + "multipage_rgb.tif", d));
+  ExifValue const* bits = d.find(0x0102);
+  ASSERT_NE(bits, nullptr);
+  ASSERT_EQ(bits->count(), 3u);
+  EXPECT_EQ(bits->number(2), 64);
+  EXPECT_EQ(d.find(0x0131)->text(), "tifffile.py");
+}
+
+// The in-memory entry point the fuzz target uses: the same tags as from a file, and errors
+// naming what the caller called the buffer.
+TEST(Exif, ParseFromMemory) {
+  for (bool big : {false, true}) {
+    std::vector<uint8_t> const block = camera_block(big);
+    ExifData d;
+    d.parse(block.data(), block.size(), "buffer");
+    EXPECT_TRUE(d.has_exif_ifd());
+    EXPECT_DOUBLE_EQ(d.find(0x829D)->number(), 2.8);
+    EXPECT_EQ(d.find(ExifIfd::Primary, 0x010F)->text(), "TestCam");
+    try {
+      d.parse(block.data(), 7, "my buffer");
+      ADD_FAILURE() << "7 bytes parsed";
+    } catch (IOErr const& e) {
+      EXPECT_NE(std::string(e.what()).find("\"my buffer\""), std::string::npos) << e.what();
+    }
+    EXPECT_TRUE(d.empty());
+  }
+}
