@@ -23,6 +23,7 @@ namespace vw {
 
 /// A memory row whose index is shifted by x0: r[x] is ptr[x - x0].
 template <class T> struct OffsetRow {
+  static constexpr bool unit_stride = true;  // rasterize copies rows of the same type whole
   T* __restrict ptr;
   int32 x0;
   T& operator[](int32 x) const { return ptr[x - x0]; }

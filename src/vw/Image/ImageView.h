@@ -25,6 +25,7 @@ namespace vw {
 
 /// Row of memory with unit column stride: a plain pointer, so loops over it vectorize.
 template <class T> struct ContiguousRow {
+  static constexpr bool unit_stride = true;  // rasterize copies rows of the same type whole
   T* __restrict ptr;
   T& operator[](int32 x) const { return ptr[x]; }
 };

@@ -19,6 +19,8 @@
 
 #include <algorithm>
 #include <cstddef>
+#include <cstring>
+#include <utility>
 #include <type_traits>
 
 namespace vw {
@@ -37,6 +39,15 @@ namespace detail {
 template <class SrcT, class DestT>
 void rasterize_rows(SrcT const& src, DestT const& dest, BBox2i const& bbox, int32 dx, int32 dy) {
   using DestPixel = typename std::remove_cvref_t<DestT>::pixel_type;
+  using InRow = decltype(src.row(0, 0));
+  using OutRow = decltype(dest.row(0, 0));
+  // Memory rows of the same trivially copyable pixel type are copied whole: an element loop
+  // over 3-byte pixels (RGB8) does not vectorize and stalls on every store.
+  constexpr bool copy_whole_rows =
+      requires { InRow::unit_stride; OutRow::unit_stride; } &&
+      std::is_lvalue_reference_v<decltype(std::declval<InRow>()[0])> &&
+      std::is_same_v<std::remove_cvref_t<decltype(std::declval<InRow>()[0])>, DestPixel> &&
+      std::is_trivially_copyable_v<DestPixel>;
   int32 const x0 = bbox.min().x(), y0 = bbox.min().y();
   int32 const width = bbox.width(), height = bbox.height();
   int32 const planes = dest.planes();
@@ -44,8 +55,12 @@ void rasterize_rows(SrcT const& src, DestT const& dest, BBox2i const& bbox, int3
     for (int32 j = 0; j < height; ++j) {
       auto const in = src.row(y0 + j, p);
       auto const out = dest.row(dy + j, p);
-      for (int32 i = 0; i < width; ++i)
-        out[dx + i] = convert_pixel_for_assignment<DestPixel>(in[x0 + i]);
+      if constexpr (copy_whole_rows) {
+        if (width > 0) std::memmove(&out[dx], &in[x0], std::size_t(width) * sizeof(DestPixel));
+      } else {
+        for (int32 i = 0; i < width; ++i)
+          out[dx + i] = convert_pixel_for_assignment<DestPixel>(in[x0 + i]);
+      }
     }
   }
 }
