@@ -3,5 +3,7 @@
 #define VW_CAMERA_H
 
 #include <vw/Camera/CameraModel.h>
+#include <vw/Camera/LensDistortion.h>
+#include <vw/Camera/PinholeModel.h>
 
 #endif // VW_CAMERA_H

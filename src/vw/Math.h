@@ -3,6 +3,7 @@
 #define VW_MATH_H
 
 #include <vw/Math/BBox.h>
+#include <vw/Math/LevenbergMarquardt.h>
 #include <vw/Math/LinearAlgebra.h>
 #include <vw/Math/Matrix.h>
 #include <vw/Math/Quaternion.h>

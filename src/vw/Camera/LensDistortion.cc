@@ -1,0 +1,276 @@
+// The lens distortion models: closed-form directions, Newton inverses, parameter text.
+#include <vw/Camera/LensDistortion.h>
+
+#include <vw/Camera/CameraModel.h>
+#include <vw/Camera/PinholeModel.h>
+#include <vw/Core/Exception.h>
+
+#include <charconv>
+#include <cmath>
+#include <iomanip>
+#include <istream>
+#include <limits>
+#include <ostream>
+#include <sstream>
+
+namespace vw::camera {
+
+namespace {
+
+// Solves g(p) = target for p by Newton's method from the initial p, halving the step until
+// the residual decreases. jac(p) is g's 2x2 Jacobian (or an approximation of it). True when
+// |g(p) - target| <= tol.
+template <class G, class J>
+bool newton_2d(G const& g, J const& jac, Vector2 const& target, Vector2& p, double tol) {
+  Vector2 r = g(p) - target;
+  double rn = norm_2(r);
+  for (int it = 0; it < 60 && !(rn <= tol); ++it) {
+    if (!std::isfinite(rn)) return false;
+    Matrix2x2 const jm = jac(p);
+    double const det = jm(0, 0) * jm(1, 1) - jm(0, 1) * jm(1, 0);
+    if (!std::isfinite(det) || det == 0) return false;
+    Vector2 const step((jm(1, 1) * r(0) - jm(0, 1) * r(1)) / det,
+                       (jm(0, 0) * r(1) - jm(1, 0) * r(0)) / det);
+    bool decreased = false;
+    double t = 1;
+    for (int k = 0; k < 40 && !decreased; ++k, t *= 0.5) {
+      Vector2 const q = p - step * t;
+      Vector2 const rq = g(q) - target;
+      double const nq = norm_2(rq);
+      if (nq < rn) {
+        p = q;
+        r = rq;
+        rn = nq;
+        decreased = true;
+      }
+    }
+    if (!decreased) return false;  // no descent along Newton's direction: a fold or a limit
+  }
+  if (!(rn <= tol)) return false;
+  // A lens maps the neighbourhood of a valid point without folding or flipping it: the
+  // Jacobian's eigenvalues have positive real parts (det > 0 and trace > 0). A solution
+  // beyond the fold of the model (say, radii past the zero of a barrel polynomial, mirrored
+  // through the centre) satisfies the equation but sees nothing, so it is refused.
+  Matrix2x2 const jm = jac(p);
+  return jm(0, 0) * jm(1, 1) - jm(0, 1) * jm(1, 0) > 0 && jm(0, 0) + jm(1, 1) > 0;
+}
+
+// The Jacobian of g at p by central differences of step h.
+template <class G> Matrix2x2 central_difference_jacobian(G const& g, Vector2 const& p, double h) {
+  Vector2 const gx = (g(p + Vector2(h, 0)) - g(p - Vector2(h, 0))) / (2 * h);
+  Vector2 const gy = (g(p + Vector2(0, h)) - g(p - Vector2(0, h))) / (2 * h);
+  return Matrix2x2(gx(0), gy(0), gx(1), gy(1));
+}
+
+void check_count(std::string const& model, Vector<double> const& v, std::size_t n0,
+                 std::size_t n1) {
+  if (v.size() != n0 && v.size() != n1)
+    vw_throw(ArgumentErr() << model << " lens distortion takes " << n0
+                           << (n1 != n0 ? " or " + std::to_string(n1) : std::string())
+                           << " parameters, given " << v.size());
+  for (std::size_t i = 0; i < v.size(); ++i)
+    if (!std::isfinite(v(i)))
+      vw_throw(ArgumentErr() << model << " lens distortion: parameter " << i
+                             << " is not finite (" << v(i) << ")");
+}
+
+bool parse_double(std::string const& token, double& value) {
+  char const* const end = token.data() + token.size();
+  auto const [ptr, ec] = std::from_chars(token.data(), end, value);
+  return ec == std::errc() && ptr == end && std::isfinite(value);
+}
+
+} // namespace
+
+// ---- LensDistortion ---------------------------------------------------------------------
+
+LensDistortion::~LensDistortion() = default;
+
+void LensDistortion::write_parameters(std::ostream& os) const {
+  std::vector<std::string> const names = parameter_names();
+  Vector<double> const values = parameters();
+  auto const old_precision = os.precision(std::numeric_limits<double>::max_digits10);
+  for (std::size_t i = 0; i < names.size(); ++i) os << names[i] << " " << values(i) << "\n";
+  os.precision(old_precision);
+}
+
+void LensDistortion::read_parameters(std::istream& is, std::string const& source,
+                                     int first_line) {
+  std::vector<std::string> const names = parameter_names();
+  Vector<double> values(names.size());
+  std::vector<int> seen_at(names.size(), 0);
+  std::string line;
+  for (int line_no = first_line; std::getline(is, line); ++line_no) {
+    if (auto hash = line.find('#'); hash != std::string::npos) line.erase(hash);
+    std::istringstream fields(line);
+    std::string key, value, extra;
+    if (!(fields >> key)) continue;  // blank or comment
+    auto where = [&] { return source + ":" + std::to_string(line_no) + ": "; };
+    std::size_t i = 0;
+    while (i < names.size() && names[i] != key) ++i;
+    if (i == names.size())
+      vw_throw(ArgumentErr() << where() << "\"" << key << "\" is not a parameter of the "
+                             << name() << " lens distortion");
+    if (seen_at[i])
+      vw_throw(ArgumentErr() << where() << key << " given twice (first on line "
+                             << seen_at[i] << ")");
+    if (!(fields >> value) || (fields >> extra) || !parse_double(value, values(i)))
+      vw_throw(ArgumentErr() << where() << key << " needs one finite number");
+    seen_at[i] = line_no;
+  }
+  for (std::size_t i = 0; i < names.size(); ++i)
+    if (!seen_at[i])
+      vw_throw(ArgumentErr() << source << ": the " << name() << " lens distortion needs "
+                             << names[i] << ", which is missing");
+  set_parameters(values);
+}
+
+std::unique_ptr<LensDistortion> make_lens_distortion(std::string const& name) {
+  if (name == "Null") return std::make_unique<NullLensDistortion>();
+  if (name == "Tsai") return std::make_unique<TsaiLensDistortion>();
+  if (name == "BrownConrady") return std::make_unique<BrownConradyDistortion>();
+  vw_throw(ArgumentErr() << "unknown lens distortion \"" << name
+                         << "\" (known: Null, Tsai, BrownConrady)");
+}
+
+// ---- Null -------------------------------------------------------------------------------
+
+std::unique_ptr<LensDistortion> NullLensDistortion::clone() const {
+  return std::make_unique<NullLensDistortion>(*this);
+}
+
+void NullLensDistortion::set_parameters(Vector<double> const& values) {
+  check_count("Null", values, 0, 0);
+}
+
+// ---- Tsai -------------------------------------------------------------------------------
+
+TsaiLensDistortion::TsaiLensDistortion(Coefficients const& c) {
+  double const vals[5] = {c.k1, c.k2, c.p1, c.p2, c.k3};
+  set_parameters(Vector<double>(5, vals));
+}
+
+TsaiLensDistortion::TsaiLensDistortion(Vector<double> const& values) { set_parameters(values); }
+
+std::unique_ptr<LensDistortion> TsaiLensDistortion::clone() const {
+  return std::make_unique<TsaiLensDistortion>(*this);
+}
+
+std::vector<std::string> TsaiLensDistortion::parameter_names() const {
+  return {"k1", "k2", "p1", "p2", "k3"};
+}
+
+Vector<double> TsaiLensDistortion::parameters() const {
+  Vector<double> v(5);
+  v(0) = m_c.k1;
+  v(1) = m_c.k2;
+  v(2) = m_c.p1;
+  v(3) = m_c.p2;
+  v(4) = m_c.k3;
+  return v;
+}
+
+void TsaiLensDistortion::set_parameters(Vector<double> const& v) {
+  check_count("Tsai", v, 4, 5);
+  m_c = Coefficients{v(0), v(1), v(2), v(3), v.size() == 5 ? v(4) : 0.0};
+}
+
+Vector2 TsaiLensDistortion::undistort_normalized(Coefficients const& c, Vector2 const& target) {
+  auto g = [&c](Vector2 const& p) { return distort_normalized(c, p(0), p(1)); };
+  // d(x', y') / d(x, y), from differentiating the formula: with R the radial factor and
+  // R' = k1 + 2 k2 r^2 + 3 k3 r^4 its derivative in r^2 (the matrix is symmetric).
+  auto jac = [&c](Vector2 const& p) {
+    double const x = p(0), y = p(1), r2 = x * x + y * y;
+    double const radial = 1 + r2 * (c.k1 + r2 * (c.k2 + r2 * c.k3));
+    double const dradial = c.k1 + r2 * (2 * c.k2 + 3 * c.k3 * r2);
+    double const off = 2 * x * y * dradial + 2 * c.p1 * x + 2 * c.p2 * y;
+    return Matrix2x2(radial + 2 * x * x * dradial + 2 * c.p1 * y + 6 * c.p2 * x, off, off,
+                     radial + 2 * y * y * dradial + 6 * c.p1 * y + 2 * c.p2 * x);
+  };
+  Vector2 p = target;  // the distorted point is the natural first guess
+  double const tol = 1e-13 * (1 + norm_2(target));
+  if (!newton_2d(g, jac, target, p, tol))
+    vw_throw(PixelToRayErr() << "Tsai lens distortion: cannot undistort the normalized point "
+                             << target << " (no convergence; beyond the lens model's domain?)");
+  return p;
+}
+
+Vector2 TsaiLensDistortion::distorted_coordinates(PinholeModel const& model,
+                                                  Vector2 const& pix) const {
+  Vector2 const f = model.focal_length(), c = model.point_offset();
+  Vector2 const d = distort_normalized(m_c, (pix(0) - c(0)) / f(0), (pix(1) - c(1)) / f(1));
+  return Vector2(f(0) * d(0) + c(0), f(1) * d(1) + c(1));
+}
+
+Vector2 TsaiLensDistortion::undistorted_coordinates(PinholeModel const& model,
+                                                    Vector2 const& pix) const {
+  Vector2 const f = model.focal_length(), c = model.point_offset();
+  Vector2 const n =
+      undistort_normalized(m_c, Vector2((pix(0) - c(0)) / f(0), (pix(1) - c(1)) / f(1)));
+  return Vector2(f(0) * n(0) + c(0), f(1) * n(1) + c(1));
+}
+
+// ---- Brown-Conrady ----------------------------------------------------------------------
+
+namespace {
+// The closed-form correction of the header's equations, pixel to pixel.
+Vector2 brown_conrady_undistort(BrownConradyDistortion::Coefficients const& k, Vector2 const& c,
+                                double pitch, Vector2 const& pix) {
+  double const x = (pix(0) - c(0)) * pitch - k.xp, y = (pix(1) - c(1)) * pitch - k.yp;
+  double const r2 = x * x + y * y;
+  double const radial = r2 * (k.k1 + r2 * (k.k2 + r2 * k.k3));
+  double const profile = k.p1 + k.p2 * r2;
+  double const cs = std::cos(k.phi), sn = std::sin(k.phi);
+  double const dx = x * radial + profile * (2 * x * y * cs - (r2 + 2 * x * x) * sn);
+  double const dy = y * radial + profile * ((r2 + 2 * y * y) * cs - 2 * x * y * sn);
+  return Vector2(c(0) + (x + dx) / pitch, c(1) + (y + dy) / pitch);
+}
+} // namespace
+
+BrownConradyDistortion::BrownConradyDistortion(Coefficients const& c) {
+  Vector<double> v(8);
+  double const vals[8] = {c.xp, c.yp, c.k1, c.k2, c.k3, c.p1, c.p2, c.phi};
+  for (int i = 0; i < 8; ++i) v(i) = vals[i];
+  set_parameters(v);
+}
+
+BrownConradyDistortion::BrownConradyDistortion(Vector<double> const& v) { set_parameters(v); }
+
+std::unique_ptr<LensDistortion> BrownConradyDistortion::clone() const {
+  return std::make_unique<BrownConradyDistortion>(*this);
+}
+
+std::vector<std::string> BrownConradyDistortion::parameter_names() const {
+  return {"xp", "yp", "K1", "K2", "K3", "P1", "P2", "phi"};
+}
+
+Vector<double> BrownConradyDistortion::parameters() const {
+  double const vals[8] = {m_c.xp, m_c.yp, m_c.k1, m_c.k2, m_c.k3, m_c.p1, m_c.p2, m_c.phi};
+  return Vector<double>(8, vals);
+}
+
+void BrownConradyDistortion::set_parameters(Vector<double> const& v) {
+  check_count("BrownConrady", v, 8, 8);
+  m_c = Coefficients{v(0), v(1), v(2), v(3), v(4), v(5), v(6), v(7)};
+}
+
+Vector2 BrownConradyDistortion::undistorted_coordinates(PinholeModel const& model,
+                                                        Vector2 const& pix) const {
+  return brown_conrady_undistort(m_c, model.point_offset(), model.pixel_pitch(), pix);
+}
+
+Vector2 BrownConradyDistortion::distorted_coordinates(PinholeModel const& model,
+                                                      Vector2 const& pix) const {
+  Vector2 const c = model.point_offset();
+  double const pitch = model.pixel_pitch();
+  auto g = [&](Vector2 const& p) { return brown_conrady_undistort(m_c, c, pitch, p); };
+  auto jac = [&](Vector2 const& p) { return central_difference_jacobian(g, p, 1e-3); };
+  Vector2 p = pix;
+  double const tol = 1e-12 * (1 + norm_2(pix));  // ~1e-9 px; rounding is ~1e-13 px
+  if (!newton_2d(g, jac, pix, p, tol))
+    vw_throw(PointToPixelErr() << "Brown-Conrady lens distortion: cannot distort the pixel "
+                               << pix << " (no convergence; beyond the lens model's domain?)");
+  return p;
+}
+
+} // namespace vw::camera
