@@ -1,0 +1,201 @@
+// PinholeModel throughput next to OpenCV, on 100000 points in front of a 640x480 camera with
+// opencv-doc's left-camera calibration (f 535.9, c (342.3, 235.6), k1 k2 p1 p2 k3) and a pose:
+//   point_to_pixel  none / Tsai: PinholeModel::point_to_pixel on the concrete type vs
+//                   cv::projectPoints with the same pose, camera matrix and coefficients;
+//                   also through CameraModel& (a virtual call per point) and, for Tsai, the
+//                   generic route (ideal projection, then a virtual LensDistortion call) that
+//                   the model's built-in Tsai fast path avoids;
+//                   Brown-Conrady (its distortion is an iteration; OpenCV has no such model,
+//                   so the ratio is against cv::projectPoints with Tsai, the nearest peer).
+//   pixel_to_vector none / Tsai vs cv::undistortPoints (OpenCV's default 5 fixed-point
+//                   iterations; ours iterates Newton to 1e-13 normalized).
+// Printed: points/s and the ratio time(vw) / time(OpenCV), medians of 5 repetitions and fastest.
+#include <vw/Camera/PinholeModel.h>
+
+#include <opencv2/calib3d.hpp>
+#include <opencv2/core.hpp>
+
+#include <BenchRatio.h>
+#include <benchmark/benchmark.h>
+
+#include <cstdio>
+#include <random>
+#include <string>
+#include <vector>
+
+namespace {
+using namespace vw;
+using namespace vw::camera;
+
+constexpr int kPoints = 100000;
+
+struct Inputs {
+  cv::Mat K, dist5, rvec, tvec;
+  PinholeModel ideal, tsai, brown;
+  std::vector<Vector3> points;
+  std::vector<cv::Point3d> cv_points;
+  std::vector<Vector2> pixels;  // the distorted pixels of the points (Tsai)
+  std::vector<cv::Point2d> cv_pixels;
+  std::vector<Vector2> out;
+  std::vector<Vector3> out3;
+  std::vector<cv::Point2d> cv_out;
+
+  Inputs() {
+    K = (cv::Mat_<double>(3, 3) << 535.91573396163199, 0, 342.28315473308373, 0,
+         535.91573396163199, 235.57082909788173, 0, 0, 1);
+    dist5 = (cv::Mat_<double>(5, 1) << -0.26637260909660682, -0.038588898922304653,
+             0.0017831947042852964, -0.00028122100441115472, 0.23839153080878486);
+    rvec = (cv::Mat_<double>(3, 1) << 0.16866673097722978, 0.27567195383689680, 0.013463666677617407);
+    tvec = (cv::Mat_<double>(3, 1) << -0.075217911266918208, -0.10895943925991841, 0.39970206949907272);
+    cv::Mat r_cv;
+    cv::Rodrigues(rvec, r_cv);
+    Matrix3x3 r;
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < 3; ++j) r(i, j) = r_cv.at<double>(j, i);
+    Vector3 const c = -(r * Vector3(tvec.at<double>(0), tvec.at<double>(1), tvec.at<double>(2)));
+    Vector<double> k(5);
+    for (int i = 0; i < 5; ++i) k(i) = dist5.at<double>(i);
+    auto make = [&](LensDistortion const& d, double pitch) {
+      return PinholeModel(c, r, K.at<double>(0, 0), K.at<double>(1, 1), K.at<double>(0, 2),
+                          K.at<double>(1, 2), Vector3(1, 0, 0), Vector3(0, 1, 0),
+                          Vector3(0, 0, 1), d, pitch);
+    };
+    ideal = make(NullLensDistortion(), 1);
+    tsai = make(TsaiLensDistortion(k), 1);
+    Vector<double> bc(8);
+    double const bcv[8] = {0.002, -0.001, -2e-3 * 1e0, 4e-5, -1e-7, 3e-4, -2e-6, 0.7};
+    for (int i = 0; i < 8; ++i) bc(i) = bcv[i];
+    brown = make(BrownConradyDistortion(bc), 0.01);
+    // Points on the rays of random pixels of the image, at random depths.
+    std::mt19937 rng(7);
+    std::uniform_real_distribution<double> u(0, 639), v(0, 479), t(0.2, 5);
+    for (int i = 0; i < kPoints; ++i) {
+      Vector2 const p(u(rng), v(rng));
+      Vector3 const x = tsai.camera_center() + tsai.pixel_to_vector(p) * t(rng);
+      points.push_back(x);
+      cv_points.emplace_back(x(0), x(1), x(2));
+      pixels.push_back(p);
+      cv_pixels.emplace_back(p(0), p(1));
+    }
+    out.resize(kPoints);
+    out3.resize(kPoints);
+  }
+};
+
+Inputs& inputs() {
+  static Inputs in;
+  return in;
+}
+
+template <class Cam> void project_vw(benchmark::State& state, Cam const& cam) {
+  Inputs& in = inputs();
+  for (auto _ : state) {
+    for (int i = 0; i < kPoints; ++i) in.out[i] = cam.point_to_pixel(in.points[i]);
+    benchmark::DoNotOptimize(in.out.data());
+    benchmark::ClobberMemory();
+  }
+  state.SetItemsProcessed(state.iterations() * kPoints);
+}
+
+void project_vw_generic_tsai(benchmark::State& state) {
+  Inputs& in = inputs();
+  LensDistortion const& d = in.tsai.lens_distortion();
+  for (auto _ : state) {
+    for (int i = 0; i < kPoints; ++i)
+      in.out[i] = d.distorted_coordinates(in.tsai, in.ideal.point_to_pixel(in.points[i]));
+    benchmark::DoNotOptimize(in.out.data());
+    benchmark::ClobberMemory();
+  }
+  state.SetItemsProcessed(state.iterations() * kPoints);
+}
+
+void project_cv(benchmark::State& state, bool distorted) {
+  Inputs& in = inputs();
+  for (auto _ : state) {
+    cv::projectPoints(in.cv_points, in.rvec, in.tvec, in.K, distorted ? cv::_InputArray(in.dist5) : cv::noArray(),
+                      in.cv_out);
+    benchmark::DoNotOptimize(in.cv_out.data());
+  }
+  state.SetItemsProcessed(state.iterations() * kPoints);
+}
+
+template <class Cam> void back_project_vw(benchmark::State& state, Cam const& cam) {
+  Inputs& in = inputs();
+  for (auto _ : state) {
+    for (int i = 0; i < kPoints; ++i) in.out3[i] = cam.pixel_to_vector(in.pixels[i]);
+    benchmark::DoNotOptimize(in.out3.data());
+    benchmark::ClobberMemory();
+  }
+  state.SetItemsProcessed(state.iterations() * kPoints);
+}
+
+void back_project_cv(benchmark::State& state, bool distorted) {
+  Inputs& in = inputs();
+  for (auto _ : state) {
+    cv::undistortPoints(in.cv_pixels, in.cv_out, in.K, distorted ? cv::_InputArray(in.dist5) : cv::noArray());
+    benchmark::DoNotOptimize(in.cv_out.data());
+  }
+  state.SetItemsProcessed(state.iterations() * kPoints);
+}
+
+} // namespace
+
+int main(int argc, char** argv) {
+  Inputs& in = inputs();
+  CameraModel const& tsai_base = in.tsai;
+  CameraModel const& ideal_base = in.ideal;
+  struct Entry {
+    char const* name;
+    std::function<void(benchmark::State&)> fn;
+  };
+  std::vector<Entry> const entries = {
+      {"p2p_none/vw", [&](benchmark::State& s) { project_vw(s, in.ideal); }},
+      {"p2p_none/vw_virtual", [&](benchmark::State& s) { project_vw(s, ideal_base); }},
+      {"p2p_none/cv_projectPoints", [](benchmark::State& s) { project_cv(s, false); }},
+      {"p2p_tsai/vw", [&](benchmark::State& s) { project_vw(s, in.tsai); }},
+      {"p2p_tsai/vw_virtual", [&](benchmark::State& s) { project_vw(s, tsai_base); }},
+      {"p2p_tsai/vw_generic_distortion", project_vw_generic_tsai},
+      {"p2p_tsai/cv_projectPoints", [](benchmark::State& s) { project_cv(s, true); }},
+      {"p2p_brown/vw", [&](benchmark::State& s) { project_vw(s, in.brown); }},
+      {"p2v_none/vw", [&](benchmark::State& s) { back_project_vw(s, in.ideal); }},
+      {"p2v_none/cv_undistortPoints", [](benchmark::State& s) { back_project_cv(s, false); }},
+      {"p2v_tsai/vw", [&](benchmark::State& s) { back_project_vw(s, in.tsai); }},
+      {"p2v_tsai/cv_undistortPoints", [](benchmark::State& s) { back_project_cv(s, true); }},
+  };
+  for (auto const& e : entries)
+    benchmark::RegisterBenchmark(e.name, e.fn)
+        ->UseRealTime()
+        ->Unit(benchmark::kMicrosecond)
+        ->ComputeStatistics("min", vw::bench::fastest_run);
+  benchmark::Initialize(&argc, argv);
+  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+  vw::bench::RatioReporter rep;
+  benchmark::RunSpecifiedBenchmarks(&rep);
+  benchmark::Shutdown();
+
+  std::printf("\n%-34s %12s %12s %8s %8s\n", "ratio = time(vw) / time(OpenCV)", "vw Mpts/s",
+              "cv Mpts/s", "median", "fastest");
+  struct Row {
+    char const *what, *vw, *cv;
+  };
+  Row const rows[] = {
+      {"point_to_pixel, no distortion", "p2p_none/vw", "p2p_none/cv_projectPoints"},
+      {"  through CameraModel&", "p2p_none/vw_virtual", "p2p_none/cv_projectPoints"},
+      {"point_to_pixel, Tsai", "p2p_tsai/vw", "p2p_tsai/cv_projectPoints"},
+      {"  through CameraModel&", "p2p_tsai/vw_virtual", "p2p_tsai/cv_projectPoints"},
+      {"  generic virtual distortion", "p2p_tsai/vw_generic_distortion", "p2p_tsai/cv_projectPoints"},
+      {"point_to_pixel, Brown-Conrady*", "p2p_brown/vw", "p2p_tsai/cv_projectPoints"},
+      {"pixel_to_vector, no distortion", "p2v_none/vw", "p2v_none/cv_undistortPoints"},
+      {"pixel_to_vector, Tsai", "p2v_tsai/vw", "p2v_tsai/cv_undistortPoints"},
+  };
+  for (Row const& r : rows) {
+    double const tx = rep.time(r.vw), ty = rep.time(r.cv);
+    if (tx == 0 || ty == 0) continue;
+    double const mx = rep.min_time(r.vw), my = rep.min_time(r.cv);
+    // times are in microseconds per kPoints points
+    std::printf("%-34s %12.1f %12.1f %8.3f %8.3f\n", r.what, kPoints / tx, kPoints / ty, tx / ty,
+                mx / my);
+  }
+  std::printf("* OpenCV has no Brown-Conrady model: against cv::projectPoints with Tsai.\n");
+  return 0;
+}
