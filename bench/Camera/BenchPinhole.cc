@@ -19,6 +19,7 @@
 #include <benchmark/benchmark.h>
 
 #include <cstdio>
+#include <functional>
 #include <random>
 #include <string>
 #include <vector>
@@ -30,7 +31,7 @@ using namespace vw::camera;
 constexpr int kPoints = 100000;
 
 struct Inputs {
-  cv::Mat K, dist5, rvec, tvec;
+  cv::Mat K, dist5, no_dist, rvec, tvec;  // no_dist: empty, no distortion
   PinholeModel ideal, tsai, brown;
   std::vector<Vector3> points;
   std::vector<cv::Point3d> cv_points;
@@ -112,7 +113,7 @@ void project_vw_generic_tsai(benchmark::State& state) {
 void project_cv(benchmark::State& state, bool distorted) {
   Inputs& in = inputs();
   for (auto _ : state) {
-    cv::projectPoints(in.cv_points, in.rvec, in.tvec, in.K, distorted ? cv::_InputArray(in.dist5) : cv::noArray(),
+    cv::projectPoints(in.cv_points, in.rvec, in.tvec, in.K, distorted ? in.dist5 : in.no_dist,
                       in.cv_out);
     benchmark::DoNotOptimize(in.cv_out.data());
   }
@@ -132,7 +133,7 @@ template <class Cam> void back_project_vw(benchmark::State& state, Cam const& ca
 void back_project_cv(benchmark::State& state, bool distorted) {
   Inputs& in = inputs();
   for (auto _ : state) {
-    cv::undistortPoints(in.cv_pixels, in.cv_out, in.K, distorted ? cv::_InputArray(in.dist5) : cv::noArray());
+    cv::undistortPoints(in.cv_pixels, in.cv_out, in.K, distorted ? in.dist5 : in.no_dist);
     benchmark::DoNotOptimize(in.cv_out.data());
   }
   state.SetItemsProcessed(state.iterations() * kPoints);

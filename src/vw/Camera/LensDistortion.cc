@@ -18,15 +18,15 @@ namespace vw::camera {
 namespace {
 
 // Solves g(p) = target for p by Newton's method from the initial p, halving the step until
-// the residual decreases. jac(p) is g's 2x2 Jacobian (or an approximation of it). True when
-// |g(p) - target| <= tol.
-template <class G, class J>
-bool newton_2d(G const& g, J const& jac, Vector2 const& target, Vector2& p, double tol) {
-  Vector2 r = g(p) - target;
+// the residual decreases. g(p, J) returns g(p) and sets J to its 2x2 Jacobian there (both at
+// once: they share most of their arithmetic). True when |g(p) - target| <= tol at a p where
+// the map is a valid lens map (below).
+template <class G> bool newton_2d(G const& g, Vector2 const& target, Vector2& p, double tol) {
+  Matrix2x2 jm;
+  Vector2 r = g(p, jm) - target;
   double rn = norm_2(r);
   for (int it = 0; it < 60 && !(rn <= tol); ++it) {
     if (!std::isfinite(rn)) return false;
-    Matrix2x2 const jm = jac(p);
     double const det = jm(0, 0) * jm(1, 1) - jm(0, 1) * jm(1, 0);
     if (!std::isfinite(det) || det == 0) return false;
     Vector2 const step((jm(1, 1) * r(0) - jm(0, 1) * r(1)) / det,
@@ -35,12 +35,14 @@ bool newton_2d(G const& g, J const& jac, Vector2 const& target, Vector2& p, doub
     double t = 1;
     for (int k = 0; k < 40 && !decreased; ++k, t *= 0.5) {
       Vector2 const q = p - step * t;
-      Vector2 const rq = g(q) - target;
+      Matrix2x2 jq;
+      Vector2 const rq = g(q, jq) - target;
       double const nq = norm_2(rq);
       if (nq < rn) {
         p = q;
         r = rq;
         rn = nq;
+        jm = jq;
         decreased = true;
       }
     }
@@ -51,15 +53,7 @@ bool newton_2d(G const& g, J const& jac, Vector2 const& target, Vector2& p, doub
   // Jacobian's eigenvalues have positive real parts (det > 0 and trace > 0). A solution
   // beyond the fold of the model (say, radii past the zero of a barrel polynomial, mirrored
   // through the centre) satisfies the equation but sees nothing, so it is refused.
-  Matrix2x2 const jm = jac(p);
   return jm(0, 0) * jm(1, 1) - jm(0, 1) * jm(1, 0) > 0 && jm(0, 0) + jm(1, 1) > 0;
-}
-
-// The Jacobian of g at p by central differences of step h.
-template <class G> Matrix2x2 central_difference_jacobian(G const& g, Vector2 const& p, double h) {
-  Vector2 const gx = (g(p + Vector2(h, 0)) - g(p - Vector2(h, 0))) / (2 * h);
-  Vector2 const gy = (g(p + Vector2(0, h)) - g(p - Vector2(0, h))) / (2 * h);
-  return Matrix2x2(gx(0), gy(0), gx(1), gy(1));
 }
 
 void check_count(std::string const& model, Vector<double> const& v, std::size_t n0,
@@ -176,20 +170,26 @@ void TsaiLensDistortion::set_parameters(Vector<double> const& v) {
 }
 
 Vector2 TsaiLensDistortion::undistort_normalized(Coefficients const& c, Vector2 const& target) {
-  auto g = [&c](Vector2 const& p) { return distort_normalized(c, p(0), p(1)); };
-  // d(x', y') / d(x, y), from differentiating the formula: with R the radial factor and
+  // The formula and its Jacobian d(x', y') / d(x, y): with R the radial factor and
   // R' = k1 + 2 k2 r^2 + 3 k3 r^4 its derivative in r^2 (the matrix is symmetric).
-  auto jac = [&c](Vector2 const& p) {
+  auto g = [&c](Vector2 const& p, Matrix2x2& j) {
     double const x = p(0), y = p(1), r2 = x * x + y * y;
     double const radial = 1 + r2 * (c.k1 + r2 * (c.k2 + r2 * c.k3));
     double const dradial = c.k1 + r2 * (2 * c.k2 + 3 * c.k3 * r2);
     double const off = 2 * x * y * dradial + 2 * c.p1 * x + 2 * c.p2 * y;
-    return Matrix2x2(radial + 2 * x * x * dradial + 2 * c.p1 * y + 6 * c.p2 * x, off, off,
-                     radial + 2 * y * y * dradial + 6 * c.p1 * y + 2 * c.p2 * x);
+    j = Matrix2x2(radial + 2 * x * x * dradial + 2 * c.p1 * y + 6 * c.p2 * x, off, off,
+                  radial + 2 * y * y * dradial + 6 * c.p1 * y + 2 * c.p2 * x);
+    double const xy2 = 2 * x * y;
+    return Vector2(x * radial + c.p1 * xy2 + c.p2 * (r2 + 2 * x * x),
+                   y * radial + c.p1 * (r2 + 2 * y * y) + c.p2 * xy2);
   };
-  Vector2 p = target;  // the distorted point is the natural first guess
+  // First guess: the distorted point divided by the radial factor there (exact for a pure
+  // radial model to first order in the change of r), or the distorted point itself.
+  double const rd2 = target(0) * target(0) + target(1) * target(1);
+  double const radial_d = 1 + rd2 * (c.k1 + rd2 * (c.k2 + rd2 * c.k3));
+  Vector2 p = radial_d > 0.5 && radial_d < 2 ? Vector2(target / radial_d) : target;
   double const tol = 1e-13 * (1 + norm_2(target));
-  if (!newton_2d(g, jac, target, p, tol))
+  if (!newton_2d(g, target, p, tol))
     vw_throw(PixelToRayErr() << "Tsai lens distortion: cannot undistort the normalized point "
                              << target << " (no convergence; beyond the lens model's domain?)");
   return p;
@@ -213,17 +213,32 @@ Vector2 TsaiLensDistortion::undistorted_coordinates(PinholeModel const& model,
 // ---- Brown-Conrady ----------------------------------------------------------------------
 
 namespace {
-// The closed-form correction of the header's equations, pixel to pixel.
-Vector2 brown_conrady_undistort(BrownConradyDistortion::Coefficients const& k, Vector2 const& c,
-                                double pitch, Vector2 const& pix) {
+// The closed-form correction of the header's equations, pixel to pixel; cs, sn are cos(phi)
+// and sin(phi). With jac, also its Jacobian, d(ideal pixel) / d(measured pixel), which is
+// I + d(dx, dy) / d(x, y) (the pitch cancels). With Q = K1 r^2 + K2 r^4 + K3 r^6,
+// Q' = dQ / d(r^2), P = P1 + P2 r^2 and the decentering factors A, B (dx_d = P A,
+// dy_d = P B):
+//   d(x Q)/dx = Q + 2 x^2 Q',  d(x Q)/dy = d(y Q)/dx = 2 x y Q',  d(y Q)/dy = Q + 2 y^2 Q'
+//   dA/dx = 2 y cs - 6 x sn,  dA/dy = dB/dx = 2 x cs - 2 y sn,  dB/dy = 6 y cs - 2 x sn
+//   d(P A)/dx = 2 P2 x A + P dA/dx, and likewise for y and B.
+Vector2 brown_conrady_undistort(BrownConradyDistortion::Coefficients const& k, double cs,
+                                double sn, Vector2 const& c, double pitch, Vector2 const& pix,
+                                Matrix2x2* jac = nullptr) {
   double const x = (pix(0) - c(0)) * pitch - k.xp, y = (pix(1) - c(1)) * pitch - k.yp;
-  double const r2 = x * x + y * y;
-  double const radial = r2 * (k.k1 + r2 * (k.k2 + r2 * k.k3));
-  double const profile = k.p1 + k.p2 * r2;
-  double const cs = std::cos(k.phi), sn = std::sin(k.phi);
-  double const dx = x * radial + profile * (2 * x * y * cs - (r2 + 2 * x * x) * sn);
-  double const dy = y * radial + profile * ((r2 + 2 * y * y) * cs - 2 * x * y * sn);
-  return Vector2(c(0) + (x + dx) / pitch, c(1) + (y + dy) / pitch);
+  double const r2 = x * x + y * y, xy = x * y;
+  double const q = r2 * (k.k1 + r2 * (k.k2 + r2 * k.k3));
+  double const p = k.p1 + k.p2 * r2;
+  double const a = 2 * xy * cs - (r2 + 2 * x * x) * sn;
+  double const b = (r2 + 2 * y * y) * cs - 2 * xy * sn;
+  if (jac) {
+    double const dq = k.k1 + r2 * (2 * k.k2 + 3 * k.k3 * r2);
+    double const cross = 2 * x * cs - 2 * y * sn;  // dA/dy = dB/dx
+    *jac = Matrix2x2(1 + q + 2 * x * x * dq + 2 * k.p2 * x * a + p * (2 * y * cs - 6 * x * sn),
+                     2 * xy * dq + 2 * k.p2 * y * a + p * cross,
+                     2 * xy * dq + 2 * k.p2 * x * b + p * cross,
+                     1 + q + 2 * y * y * dq + 2 * k.p2 * y * b + p * (6 * y * cs - 2 * x * sn));
+  }
+  return Vector2(c(0) + (x + x * q + p * a) / pitch, c(1) + (y + y * q + p * b) / pitch);
 }
 } // namespace
 
@@ -252,22 +267,25 @@ Vector<double> BrownConradyDistortion::parameters() const {
 void BrownConradyDistortion::set_parameters(Vector<double> const& v) {
   check_count("BrownConrady", v, 8, 8);
   m_c = Coefficients{v(0), v(1), v(2), v(3), v(4), v(5), v(6), v(7)};
+  m_cos = std::cos(m_c.phi);
+  m_sin = std::sin(m_c.phi);
 }
 
 Vector2 BrownConradyDistortion::undistorted_coordinates(PinholeModel const& model,
                                                         Vector2 const& pix) const {
-  return brown_conrady_undistort(m_c, model.point_offset(), model.pixel_pitch(), pix);
+  return brown_conrady_undistort(m_c, m_cos, m_sin, model.point_offset(), model.pixel_pitch(), pix);
 }
 
 Vector2 BrownConradyDistortion::distorted_coordinates(PinholeModel const& model,
                                                       Vector2 const& pix) const {
   Vector2 const c = model.point_offset();
   double const pitch = model.pixel_pitch();
-  auto g = [&](Vector2 const& p) { return brown_conrady_undistort(m_c, c, pitch, p); };
-  auto jac = [&](Vector2 const& p) { return central_difference_jacobian(g, p, 1e-3); };
+  auto g = [&](Vector2 const& p, Matrix2x2& j) {
+    return brown_conrady_undistort(m_c, m_cos, m_sin, c, pitch, p, &j);
+  };
   Vector2 p = pix;
   double const tol = 1e-12 * (1 + norm_2(pix));  // ~1e-9 px; rounding is ~1e-13 px
-  if (!newton_2d(g, jac, pix, p, tol))
+  if (!newton_2d(g, pix, p, tol))
     vw_throw(PointToPixelErr() << "Brown-Conrady lens distortion: cannot distort the pixel "
                                << pix << " (no convergence; beyond the lens model's domain?)");
   return p;

@@ -160,6 +160,7 @@ public:
 
 private:
   Coefficients m_c;
+  double m_cos = 1, m_sin = 0;  // of phi
 };
 
 } // namespace camera
