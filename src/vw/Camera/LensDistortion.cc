@@ -198,7 +198,11 @@ Vector2 TsaiLensDistortion::undistort_normalized(Coefficients const& c, Vector2 
 Vector2 TsaiLensDistortion::distorted_coordinates(PinholeModel const& model,
                                                   Vector2 const& pix) const {
   Vector2 const f = model.focal_length(), c = model.point_offset();
-  Vector2 const d = distort_normalized(m_c, (pix(0) - c(0)) / f(0), (pix(1) - c(1)) / f(1));
+  double const x = (pix(0) - c(0)) / f(0), y = (pix(1) - c(1)) / f(1);
+  if (!in_domain(m_c, x * x + y * y))
+    vw_throw(PointToPixelErr() << "Tsai lens distortion: the pixel " << pix
+                               << " is beyond the fold of the radial distortion");
+  Vector2 const d = distort_normalized(m_c, x, y);
   return Vector2(f(0) * d(0) + c(0), f(1) * d(1) + c(1));
 }
 

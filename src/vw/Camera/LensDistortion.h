@@ -117,6 +117,16 @@ public:
     return Vector2(x * radial + c.p1 * xy2 + c.p2 * (r2 + 2 * x * x),
                    y * radial + c.p1 * (r2 + 2 * y * y) + c.p2 * xy2);
   }
+  /// Whether a point at squared normalized radius r2 is inside the lens model's domain:
+  /// there the radial map r -> r (1 + k1 r^2 + k2 r^4 + k3 r^6) is positive and increasing.
+  /// Beyond its fold (strong barrel coefficients) the formula folds rays back into the
+  /// image; distorted_coordinates and PinholeModel::point_to_pixel throw PointToPixelErr
+  /// there instead (OpenCV returns the folded pixel).
+  static bool in_domain(Coefficients const& c, double r2) {
+    double const radial = 1 + r2 * (c.k1 + r2 * (c.k2 + r2 * c.k3));
+    double const slope = radial + 2 * r2 * (c.k1 + r2 * (2 * c.k2 + 3 * c.k3 * r2));
+    return radial > 0 && slope > 0;
+  }
   /// Its inverse by Newton's method; PixelToRayErr when it does not converge.
   static Vector2 undistort_normalized(Coefficients const& c, Vector2 const& distorted);
 

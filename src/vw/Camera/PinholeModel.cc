@@ -131,6 +131,12 @@ void PinholeModel::throw_not_in_front(Vector3 const& point, double z) const {
                              << z << ")");
 }
 
+void PinholeModel::throw_outside_lens(Vector3 const& point) const {
+  vw_throw(PointToPixelErr() << "PinholeModel: the point " << point
+                             << " is outside the field of the lens distortion model (beyond "
+                                "the fold of its radial polynomial)");
+}
+
 Vector2 PinholeModel::undistorted_normalized(Vector2 const& pix) const {
   if (m_kind == DistortionKind::Tsai)
     return TsaiLensDistortion::undistort_normalized(m_tsai, pixel_to_normalized(pix));

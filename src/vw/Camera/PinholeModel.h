@@ -74,7 +74,8 @@ public:
 
   // ---- CameraModel ----
   std::string type() const override { return "Pinhole"; }
-  /// Project, then distort. PointToPixelErr for a point behind the camera or on its centre.
+  /// Project, then distort. PointToPixelErr for a point behind the camera or on its centre,
+  /// or outside the lens distortion's domain (see TsaiLensDistortion::in_domain).
   Vector2 point_to_pixel(Vector3 const& point) const override;
   /// Undistort, then back-project: the unit world direction of the pixel's ray.
   Vector3 pixel_to_vector(Vector2 const& pix) const override;
@@ -113,6 +114,7 @@ private:
 
   void update_derived();  // m_to_image, m_from_image, m_inv_focal, the distortion kind and Tsai copy
   [[noreturn]] void throw_not_in_front(Vector3 const& point, double z) const;
+  [[noreturn]] void throw_outside_lens(Vector3 const& point) const;
   Vector2 undistorted_normalized(Vector2 const& pix) const;  // the non-None pixel_to_vector part
 
   Vector3 m_center;
@@ -140,7 +142,9 @@ inline Vector2 PinholeModel::point_to_pixel(Vector3 const& point) const {
   double const y = (m(1, 0) * dx + m(1, 1) * dy + m(1, 2) * dz) * inv_z;
   switch (m_kind) {
   case DistortionKind::None: return normalized_to_pixel(Vector2(x, y));
-  case DistortionKind::Tsai: return normalized_to_pixel(TsaiLensDistortion::distort_normalized(m_tsai, x, y));
+  case DistortionKind::Tsai:
+    if (!TsaiLensDistortion::in_domain(m_tsai, x * x + y * y)) throw_outside_lens(point);
+    return normalized_to_pixel(TsaiLensDistortion::distort_normalized(m_tsai, x, y));
   case DistortionKind::Other: break;
   }
   return m_distortion->distorted_coordinates(*this, normalized_to_pixel(Vector2(x, y)));

@@ -148,6 +148,15 @@ TEST(LensDistortion, NoInverseBeyondTheFoldIsAClearError) {
   EXPECT_THROW(strong.undistorted_coordinates(cam, Vector2(320 + 500 * 0.7, 240)), PixelToRayErr);
   EXPECT_THROW(TsaiLensDistortion::undistort_normalized(strong.coefficients(), Vector2(0, 0.7)),
                PixelToRayErr);
+  // Forward, beyond the fold (r = 1.6: r (1 - 0.5 r^2) = -0.45 would land back inside the
+  // image, mirrored) is refused as well, by the model and by PinholeModel's fast path.
+  EXPECT_FALSE(TsaiLensDistortion::in_domain(strong.coefficients(), 1.6 * 1.6));
+  EXPECT_FALSE(TsaiLensDistortion::in_domain(strong.coefficients(), 0.9 * 0.9));  // slope < 0
+  EXPECT_TRUE(TsaiLensDistortion::in_domain(strong.coefficients(), 0.8 * 0.8));
+  EXPECT_THROW(strong.distorted_coordinates(cam, Vector2(320 + 500 * 1.6, 240)), PointToPixelErr);
+  EXPECT_THROW(cam.point_to_pixel(Vector3(1.6, 0, 1)), PointToPixelErr);
+  EXPECT_THROW(cam.point_to_pixel(Vector3(0, -0.9, 1)), PointToPixelErr);
+  EXPECT_NEAR(cam.point_to_pixel(Vector3(0.5, 0, 1))(0), 320 + 500 * 0.5 * (1 - 0.125), 1e-12);
   // ...while inside the fold it inverts.
   Vector2 const n = TsaiLensDistortion::undistort_normalized(strong.coefficients(), Vector2(0.5, 0));
   EXPECT_NEAR(n(0) * (1 - 0.5 * n(0) * n(0)), 0.5, 1e-12);
