@@ -164,4 +164,11 @@ TEST(LevenbergMarquardt, StatusesForIterationLimitAndBadFunctions) {
 
   auto wrong_size = [](Vector<double> const& x) { return vec({x(0), x(0)}); };
   EXPECT_THROW(levenberg_marquardt(wrong_size, vec({1}), vec({0})), ArgumentErr);
+
+  struct WrongJacobian {
+    Vector<double> operator()(Vector<double> const& x) const { return vec({x(0) - 1, x(1)}); }
+    Matrix<double> jacobian(Vector<double> const&) const { return Matrix<double>(2, 3); }
+  };
+  EXPECT_THROW(levenberg_marquardt(WrongJacobian{}, vec({0, 0}), vec({0, 0})), ArgumentErr);
+  EXPECT_THROW(levenberg_marquardt(wrong_size, Vector<double>(), vec({0})), ArgumentErr);
 }
