@@ -9,11 +9,19 @@
 //                   so the ratio is against cv::projectPoints with Tsai, the nearest peer).
 //   pixel_to_vector none / Tsai vs cv::undistortPoints (OpenCV's default 5 fixed-point
 //                   iterations; ours iterates Newton to 1e-13 normalized).
-// Printed: points/s and the ratio time(vw) / time(OpenCV), medians of 5 repetitions and fastest.
+//   undistort       a 1280x960 float32 image with the same lens (camera matrix doubled),
+//                   one thread: camera_transform(image, distorted, ideal) rasterized vs
+//                   cv::undistort, and vs cv::initUndistortRectifyMap + cv::remap.
+// Printed: points/s (pixels/s) and the ratio time(vw) / time(OpenCV), medians of 5
+// repetitions and fastest.
+#include <vw/Camera/CameraTransform.h>
 #include <vw/Camera/PinholeModel.h>
+#include <vw/Image/ImageView.h>
+#include <vw/Image/Rasterize.h>
 
 #include <opencv2/calib3d.hpp>
 #include <opencv2/core.hpp>
+#include <opencv2/imgproc.hpp>
 
 #include <BenchRatio.h>
 #include <benchmark/benchmark.h>
@@ -40,6 +48,10 @@ struct Inputs {
   std::vector<Vector2> out;
   std::vector<Vector3> out3;
   std::vector<cv::Point2d> cv_out;
+  // The undistortion inputs: a textured 1280x960 picture, the lens at twice the resolution.
+  PinholeModel big_distorted, big_ideal;
+  ImageView<float> image, undistorted;
+  cv::Mat K2, cv_image, cv_undistorted, map_x, map_y;
 
   Inputs() {
     K = (cv::Mat_<double>(3, 3) << 535.91573396163199, 0, 342.28315473308373, 0,
@@ -80,7 +92,26 @@ struct Inputs {
     }
     out.resize(kPoints);
     out3.resize(kPoints);
+
+    K2 = K * 2;
+    K2.at<double>(2, 2) = 1;
+    Matrix3x3 identity;
+    identity.set_identity();
+    big_distorted = PinholeModel(Vector3(), identity, K2.at<double>(0, 0), K2.at<double>(1, 1),
+                                 K2.at<double>(0, 2), K2.at<double>(1, 2), Vector3(1, 0, 0),
+                                 Vector3(0, 1, 0), Vector3(0, 0, 1), TsaiLensDistortion(k));
+    big_ideal = big_distorted;
+    big_ideal.set_lens_distortion(NullLensDistortion());
+    image = ImageView<float>(kCols, kRows);
+    undistorted = ImageView<float>(kCols, kRows);
+    cv_image = cv::Mat(kRows, kCols, CV_32F);
+    std::uniform_real_distribution<float> noise(0, 16);
+    for (int y = 0; y < kRows; ++y)
+      for (int x = 0; x < kCols; ++x)
+        cv_image.at<float>(y, x) = image(x, y) =
+            float(110 + 80 * std::sin(x * 0.05) * std::cos(y * 0.037)) + noise(rng);
   }
+  static constexpr int kCols = 1280, kRows = 960;
 };
 
 Inputs& inputs() {
@@ -139,6 +170,36 @@ void back_project_cv(benchmark::State& state, bool distorted) {
   state.SetItemsProcessed(state.iterations() * kPoints);
 }
 
+void undistort_vw(benchmark::State& state) {
+  Inputs& in = inputs();
+  RasterizeOptions opt;
+  opt.num_threads = 1;
+  auto view = camera_transform(in.image, in.big_distorted, in.big_ideal, ZeroEdgeExtension(),
+                               BilinearInterpolation());
+  for (auto _ : state) {
+    rasterize_parallel(view, in.undistorted, opt);
+    benchmark::ClobberMemory();
+  }
+  state.SetItemsProcessed(state.iterations() * Inputs::kCols * Inputs::kRows);
+}
+
+void undistort_cv(benchmark::State& state, bool via_maps) {
+  Inputs& in = inputs();
+  cv::setNumThreads(1);
+  for (auto _ : state) {
+    if (via_maps) {
+      cv::initUndistortRectifyMap(in.K2, in.dist5, cv::noArray(), in.K2, in.cv_image.size(),
+                                  CV_32FC1, in.map_x, in.map_y);
+      cv::remap(in.cv_image, in.cv_undistorted, in.map_x, in.map_y, cv::INTER_LINEAR,
+                cv::BORDER_CONSTANT, cv::Scalar(0));
+    } else {
+      cv::undistort(in.cv_image, in.cv_undistorted, in.K2, in.dist5, in.K2);
+    }
+    benchmark::ClobberMemory();
+  }
+  state.SetItemsProcessed(state.iterations() * Inputs::kCols * Inputs::kRows);
+}
+
 } // namespace
 
 int main(int argc, char** argv) {
@@ -162,6 +223,9 @@ int main(int argc, char** argv) {
       {"p2v_none/cv_undistortPoints", [](benchmark::State& s) { back_project_cv(s, false); }},
       {"p2v_tsai/vw", [&](benchmark::State& s) { back_project_vw(s, in.tsai); }},
       {"p2v_tsai/cv_undistortPoints", [](benchmark::State& s) { back_project_cv(s, true); }},
+      {"undistort/vw_camera_transform", undistort_vw},
+      {"undistort/cv_undistort", [](benchmark::State& s) { undistort_cv(s, false); }},
+      {"undistort/cv_maps_and_remap", [](benchmark::State& s) { undistort_cv(s, true); }},
   };
   for (auto const& e : entries)
     benchmark::RegisterBenchmark(e.name, e.fn)
@@ -188,14 +252,16 @@ int main(int argc, char** argv) {
       {"point_to_pixel, Brown-Conrady*", "p2p_brown/vw", "p2p_tsai/cv_projectPoints"},
       {"pixel_to_vector, no distortion", "p2v_none/vw", "p2v_none/cv_undistortPoints"},
       {"pixel_to_vector, Tsai", "p2v_tsai/vw", "p2v_tsai/cv_undistortPoints"},
+      {"undistort 1280x960 (Mpixels/s)", "undistort/vw_camera_transform", "undistort/cv_undistort"},
+      {"  vs maps + remap", "undistort/vw_camera_transform", "undistort/cv_maps_and_remap"},
   };
   for (Row const& r : rows) {
     double const tx = rep.time(r.vw), ty = rep.time(r.cv);
     if (tx == 0 || ty == 0) continue;
     double const mx = rep.min_time(r.vw), my = rep.min_time(r.cv);
-    // times are in microseconds per kPoints points
-    std::printf("%-34s %12.1f %12.1f %8.3f %8.3f\n", r.what, kPoints / tx, kPoints / ty, tx / ty,
-                mx / my);
+    // times are in microseconds per kPoints points (or per image)
+    double const n = std::string(r.vw).starts_with("undistort") ? double(Inputs::kCols) * Inputs::kRows : kPoints;
+    std::printf("%-34s %12.1f %12.1f %8.3f %8.3f\n", r.what, n / tx, n / ty, tx / ty, mx / my);
   }
   std::printf("* OpenCV has no Brown-Conrady model: against cv::projectPoints with Tsai.\n");
   return 0;
