@@ -2,7 +2,7 @@
 // would image a point ("undistorted") to the pixel where the real lens images it
 // ("distorted"), and back.
 //
-//   TsaiLensDistortion tsai(Vector<double>{...k1, k2, p1, p2, k3...});   // OpenCV's model
+//   TsaiLensDistortion tsai({-0.266, -0.0386, 0.00178, -0.00028, 0.238});  // k1 k2 p1 p2 k3
 //   PinholeModel cam(C, R, fu, fv, cu, cv, Vector3(1,0,0), Vector3(0,1,0), Vector3(0,0,1), tsai);
 //   Vector2 seen = tsai.distorted_coordinates(cam, ideal_pixel);
 //   Vector2 ideal = tsai.undistorted_coordinates(cam, seen);           // by iteration

@@ -6,7 +6,7 @@
 //   R.set_identity();
 //   PinholeModel cam(Vector3(0, 0, 0), R, 535.9, 535.9, 342.3, 235.6,
 //                    Vector3(1, 0, 0), Vector3(0, 1, 0), Vector3(0, 0, 1),
-//                    TsaiLensDistortion(Vector<double>{...}));
+//                    TsaiLensDistortion({-0.266, -0.0386, 0.00178, -0.00028, 0.238}));
 //   Vector2 pix = cam.point_to_pixel(Vector3(0.1, -0.2, 2));
 //   Vector3 dir = cam.pixel_to_vector(pix);          // unit, world frame
 //   cam.write_file("left.pinhole");                   // text, see docs/camera-pinhole.md
