@@ -102,7 +102,21 @@ PinholeModel::PinholeModel(PinholeModel const& o)
       m_tsai(o.m_tsai) {}
 
 PinholeModel& PinholeModel::operator=(PinholeModel const& o) {
-  if (this != &o) *this = PinholeModel(o);
+  if (this == &o) return *this;
+  m_distortion = o.m_distortion->clone();  // first: the only step that can throw
+  m_center = o.m_center;
+  m_rotation = o.m_rotation;
+  m_u = o.m_u;
+  m_v = o.m_v;
+  m_w = o.m_w;
+  m_focal = o.m_focal;
+  m_offset = o.m_offset;
+  m_pitch = o.m_pitch;
+  m_to_image = o.m_to_image;
+  m_from_image = o.m_from_image;
+  m_inv_focal = o.m_inv_focal;
+  m_kind = o.m_kind;
+  m_tsai = o.m_tsai;
   return *this;
 }
 

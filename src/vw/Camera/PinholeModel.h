@@ -60,10 +60,10 @@ public:
   /// Reads a camera file (read_file).
   explicit PinholeModel(std::string const& filename);
 
+  /// Copies clone the distortion. (No move operations: a moved-from model would have no
+  /// distortion object; copying one is cheap.)
   PinholeModel(PinholeModel const& other);
   PinholeModel& operator=(PinholeModel const& other);
-  PinholeModel(PinholeModel&&) noexcept = default;
-  PinholeModel& operator=(PinholeModel&&) noexcept = default;
   ~PinholeModel() override;
 
   /// The text format of docs/camera-pinhole.md. IOErr when the file cannot be read or

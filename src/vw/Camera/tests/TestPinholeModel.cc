@@ -187,6 +187,10 @@ TEST(PinholeModel, CopiesOwnTheirDistortionAndSettersValidate) {
   EXPECT_EQ(b.lens_distortion().parameters(), a.lens_distortion().parameters());
   PinholeModel moved = std::move(b);
   EXPECT_EQ(moved.point_to_pixel(Vector3(10, -4, 12)), a.point_to_pixel(Vector3(10, -4, 12)));
+  EXPECT_EQ(b.lens_distortion().name(), "Tsai");  // a "moved-from" model stays whole
+  PinholeModel const& same = b;
+  b = same;  // self-assignment
+  EXPECT_EQ(b.point_to_pixel(Vector3(10, -4, 12)), a.point_to_pixel(Vector3(10, -4, 12)));
 
   Quat const q = Quat::from_axis_angle(Vector3(1, 1, 0), 0.3);
   a.set_camera_pose(q);
