@@ -11,7 +11,10 @@
 //                   iterations; ours iterates Newton to 1e-13 normalized).
 //   undistort       a 1280x960 float32 image with the same lens (camera matrix doubled),
 //                   one thread: camera_transform(image, distorted, ideal) rasterized vs
-//                   cv::undistort, and vs cv::initUndistortRectifyMap + cv::remap.
+//                   cv::undistort, and vs cv::initUndistortRectifyMap + cv::remap; and the
+//                   source positions alone: ideal.pixel_to_vector then distorted.point_to_pixel
+//                   per pixel into float maps, and map_pixel_row a row at a time, vs
+//                   cv::initUndistortRectifyMap (CV_32FC1).
 // Printed: points/s (pixels/s) and the ratio time(vw) / time(OpenCV), medians of 5
 // repetitions and fastest.
 #include <vw/Camera/CameraTransform.h>
@@ -105,6 +108,8 @@ struct Inputs {
     image = ImageView<float>(kCols, kRows);
     undistorted = ImageView<float>(kCols, kRows);
     cv_image = cv::Mat(kRows, kCols, CV_32F);
+    map_x = cv::Mat(kRows, kCols, CV_32F);
+    map_y = cv::Mat(kRows, kCols, CV_32F);
     std::uniform_real_distribution<float> noise(0, 16);
     for (int y = 0; y < kRows; ++y)
       for (int x = 0; x < kCols; ++x)
@@ -183,6 +188,54 @@ void undistort_vw(benchmark::State& state) {
   state.SetItemsProcessed(state.iterations() * Inputs::kCols * Inputs::kRows);
 }
 
+void undistort_map_vw(benchmark::State& state) {
+  Inputs& in = inputs();
+  for (auto _ : state) {
+    for (int y = 0; y < Inputs::kRows; ++y) {
+      float* mx = in.map_x.ptr<float>(y);
+      float* my = in.map_y.ptr<float>(y);
+      for (int x = 0; x < Inputs::kCols; ++x) {
+        Vector2 const pix(x, y);
+        Vector2 const src = in.big_distorted.point_to_pixel(in.big_ideal.camera_center(pix) +
+                                                            in.big_ideal.pixel_to_vector(pix));
+        mx[x] = float(src(0));
+        my[x] = float(src(1));
+      }
+    }
+    benchmark::ClobberMemory();
+  }
+  state.SetItemsProcessed(state.iterations() * Inputs::kCols * Inputs::kRows);
+}
+
+void undistort_map_vw_rows(benchmark::State& state) {
+  Inputs& in = inputs();
+  std::vector<double> sx(Inputs::kCols), sy(Inputs::kCols);
+  for (auto _ : state) {
+    for (int y = 0; y < Inputs::kRows; ++y) {
+      map_pixel_row(in.big_ideal, in.big_distorted, 0, y, Inputs::kCols, sx.data(), sy.data());
+      float* mx = in.map_x.ptr<float>(y);
+      float* my = in.map_y.ptr<float>(y);
+      for (int x = 0; x < Inputs::kCols; ++x) {
+        mx[x] = float(sx[x]);
+        my[x] = float(sy[x]);
+      }
+    }
+    benchmark::ClobberMemory();
+  }
+  state.SetItemsProcessed(state.iterations() * Inputs::kCols * Inputs::kRows);
+}
+
+void undistort_map_cv(benchmark::State& state) {
+  Inputs& in = inputs();
+  cv::setNumThreads(1);
+  for (auto _ : state) {
+    cv::initUndistortRectifyMap(in.K2, in.dist5, cv::noArray(), in.K2, in.cv_image.size(),
+                                CV_32FC1, in.map_x, in.map_y);
+    benchmark::ClobberMemory();
+  }
+  state.SetItemsProcessed(state.iterations() * Inputs::kCols * Inputs::kRows);
+}
+
 void undistort_cv(benchmark::State& state, bool via_maps) {
   Inputs& in = inputs();
   cv::setNumThreads(1);
@@ -226,6 +279,9 @@ int main(int argc, char** argv) {
       {"undistort/vw_camera_transform", undistort_vw},
       {"undistort/cv_undistort", [](benchmark::State& s) { undistort_cv(s, false); }},
       {"undistort/cv_maps_and_remap", [](benchmark::State& s) { undistort_cv(s, true); }},
+      {"undistort_map/vw_models", undistort_map_vw},
+      {"undistort_map/vw_map_pixel_row", undistort_map_vw_rows},
+      {"undistort_map/cv_initUndistortRectifyMap", undistort_map_cv},
   };
   for (auto const& e : entries)
     benchmark::RegisterBenchmark(e.name, e.fn)
@@ -254,6 +310,8 @@ int main(int argc, char** argv) {
       {"pixel_to_vector, Tsai", "p2v_tsai/vw", "p2v_tsai/cv_undistortPoints"},
       {"undistort 1280x960 (Mpixels/s)", "undistort/vw_camera_transform", "undistort/cv_undistort"},
       {"  vs maps + remap", "undistort/vw_camera_transform", "undistort/cv_maps_and_remap"},
+      {"undistort map only (Mpixels/s)", "undistort_map/vw_models", "undistort_map/cv_initUndistortRectifyMap"},
+      {"  by map_pixel_row", "undistort_map/vw_map_pixel_row", "undistort_map/cv_initUndistortRectifyMap"},
   };
   for (Row const& r : rows) {
     double const tx = rep.time(r.vw), ty = rep.time(r.cv);

@@ -328,6 +328,75 @@ void PinholeModel::read_file(std::string const& filename) {
   }
 }
 
+// ---- Row maps ---------------------------------------------------------------------------
+
+void map_pixel_row(PinholeModel const& from, PinholeModel const& to, std::int32_t x0,
+                   std::int32_t y, std::int32_t n, double* sx, double* sy) {
+  using Kind = PinholeModel::DistortionKind;
+  double const nan = std::numeric_limits<double>::quiet_NaN();
+  // The general route, one pixel at a time: a source with distortion needs its iterative
+  // undistortion per pixel anyway, and a destination without the fast Tsai path calls its
+  // distortion model (which may throw) per pixel.
+  if (from.m_kind != Kind::None || to.m_kind == Kind::Other) {
+    for (std::int32_t i = 0; i < n; ++i) {
+      Vector2 const p(double(x0 + i), double(y));
+      try {
+        Vector2 const q = to.point_to_pixel(from.camera_center(p) + from.pixel_to_vector(p));
+        sx[i] = q(0);
+        sy[i] = q(1);
+      } catch (PointToPixelErr const&) {
+        sx[i] = sy[i] = nan;
+      } catch (PixelToRayErr const&) {
+        sx[i] = sy[i] = nan;
+      }
+    }
+    return;
+  }
+  // Pixel (x, y) of `from` has the world direction d = F (nx, ny, 1) with nx, ny its
+  // normalized coordinates (F = from.m_from_image), affine in x: d(i) = d0 + i dd. Its point
+  // one unit along has the image-frame coordinates q = T (d / |d| + C_from - C_to) in `to`
+  // (T = to.m_to_image). For concentric cameras the positive factor 1 / |d| changes neither
+  // the sign of q_z nor q_x / q_z, q_y / q_z, so q = T d0 + i T dd needs no square root.
+  Matrix3x3 const& f = from.m_from_image;
+  Matrix3x3 const& t = to.m_to_image;
+  double const nx0 = (double(x0) - from.m_offset(0)) * from.m_inv_focal(0);
+  double const dnx = from.m_inv_focal(0);
+  double const ny = (double(y) - from.m_offset(1)) * from.m_inv_focal(1);
+  Vector3 const d0(f(0, 0) * nx0 + f(0, 1) * ny + f(0, 2), f(1, 0) * nx0 + f(1, 1) * ny + f(1, 2),
+                   f(2, 0) * nx0 + f(2, 1) * ny + f(2, 2));
+  Vector3 const dd(f(0, 0) * dnx, f(1, 0) * dnx, f(2, 0) * dnx);
+  Vector3 const q0 = t * d0, dq = t * dd;
+  Vector3 const offset = from.m_center - to.m_center;
+  bool const concentric = offset == Vector3();
+  Vector3 const q_offset = t * offset;
+  double const fu = to.m_focal(0), fv = to.m_focal(1), cu = to.m_offset(0), cv = to.m_offset(1);
+  TsaiLensDistortion::Coefficients const k =
+      to.m_kind == Kind::Tsai ? to.m_tsai : TsaiLensDistortion::Coefficients{};
+  for (std::int32_t i = 0; i < n; ++i) {
+    double const di = double(i);
+    double qx = q0(0) + di * dq(0), qy = q0(1) + di * dq(1), qz = q0(2) + di * dq(2);
+    if (!concentric) {
+      double const dx = d0(0) + di * dd(0), dy = d0(1) + di * dd(1), dz = d0(2) + di * dd(2);
+      double const inv_len = 1 / std::sqrt(dx * dx + dy * dy + dz * dz);
+      qx = qx * inv_len + q_offset(0);
+      qy = qy * inv_len + q_offset(1);
+      qz = qz * inv_len + q_offset(2);
+    }
+    double const inv_z = 1 / qz;
+    double const x = qx * inv_z, y_n = qy * inv_z;
+    // Tsai (all-zero coefficients for no distortion: the same arithmetic, exact identity).
+    double const r2 = x * x + y_n * y_n;
+    double const radial = 1 + r2 * (k.k1 + r2 * (k.k2 + r2 * k.k3));
+    double const slope = radial + 2 * r2 * (k.k1 + r2 * (2 * k.k2 + 3 * k.k3 * r2));
+    double const xy2 = 2 * x * y_n;
+    double const xd = x * radial + k.p1 * xy2 + k.p2 * (r2 + 2 * x * x);
+    double const yd = y_n * radial + k.p1 * (r2 + 2 * y_n * y_n) + k.p2 * xy2;
+    bool const ok = qz > 0 && radial > 0 && slope > 0;
+    sx[i] = ok ? fu * xd + cu : nan;
+    sy[i] = ok ? fv * yd + cv : nan;
+  }
+}
+
 // ---- Linearization ----------------------------------------------------------------------
 
 PinholeModel linearize_pinhole(PinholeModel const& model, int cols, int rows,

@@ -110,6 +110,8 @@ public:
   }
 
 private:
+  friend void map_pixel_row(PinholeModel const&, PinholeModel const&, std::int32_t, std::int32_t,
+                            std::int32_t, double*, double*);
   enum class DistortionKind : std::uint8_t { None, Tsai, Other };
 
   void update_derived();  // m_to_image, m_from_image, m_inv_focal, the distortion kind and Tsai copy
@@ -159,6 +161,17 @@ inline Vector3 PinholeModel::pixel_to_vector(Vector2 const& pix) const {
   double const inv_len = 1 / std::sqrt(wx * wx + wy * wy + wz * wz);
   return Vector3(wx * inv_len, wy * inv_len, wz * inv_len);
 }
+
+/// A row of CameraTransform's pixel map between two pinholes: for i < n, (sx[i], sy[i]) is
+/// the pixel of `to` seeing the point one unit along the ray of pixel (x0 + i, y) of `from`,
+/// i.e. to.point_to_pixel(from.camera_center(p) + from.pixel_to_vector(p)), or NaN where `to`
+/// cannot image it. The same values as that per-pixel expression (to rounding), computed
+/// without per-pixel virtual calls, exceptions or (for concentric cameras) normalization, in
+/// a loop the compiler vectorizes when `from` has no distortion and `to` none or Tsai (the
+/// undistortion case). Found by argument-dependent lookup, so a transform can use it for a
+/// row of output pixels.
+void map_pixel_row(PinholeModel const& from, PinholeModel const& to, std::int32_t x0,
+                   std::int32_t y, std::int32_t n, double* sx, double* sy);
 
 /// The best-fit distortion-free pinhole over a cols x rows image: the same centre, pose,
 /// frame and pixel pitch, with f and c fitted by linear least squares so that the ideal

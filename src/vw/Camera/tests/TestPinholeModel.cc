@@ -9,6 +9,8 @@
 #include <filesystem>
 #include <fstream>
 #include <string>
+#include <vector>
+
 #include <unistd.h>
 
 using namespace vw;
@@ -339,4 +341,57 @@ TEST(LinearizePinhole, RealCalibrationResidualIsReportedAndMeasured) {
   EXPECT_NEAR(measured, residual, 0.02 * residual);
   std::cout << "linearize_pinhole residual for left_intrinsics.yml: " << residual << " px, f = "
             << lin.focal_length() << ", c = " << lin.point_offset() << "\n";
+}
+
+// map_pixel_row must give what the per-pixel expression gives, NaN where that throws.
+TEST(PinholeModel, MapPixelRowEqualsThePerPixelMap) {
+  Matrix3x3 const turned = Quat::from_axis_angle(Vector3(0, 1, 0), 1.2).rotation_matrix();
+  PinholeModel const ideal = posed_camera(NullLensDistortion());
+  PinholeModel const tsai = posed_camera(left_camera_tsai());
+  PinholeModel const brown = posed_camera(some_brown_conrady(), 0.01);
+  PinholeModel const strong = posed_camera(TsaiLensDistortion(vec({-1.0, 0, 0, 0})));  // fold at r 0.58
+  PinholeModel const side(Vector3(10, -4, 2.5), some_rotation() * turned, 400, 410, 300, 200);
+  PinholeModel const elsewhere(Vector3(10.3, -4.1, 2.2), some_rotation(), 535.9, 530.2, 342.3,
+                               235.6, Vector3(1, 0, 0), Vector3(0, 1, 0), Vector3(0, 0, 1),
+                               left_camera_tsai());
+  struct Pair {
+    char const* what;
+    PinholeModel const &from, &to;
+  };
+  Pair const pairs[] = {{"undistort (ideal -> Tsai)", ideal, tsai},
+                        {"ideal -> ideal turned 69 degrees (half behind)", ideal, side},
+                        {"ideal -> strong barrel (beyond its fold)", ideal, strong},
+                        {"ideal -> Tsai, another centre", ideal, elsewhere},
+                        {"Tsai -> ideal (per-pixel route)", tsai, ideal},
+                        {"ideal -> Brown-Conrady (per-pixel route)", ideal, brown}};
+  for (Pair const& pair : pairs) {
+    SCOPED_TRACE(pair.what);
+    int nan_count = 0;
+    double worst = 0;
+    std::vector<double> sx(660), sy(660);
+    for (int y = -10; y < 490; y += 20) {
+      map_pixel_row(pair.from, pair.to, -10, y, 660, sx.data(), sy.data());
+      for (int i = 0; i < 660; ++i) {
+        Vector2 const p(i - 10, y);
+        Vector2 expected(NAN, NAN);
+        try {
+          expected = pair.to.point_to_pixel(pair.from.camera_center(p) + pair.from.pixel_to_vector(p));
+        } catch (PointToPixelErr const&) {
+        } catch (PixelToRayErr const&) {
+        }
+        if (std::isnan(expected(0))) {
+          ++nan_count;
+          EXPECT_TRUE(std::isnan(sx[i]) && std::isnan(sy[i])) << "at " << p;
+        } else {
+          // relative: near the edge of the field the pixels are far away (1e5 px and more)
+          worst = std::max(worst, norm_2(Vector2(sx[i], sy[i]) - expected) /
+                                      std::max(1.0, norm_2(expected) / 1000));
+        }
+      }
+    }
+    EXPECT_LT(worst, 1e-8) << "pixels (per 1000 px of distance for far pixels)";
+    if (&pair.to == &side || &pair.to == &strong) {
+      EXPECT_GT(nan_count, 100) << "some rays must miss";
+    }
+  }
 }
