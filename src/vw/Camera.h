@@ -2,7 +2,9 @@
 #ifndef VW_CAMERA_H
 #define VW_CAMERA_H
 
+#include <vw/Camera/BayerFilter.h>
 #include <vw/Camera/CameraModel.h>
+#include <vw/Camera/Exif.h>
 #include <vw/Camera/CAHVModel.h>
 #include <vw/Camera/CAHVORModel.h>
 #include <vw/Camera/CAHVEpipolar.h>
