@@ -9,8 +9,10 @@
 #include <vw/Camera/CAHVORModel.h>
 #include <vw/Camera/CAHVEpipolar.h>
 #include <vw/Camera/CameraTransform.h>
+#include <vw/Camera/LensDistortion.h>
 #include <vw/Camera/LinearPushbroomModel.h>
 #include <vw/Camera/LinescanModel.h>
 #include <vw/Camera/OrbitingPushbroomModel.h>
+#include <vw/Camera/PinholeModel.h>
 
 #endif // VW_CAMERA_H
