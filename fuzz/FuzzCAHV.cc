@@ -1,10 +1,11 @@
 // Fuzz target of the JPL camera model file reader (src/vw/Camera/CAHVFile.h) through
-// CAHVModel and CAHVORModel: any bytes either give a valid model or vw::ArgumentErr; a model
+// CAHVModel, CAHVORModel and CAHVOREModel: any bytes either give a valid model or vw::ArgumentErr; a model
 // read projects a few points and pixels (each either works or gives PointToPixelErr /
 // PixelToRayErr), writes itself and reads back the same vectors. Anything else (a crash,
 // another exception, a sanitizer report, a hang) is a finding.
 #include <vw/Camera/CAHVModel.h>
 #include <vw/Camera/CAHVORModel.h>
+#include <vw/Camera/CAHVOREModel.h>
 #include <vw/Core/Exception.h>
 
 #include "FuzzInputFile.h"
@@ -23,8 +24,9 @@ void check(bool condition) {
 template <class Model> void exercise(Model const& m) {
   for (double u : {0.0, 100.5, -3000.0})
     try {
-      vw::Vector3 const d = m.pixel_to_vector(vw::Vector2(u, 2 * u + 1));
-      (void)m.point_to_pixel(m.camera_center() + d * 5.0);
+      vw::Vector2 const pix(u, 2 * u + 1);
+      vw::Vector3 const d = m.pixel_to_vector(pix);
+      (void)m.point_to_pixel(m.camera_center(pix) + d * 5.0);
     } catch (vw::camera::PixelToRayErr const&) {
     } catch (vw::camera::PointToPixelErr const&) {
     }
@@ -53,6 +55,14 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     cahvor.write_cahvor(copy);
     vw::camera::CAHVORModel const back(copy);
     check(back.C == cahvor.C && back.R == cahvor.R);
+  } catch (vw::ArgumentErr const&) {
+  }
+  try {
+    vw::camera::CAHVOREModel const cahvore(path);
+    exercise(cahvore);
+    cahvore.write_cahvore(copy);
+    vw::camera::CAHVOREModel const back(copy);
+    check(back.C == cahvore.C && back.R == cahvore.R && back.E == cahvore.E && back.L == cahvore.L);
   } catch (vw::ArgumentErr const&) {
   }
   std::remove(copy.c_str());

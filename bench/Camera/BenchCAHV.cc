@@ -3,6 +3,11 @@
 //   cahv/point_to_pixel, cahv/pixel_to_vector            CAHVModel, called on the concrete type
 //   cahv/point_to_pixel_virtual                          the same through CameraModel const&
 //   cahvor/point_to_pixel, cahvor/pixel_to_vector        CAHVORModel, R = (0, -0.1, 0.02)
+//   cahvore/point_to_pixel, cahvore/pixel_to_vector      CAHVOREModel, the same perspective
+//                                                        lens with a moving entrance pupil
+//                                                        E = (0.01, -0.005, 0.001)
+//   cahvore_fisheye/point_to_pixel, .../pixel_to_vector  CAHVOREModel, fisheye (L = 0) with
+//                                                        hs = 461 (90 degrees at the corners)
 //   cv/projectPoints                                     OpenCV's distortion-free pinhole with
 //                                                        the same pose and intrinsics
 // OpenCV has no CAHV model: its pinhole projectPoints (same geometry as a CAHV) is the
@@ -10,6 +15,7 @@
 // repetitions (run with --benchmark_repetitions=5 for the steadier figures).
 #include <vw/Camera/CAHVModel.h>
 #include <vw/Camera/CAHVORModel.h>
+#include <vw/Camera/CAHVOREModel.h>
 
 #include <opencv2/calib3d.hpp>
 #include <opencv2/core.hpp>
@@ -30,6 +36,7 @@ constexpr int kPoints = 1 << 16;
 struct Inputs {
   CAHVModel cahv;
   CAHVORModel cahvor;
+  CAHVOREModel cahvore, fisheye;
   std::vector<Vector3> points;
   std::vector<Vector2> pixels;
   std::vector<cv::Point3d> cv_points;
@@ -42,6 +49,12 @@ struct Inputs {
                      q.rotate(Vector3(0, 0, 1)), q.rotate(Vector3(1, 0, 0)), q.rotate(Vector3(0, 1, 0)));
     cahvor = CAHVORModel(cahv.C, cahv.A, cahv.H, cahv.V, q.rotate(normalize(Vector3(0.006, -0.004, 1))),
                          Vector3(0, -0.1, 0.02));
+    cahvore = CAHVOREModel(cahvor.C, cahvor.A, cahvor.H, cahvor.V, cahvor.O, cahvor.R,
+                           Vector3(0.01, -0.005, 0.001), CAHVOREModel::perspective);
+    CAHVModel const wide(1.0, Vector2(1 / 461.0, 1 / 461.0), 511.5, 511.5, cahv.C, cahv.A,
+                         cahv.hprime(), cahv.vprime());
+    fisheye = CAHVOREModel(wide.C, wide.A, wide.H, wide.V, cahvor.O, Vector3(0, -0.02, 0.001),
+                           Vector3(0.01, -0.005, 0.001), CAHVOREModel::fisheye);
     std::mt19937 rng(5);
     std::uniform_real_distribution<double> pix(0, 1023), range(1, 100);
     for (int i = 0; i < kPoints; ++i) {
@@ -102,6 +115,10 @@ void cahv_forward_virtual(benchmark::State& s) {
 }
 void cahvor_forward(benchmark::State& s) { forward(s, inputs().cahvor); }
 void cahvor_backward(benchmark::State& s) { backward(s, inputs().cahvor); }
+void cahvore_forward(benchmark::State& s) { forward(s, inputs().cahvore); }
+void cahvore_backward(benchmark::State& s) { backward(s, inputs().cahvore); }
+void fisheye_forward(benchmark::State& s) { forward(s, inputs().fisheye); }
+void fisheye_backward(benchmark::State& s) { backward(s, inputs().fisheye); }
 void cv_project(benchmark::State& state) {
   Inputs& in = inputs();
   for (auto _ : state) {
@@ -120,6 +137,10 @@ int main(int argc, char** argv) {
                            {"cahv/pixel_to_vector", cahv_backward},
                            {"cahvor/point_to_pixel", cahvor_forward},
                            {"cahvor/pixel_to_vector", cahvor_backward},
+                           {"cahvore/point_to_pixel", cahvore_forward},
+                           {"cahvore/pixel_to_vector", cahvore_backward},
+                           {"cahvore_fisheye/point_to_pixel", fisheye_forward},
+                           {"cahvore_fisheye/pixel_to_vector", fisheye_backward},
                            {"cv/projectPoints", cv_project}};
   for (Entry const& e : entries)
     benchmark::RegisterBenchmark(e.name, e.fn)

@@ -5,6 +5,7 @@
 #include <vw/Camera/CameraModel.h>
 #include <vw/Camera/CAHVModel.h>
 #include <vw/Camera/CAHVORModel.h>
+#include <vw/Camera/CAHVOREModel.h>
 #include <vw/Camera/CAHVEpipolar.h>
 #include <vw/Camera/CameraTransform.h>
 #include <vw/Camera/LinearPushbroomModel.h>

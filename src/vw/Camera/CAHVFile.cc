@@ -95,6 +95,14 @@ Vector3 CmodFile::vector3(std::string const& key) const {
   return Vector3(it->second.values[0], it->second.values[1], it->second.values[2]);
 }
 
+double CmodFile::scalar(std::string const& key) const {
+  auto const it = m_entries.find(key);
+  if (it == m_entries.end()) fail("", "the '" + key + "' entry is missing");
+  if (it->second.values.size() != 1)
+    fail(key, "'" + key + "' needs 1 number, has " + std::to_string(it->second.values.size()));
+  return it->second.values[0];
+}
+
 void CmodFile::fail(std::string const& key, std::string const& message) const {
   auto const it = m_entries.find(key);
   if (it == m_entries.end()) vw_throw(ArgumentErr() << m_filename << ": " << message);

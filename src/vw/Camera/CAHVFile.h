@@ -1,12 +1,12 @@
-// Internal: reading and writing JPL's camera model text files (.cahv, .cahvor), shared by
-// CAHVModel and CAHVORModel. Not part of the public API (not in <vw/Camera.h>).
+// Internal: reading and writing JPL's camera model text files (.cahv, .cahvor, .cahvore),
+// shared by CAHVModel, CAHVORModel and CAHVOREModel. Not part of the public API (not in <vw/Camera.h>).
 //
 // The format is one "Key = values" entry per line, as JPL's tools write it:
 //
 //   Dimensions = 1024 1024            (optional, ignored)
 //   Model = CAHVOR = perspective, distortion   (optional, text, ignored)
 //   C = 0.1 0.2 1.5
-//   A = ...  H = ...  V = ...  (O = ...  R = ...)
+//   A = ...  H = ...  V = ...  (O = ...  R = ...  (E = ...  T = 1|2|3  P = ...))
 //   S =                                (optional covariance: the rows of numbers after it
 //     1 0 0 ...                         are skipped)
 //   Hs = ...  Hc = ...  Vs = ...  Vc = ...  Theta = ...   (optional derived values, ignored)
@@ -43,6 +43,8 @@ public:
   bool has(std::string const& key) const { return m_entries.count(key) != 0; }
   /// The 3-vector stored under `key`; ArgumentErr when it is missing or has not 3 values.
   Vector3 vector3(std::string const& key) const;
+  /// The single number stored under `key`; ArgumentErr when it is missing or not 1 value.
+  double scalar(std::string const& key) const;
   /// ArgumentErr naming the file (and line of `key`) with `message`.
   [[noreturn]] void fail(std::string const& key, std::string const& message) const;
   std::string const& filename() const { return m_filename; }

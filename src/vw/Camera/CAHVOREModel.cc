@@ -1,0 +1,244 @@
+// CAHVOREModel: construction, the Newton solves of both projections, the pupil offset, the
+// .cahvore file, and linearize_camera. The derivation is in CAHVOREModel.h.
+#include <vw/Camera/CAHVOREModel.h>
+
+#include <vw/Camera/CAHVFile.h>
+#include <vw/Camera/CAHVFit.h>
+#include <vw/Camera/CAHVRadial.h>
+
+#include <cmath>
+#include <fstream>
+#include <numbers>
+#include <ostream>
+
+namespace vw::camera {
+namespace {
+
+constexpr double kPi = std::numbers::pi;
+
+// theta - sin(theta) without the cancellation near 0 (its series there, to theta^7).
+double theta_minus_sin(double theta) {
+  if (std::abs(theta) < 1e-3) {
+    double const t2 = theta * theta;
+    return theta * t2 / 6 * (1 - t2 / 20 * (1 - t2 / 42));
+  }
+  return theta - std::sin(theta);
+}
+
+// The virtual perspective distance chi of the incidence angle theta for the linearity L.
+double chi_of_theta(double L, double theta) {
+  if (L > 0) return std::tan(L * theta) / L;
+  if (L < 0) return std::sin(L * theta) / L;
+  return theta;
+}
+
+void check_cahvore(Vector3 const& A, Vector3 const& O, Vector3 const& R, Vector3 const& E,
+                   double L) {
+  for (int i = 0; i < 3; ++i)
+    if (!std::isfinite(O[i]) || !std::isfinite(R[i]) || !std::isfinite(E[i]))
+      vw_throw(ArgumentErr() << "CAHVOREModel: a non-finite O, R or E");
+  if (!std::isfinite(L)) vw_throw(ArgumentErr() << "CAHVOREModel: the linearity is not finite");
+  if (!(norm_2(O) > 0)) vw_throw(ArgumentErr() << "CAHVOREModel: O is the zero vector");
+  if (!(dot_prod(O, A) > 0))
+    vw_throw(ArgumentErr() << "CAHVOREModel: the optical axis O = " << O
+                           << " does not point forward (O.A <= 0, A = " << A << ")");
+  if (!(1 + R[0] > 0))
+    vw_throw(ArgumentErr() << "CAHVOREModel: 1 + r0 must be positive (R = " << R << ")");
+}
+
+} // namespace
+
+CAHVOREModel::CAHVOREModel(Vector3 const& c, Vector3 const& a, Vector3 const& h,
+                           Vector3 const& v, Vector3 const& o, Vector3 const& r,
+                           Vector3 const& e, double linearity)
+    : C(c), A(a), H(h), V(v), O(o), R(r), E(e), L(linearity) {
+  CAHVModel const check(C, A, H, V);  // ArgumentErr for a degenerate CAHV part
+  check_cahvore(A, O, R, E, L);
+  O = normalize(O);
+}
+
+CAHVOREModel::CAHVOREModel(CAHVORModel const& m)
+    : CAHVOREModel(m.C, m.A, m.H, m.V, m.O, m.R, Vector3(0, 0, 0), perspective) {}
+
+CAHVOREModel::CAHVOREModel(std::string const& filename) {
+  detail::CmodFile const f(filename, {"C", "A", "H", "V", "O", "R", "E", "T", "P", "Dimensions",
+                                      "Hs", "Hc", "Vs", "Vc", "Theta"});
+  C = f.vector3("C");
+  A = f.vector3("A");
+  H = f.vector3("H");
+  V = f.vector3("V");
+  O = f.vector3("O");
+  R = f.vector3("R");
+  E = f.vector3("E");
+  // The lens type: T = 1 perspective, 2 fisheye (their P, if any, is not used), 3 general
+  // with its linearity in P. Without T, P alone gives the linearity.
+  if (f.has("T")) {
+    double const t = f.scalar("T");
+    if (t == 1) {
+      L = perspective;
+    } else if (t == 2) {
+      L = fisheye;
+    } else if (t == 3) {
+      if (!f.has("P")) f.fail("T", "the general lens type (T = 3) needs its parameter 'P'");
+      L = f.scalar("P");
+    } else {
+      f.fail("T", "the lens type 'T' must be 1 (perspective), 2 (fisheye) or 3 (general)");
+    }
+  } else if (f.has("P")) {
+    L = f.scalar("P");
+  } else {
+    f.fail("", "neither the lens type 'T' nor its linearity 'P' is given");
+  }
+  try {
+    *this = CAHVOREModel(C, A, H, V, O, R, E, L);
+  } catch (ArgumentErr const& e) {
+    vw_throw(ArgumentErr() << filename << ": " << e.what());
+  }
+}
+
+void CAHVOREModel::write_cahvore(std::string const& filename) const {
+  std::ofstream out(filename);
+  if (!out) vw_throw(IOErr() << filename << ": cannot create the camera model file");
+  int const t = L == perspective ? 1 : L == fisheye ? 2 : 3;
+  char const* const names[] = {"", "perspective", "fisheye", "general"};
+  CAHVModel const linear = cahv();
+  out << "# CAHVORE camera model (JPL's text format)\n";
+  out << "Model = CAHVORE = " << names[t] << "\n";
+  detail::write_cmod_vector(out, "C", C);
+  detail::write_cmod_vector(out, "A", A);
+  detail::write_cmod_vector(out, "H", H);
+  detail::write_cmod_vector(out, "V", V);
+  detail::write_cmod_vector(out, "O", O);
+  detail::write_cmod_vector(out, "R", R);
+  detail::write_cmod_vector(out, "E", E);
+  out << "T = " << t << "\n";
+  detail::write_cmod_scalar(out, "P", L);
+  detail::write_cmod_scalar(out, "Hs", linear.hs());
+  detail::write_cmod_scalar(out, "Hc", linear.hc());
+  detail::write_cmod_scalar(out, "Vs", linear.vs());
+  detail::write_cmod_scalar(out, "Vc", linear.vc());
+  out.flush();
+  if (!out) vw_throw(IOErr() << filename << ": write error");
+}
+
+CAHVModel CAHVOREModel::cahv() const { return CAHVModel(C, A, H, V); }
+
+Quat CAHVOREModel::camera_pose(Vector2 const& pix) const { return cahv().camera_pose(pix); }
+
+double CAHVOREModel::pupil_offset(double theta) const {
+  double const s = std::sin(theta);
+  if (s == 0) return 0;
+  double const t2 = theta * theta;
+  return theta_minus_sin(theta) / s * (E[0] + t2 * (E[1] + t2 * E[2]));
+}
+
+Vector2 CAHVOREModel::point_to_pixel(Vector3 const& point) const {
+  Vector3 const p = point - C;
+  double const zeta = dot_prod(p, O);
+  Vector3 const l = p - O * zeta;
+  double const lambda = norm_2(l);
+
+  // Newton on f(theta) (see the header), from the root of the fixed-pupil camera. f' is
+  // about |p| there, so for pupil terms small next to the range the first step is nearly
+  // the whole correction; quadratic convergence makes a step of 1e-12 the last one needed.
+  double theta = std::atan2(lambda, zeta);
+  bool converged = lambda == 0;  // on the axis: theta is 0 or pi exactly
+  for (int iter = 0; iter < 50 && !converged; ++iter) {
+    double const s = std::sin(theta), c = std::cos(theta), t2 = theta * theta;
+    double const e = E[0] + t2 * (E[1] + t2 * E[2]);
+    double const de = theta * (2 * E[1] + 4 * E[2] * t2);
+    double const tms = theta_minus_sin(theta);
+    double const f = zeta * s - lambda * c - tms * e;
+    double const fp = zeta * c + lambda * s - (1 - c) * e - tms * de;
+    if (f == 0) {
+      converged = true;
+      break;
+    }
+    double const step = f / fp;
+    if (!std::isfinite(step)) break;
+    theta -= step;
+    converged = std::abs(step) <= 1e-12 * (1 + theta);
+  }
+  if (!converged || !(theta >= 0 && theta < kPi))
+    vw_throw(PointToPixelErr() << "CAHVORE camera model: the point (" << point[0] << ", "
+                               << point[1] << ", " << point[2]
+                               << ") has no incidence angle (behind the lens, or the "
+                                  "entrance-pupil solve did not converge)");
+  if (std::abs(L) * theta >= kPi / 2)
+    vw_throw(PointToPixelErr() << "CAHVORE camera model: the point (" << point[0] << ", "
+                               << point[1] << ", " << point[2] << ") is " << theta * 180 / kPi
+                               << " degrees off the axis, more than the lens (linearity " << L
+                               << ") images");
+
+  // The virtual perspective point p' (p itself on the axis).
+  Vector3 q = p;
+  double const chi = chi_of_theta(L, theta);
+  if (chi != 0) {
+    double const c2 = chi * chi;
+    double const mu = R[0] + c2 * (R[1] + c2 * R[2]);
+    q = O * (lambda / chi) + l * (1 + mu);
+  }
+  double const depth = dot_prod(q, A);
+  if (!(depth > 0)) detail::throw_point_behind("CAHVORE", point, depth);
+  return Vector2(dot_prod(q, H) / depth, dot_prod(q, V) / depth);
+}
+
+void CAHVOREModel::back_project(Vector2 const& pix, double& theta, Vector3& dir) const {
+  Vector3 const d = detail::cahv_ray(A, H, V, pix[0], pix[1]);
+  double const zeta = dot_prod(d, O);
+  if (!(zeta > 0))
+    vw_throw(PixelToRayErr() << "CAHVORE camera model: pixel " << pix
+                             << " sees no ray in front of the lens (its CAHV ray makes 90 "
+                                "degrees or more with O)");
+  Vector3 const lp = d - O * zeta;
+  double const lpn = norm_2(lp);
+  double const tp = lpn / zeta;
+  if (tp == 0) {  // on the axis
+    theta = 0;
+    dir = d;
+    return;
+  }
+  double const chi = detail::invert_radial(R, tp, "CAHVORE", pix);
+  if (L > 0) {
+    theta = std::atan(L * chi) / L;
+  } else if (L < 0) {
+    double const x = L * chi;
+    if (!(std::abs(x) <= 1))
+      vw_throw(PixelToRayErr() << "CAHVORE camera model: pixel " << pix
+                               << " is beyond the field of the lens (|L chi| = " << std::abs(x)
+                               << " > 1 for the linearity " << L << ")");
+    theta = std::asin(x) / L;
+  } else {
+    theta = chi;
+  }
+  if (!(theta < kPi))
+    vw_throw(PixelToRayErr() << "CAHVORE camera model: pixel " << pix << " would see "
+                             << theta * 180 / kPi << " degrees off the axis (180 at most)");
+  dir = lp * (std::sin(theta) / lpn) + O * std::cos(theta);
+  dir = dir / norm_2(dir);
+}
+
+Vector3 CAHVOREModel::pixel_to_vector(Vector2 const& pix) const {
+  double theta;
+  Vector3 dir;
+  back_project(pix, theta, dir);
+  return dir;
+}
+
+Vector3 CAHVOREModel::camera_center(Vector2 const& pix) const {
+  double theta;
+  Vector3 dir;
+  back_project(pix, theta, dir);
+  return C + O * pupil_offset(theta);
+}
+
+std::ostream& operator<<(std::ostream& os, CAHVOREModel const& m) {
+  return os << "CAHVORE(C = " << m.C << ", A = " << m.A << ", H = " << m.H << ", V = " << m.V
+            << ", O = " << m.O << ", R = " << m.R << ", E = " << m.E << ", L = " << m.L << ")";
+}
+
+CAHVModel linearize_camera(CAHVOREModel const& model, int cols, int rows, double* max_residual) {
+  return detail::fit_cahv(model, model.C, model.A, cols, rows, max_residual, "linearize_camera");
+}
+
+} // namespace vw::camera
