@@ -34,7 +34,7 @@ std::string write_text(std::string const& name, std::string const& text) {
 
 // A camera somewhere in the world and turned, 1024x1024 with focal length `f` px, the
 // principal point near the centre and the optical axis half a degree off A.
-CAHVOREModel camera(double f, Vector3 const& R, Vector3 const& E, double L) {
+CAHVOREModel make_camera(double f, Vector3 const& R, Vector3 const& E, double L) {
   Quat const q = Quat::from_axis_angle(Vector3(-0.2, 0.9, 0.4), 1.1);
   CAHVModel const lin(1.0, Vector2(1 / f, 1 / (1.003 * f)), 512.3, 509.7, Vector3(2.5, -1, 1.2),
                       q.rotate(Vector3(0, 0, 1)), q.rotate(Vector3(1, 0, 0)), q.rotate(Vector3(0, 1, 0)));
@@ -44,7 +44,7 @@ CAHVOREModel camera(double f, Vector3 const& R, Vector3 const& E, double L) {
 
 // The MER-navcam-like CAHVOR of TestCAHVORModel (45 degree field, barrel distortion).
 CAHVORModel navcam_cahvor() {
-  CAHVOREModel const m = camera(1236, Vector3(0, -0.1, 0.02), Vector3(0, 0, 0), 1);
+  CAHVOREModel const m = make_camera(1236, Vector3(0, -0.1, 0.02), Vector3(0, 0, 0), 1);
   return CAHVORModel(m.C, m.A, m.H, m.V, m.O, m.R);
 }
 
@@ -53,9 +53,9 @@ Vector3 const kPupil(0.01, -0.005, 0.001);
 
 // Perspective with a moving pupil; fisheye whose image corners are about 90 degrees off the
 // axis (hs = 724 / (pi / 2)); general (L = 0.4) with a 115 degree diagonal field.
-CAHVOREModel perspective_lens() { return camera(1236, Vector3(0, -0.1, 0.02), kPupil, 1); }
-CAHVOREModel fisheye_lens() { return camera(461, Vector3(0, -0.02, 0.001), kPupil, 0); }
-CAHVOREModel general_lens() { return camera(700, Vector3(0.01, -0.03, 0.002), kPupil, 0.4); }
+CAHVOREModel perspective_lens() { return make_camera(1236, Vector3(0, -0.1, 0.02), kPupil, 1); }
+CAHVOREModel fisheye_lens() { return make_camera(461, Vector3(0, -0.02, 0.001), kPupil, 0); }
+CAHVOREModel general_lens() { return make_camera(700, Vector3(0.01, -0.03, 0.002), kPupil, 0.4); }
 
 // The largest pixel error of the round trip over a grid covering the image (corners
 // included) with points at `range` along each ray.
@@ -165,13 +165,23 @@ TEST(CAHVOREModel, FixedPupilPerspectiveIsCAHVOR) {
 TEST(CAHVOREModel, RoundTripPerspective) {
   CAHVOREModel const cam = perspective_lens();
   EXPECT_GT(corner_angle(cam), 25);
-  for (double range : {0.5, 100.0}) EXPECT_LT(round_trip_error(cam, range), 1e-6) << range;
+  for (double range : {0.5, 100.0}) {
+    double const e = round_trip_error(cam, range);
+    std::cout << cam.type() << " L = " << cam.L << ", range " << range << " m: round trip max error "
+              << e << " px\n";
+    EXPECT_LT(e, 1e-6) << range;
+  }
 }
 
 TEST(CAHVOREModel, RoundTripFisheye) {
   CAHVOREModel const cam = fisheye_lens();
   EXPECT_GT(corner_angle(cam), 85);
-  for (double range : {0.5, 100.0}) EXPECT_LT(round_trip_error(cam, range), 1e-6) << range;
+  for (double range : {0.5, 100.0}) {
+    double const e = round_trip_error(cam, range);
+    std::cout << cam.type() << " L = " << cam.L << ", range " << range << " m: round trip max error "
+              << e << " px\n";
+    EXPECT_LT(e, 1e-6) << range;
+  }
   // The moving pupil matters: the corner rays enter millimetres ahead of the centre's.
   EXPECT_GT(norm_2(cam.camera_center(Vector2(0, 0)) - cam.camera_center(Vector2(512, 510))), 1e-3);
 }
@@ -179,7 +189,12 @@ TEST(CAHVOREModel, RoundTripFisheye) {
 TEST(CAHVOREModel, RoundTripGeneral) {
   CAHVOREModel const cam = general_lens();
   EXPECT_GT(corner_angle(cam), 55);
-  for (double range : {0.5, 100.0}) EXPECT_LT(round_trip_error(cam, range), 1e-6) << range;
+  for (double range : {0.5, 100.0}) {
+    double const e = round_trip_error(cam, range);
+    std::cout << cam.type() << " L = " << cam.L << ", range " << range << " m: round trip max error "
+              << e << " px\n";
+    EXPECT_LT(e, 1e-6) << range;
+  }
 }
 
 TEST(CAHVOREModel, FieldLimits) {
@@ -297,7 +312,7 @@ TEST(CAHVOREModel, Linearize) {
   expect_near(a.V, b.V, 1e-8);
 
   // Only r0 with L = 1 is linear: the fit is exact whatever E (directions only).
-  CAHVOREModel const linear = camera(1236, Vector3(0.05, 0, 0), kPupil, 1);
+  CAHVOREModel const linear = make_camera(1236, Vector3(0.05, 0, 0), kPupil, 1);
   double worst = 1;
   CAHVModel const lin = linearize_camera(linear, 1024, 1024, &worst);
   EXPECT_LT(worst, 1e-6);
