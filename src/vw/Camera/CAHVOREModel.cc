@@ -16,13 +16,14 @@ namespace {
 
 constexpr double kPi = std::numbers::pi;
 
-// theta - sin(theta) without the cancellation near 0 (its series there, to theta^7).
-double theta_minus_sin(double theta) {
+// theta - sin(theta), given sin(theta), without the cancellation near 0 (the series there,
+// to theta^7).
+double theta_minus_sin(double theta, double sin_theta) {
   if (std::abs(theta) < 1e-3) {
     double const t2 = theta * theta;
     return theta * t2 / 6 * (1 - t2 / 20 * (1 - t2 / 42));
   }
-  return theta - std::sin(theta);
+  return theta - sin_theta;
 }
 
 // The virtual perspective distance chi of the incidence angle theta for the linearity L.
@@ -129,7 +130,7 @@ double CAHVOREModel::pupil_offset(double theta) const {
   double const s = std::sin(theta);
   if (s == 0) return 0;
   double const t2 = theta * theta;
-  return theta_minus_sin(theta) / s * (E[0] + t2 * (E[1] + t2 * E[2]));
+  return theta_minus_sin(theta, s) / s * (E[0] + t2 * (E[1] + t2 * E[2]));
 }
 
 Vector2 CAHVOREModel::point_to_pixel(Vector3 const& point) const {
@@ -141,13 +142,16 @@ Vector2 CAHVOREModel::point_to_pixel(Vector3 const& point) const {
   // Newton on f(theta) (see the header), from the root of the fixed-pupil camera. f' is
   // about |p| there, so for pupil terms small next to the range the first step is nearly
   // the whole correction; quadratic convergence makes a step of 1e-12 the last one needed.
+  // At the start sin and cos are lambda / |p| and zeta / |p|: no trigonometry needed.
   double theta = std::atan2(lambda, zeta);
+  double const range = std::hypot(lambda, zeta);
   bool converged = lambda == 0;  // on the axis: theta is 0 or pi exactly
   for (int iter = 0; iter < 50 && !converged; ++iter) {
-    double const s = std::sin(theta), c = std::cos(theta), t2 = theta * theta;
+    double const s = iter == 0 ? lambda / range : std::sin(theta);
+    double const c = iter == 0 ? zeta / range : std::cos(theta), t2 = theta * theta;
     double const e = E[0] + t2 * (E[1] + t2 * E[2]);
     double const de = theta * (2 * E[1] + 4 * E[2] * t2);
-    double const tms = theta_minus_sin(theta);
+    double const tms = theta_minus_sin(theta, s);
     double const f = zeta * s - lambda * c - tms * e;
     double const fp = zeta * c + lambda * s - (1 - c) * e - tms * de;
     if (f == 0) {
