@@ -3,6 +3,8 @@
 // images for perspective, fisheye and general lenses at short and long range, the .cahvore
 // file, errors, and linearize_camera.
 #include <vw/Camera/CAHVOREModel.h>
+#include <vw/Camera/CameraTransform.h>
+#include <vw/Image/ImageView.h>
 
 #include <gtest/gtest.h>
 
@@ -340,4 +342,24 @@ TEST(CAHVOREModel, Linearize) {
   EXPECT_GT(worst, 1);
   EXPECT_LT(worst, 0.5 * naive);
   EXPECT_THROW(linearize_camera(cam, 1, 100), ArgumentErr);
+}
+
+TEST(CAHVOREModel, LinearizeCameraTransform) {
+  // A fixed-pupil CAHVORE resamples exactly as its CAHVOR (barrel distortion, 96x80).
+  CAHVORModel const cahvor(Vector3(), Vector3(0, 0, 1), Vector3(125, 0, 47.5), Vector3(0, 125, 39.5),
+                           normalize(Vector3(0.01, 0, 1)), Vector3(0, -0.25, 0.05));
+  CAHVOREModel const cahvore(cahvor);
+  ImageView<float> image(96, 80);
+  for (int y = 0; y < 80; ++y)
+    for (int x = 0; x < 96; ++x) image(x, y) = float(100 + 60 * std::sin(0.3 * x) * std::cos(0.2 * y));
+  ImageView<float> const a = linearize_camera_transform(image, cahvor);
+  ImageView<float> const b = linearize_camera_transform(image, cahvore);
+  double worst = 0, moved = 0;
+  for (int y = 0; y < 80; ++y)
+    for (int x = 0; x < 96; ++x) {
+      worst = std::max(worst, double(std::abs(a(x, y) - b(x, y))));
+      moved = std::max(moved, double(std::abs(a(x, y) - image(x, y))));
+    }
+  EXPECT_LT(worst, 1e-3);
+  EXPECT_GT(moved, 5);  // the transform did resample
 }
