@@ -2,6 +2,7 @@
 #include <vw/Camera/CAHVModel.h>
 
 #include <vw/Camera/CAHVFile.h>
+#include <vw/Camera/PinholeModel.h>
 #include <vw/Math/Matrix.h>
 
 #include <fstream>
@@ -68,6 +69,17 @@ CAHVModel::CAHVModel(double focal_length, Vector2 const& pixel_size, double prin
   H = hp * (focal_length / pixel_size[0]) + A * principal_point_h;
   V = vp * (focal_length / pixel_size[1]) + A * principal_point_v;
   check_cahv(C, A, H, V, "CAHVModel");
+}
+
+CAHVModel::CAHVModel(PinholeModel const& pinhole) : C(pinhole.camera_center()) {
+  Matrix3x3 const r = pinhole.camera_rotation();
+  Vector3 u, v, w;
+  pinhole.coordinate_frame(u, v, w);
+  Vector2 const f = pinhole.focal_length(), c = pinhole.point_offset();
+  A = r * w;
+  H = r * u * f(0) + A * c(0);
+  V = r * v * f(1) + A * c(1);
+  check_cahv(C, A, H, V, "CAHVModel(PinholeModel)");
 }
 
 CAHVModel::CAHVModel(std::string const& filename) {

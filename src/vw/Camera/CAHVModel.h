@@ -30,6 +30,8 @@
 namespace vw {
 namespace camera {
 
+class PinholeModel;
+
 namespace detail {
 [[noreturn]] void throw_point_behind(char const* model, Vector3 const& point, double depth);
 
@@ -68,6 +70,12 @@ public:
   CAHVModel(double focal_length, Vector2 const& pixel_size, double principal_point_h,
             double principal_point_v, Vector3 const& camera_center, Vector3 const& pointing_vector,
             Vector3 const& horizontal_vector, Vector3 const& vertical_vector);
+
+  /// The CAHV of a pinhole camera's distortion-free part (exact for a PinholeModel without
+  /// lens distortion): A = R w, H = f_u R u + c_u A, V = f_v R v + c_v A, with R the pinhole's
+  /// rotation and u, v, w its frame. For a distorted pinhole, convert linearize_camera(pinhole,
+  /// cols, rows) instead.
+  explicit CAHVModel(PinholeModel const& pinhole);
 
   /// Reads a .cahv file (keys C, A, H, V; see docs/camera-cahv.md). IOErr when it cannot be
   /// read, ArgumentErr naming the file and line for malformed content, or when the file holds

@@ -60,6 +60,20 @@ public:
 
   /// Destination pixel -> source pixel.
   Vector2 reverse(Vector2 const& p) const { return detail::map_pixel(m_dst, m_src, p); }
+  /// reverse() of the n pixels (x0 + i, y): by the models' own map_pixel_row(from, to, x0, y,
+  /// n, sx, sy) when they have one (found by argument-dependent lookup; PinholeModel's runs
+  /// without per-pixel calls), else pixel by pixel.
+  void reverse_row(int32 x0, int32 y, int32 n, double* sx, double* sy) const {
+    if constexpr (requires { map_pixel_row(m_dst, m_src, x0, y, n, sx, sy); }) {
+      map_pixel_row(m_dst, m_src, x0, y, n, sx, sy);
+    } else {
+      for (int32 i = 0; i < n; ++i) {
+        Vector2 const s = reverse(Vector2(double(x0 + i), double(y)));
+        sx[i] = s[0];
+        sy[i] = s[1];
+      }
+    }
+  }
   /// Source pixel -> destination pixel.
   Vector2 forward(Vector2 const& p) const { return detail::map_pixel(m_src, m_dst, p); }
 
@@ -89,7 +103,8 @@ auto camera_transform(V const& image, Src const& src_model, Dst const& dst_model
 
 /// `image` resampled to the distortion-free model that best fits `model` over the image:
 /// camera_transform(image, model, linearize_camera(model, cols, rows), edge, interp). Works
-/// for every model with a linearize_camera overload (PinholeModel, CAHVORModel, CAHVModel).
+/// for every model with a linearize_camera overload: PinholeModel (to the best-fit
+/// distortion-free pinhole), CAHVORModel and CAHVOREModel (to a CAHVModel), CAHVModel.
 template <ImageViewConcept V, class Model, EdgeExtensionMode E, InterpolationMode I>
 auto linearize_camera_transform(V const& image, Model const& model, E edge, I interp) {
   return camera_transform(image, model, linearize_camera(model, image.cols(), image.rows()), edge, interp);

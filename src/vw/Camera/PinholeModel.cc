@@ -1,4 +1,4 @@
-// PinholeModel: construction and validation, the camera file format, linearize_pinhole.
+// PinholeModel: construction and validation, the camera file format, linearize_camera.
 #include <vw/Camera/PinholeModel.h>
 
 #include <vw/Core/Exception.h>
@@ -399,10 +399,10 @@ void map_pixel_row(PinholeModel const& from, PinholeModel const& to, std::int32_
 
 // ---- Linearization ----------------------------------------------------------------------
 
-PinholeModel linearize_pinhole(PinholeModel const& model, int cols, int rows,
+PinholeModel linearize_camera(PinholeModel const& model, int cols, int rows,
                                double* max_residual) {
   if (cols < 2 || rows < 2)
-    vw_throw(ArgumentErr() << "linearize_pinhole: the image must be at least 2x2, given "
+    vw_throw(ArgumentErr() << "linearize_camera: the image must be at least 2x2, given "
                            << cols << "x" << rows);
   // A grid of up to 41 x 41 pixels from corner to corner. For each pixel p the normalized
   // undistorted coordinate n of its ray; the fit p = f n + c is two independent linear
@@ -422,7 +422,7 @@ PinholeModel linearize_pinhole(PinholeModel const& model, int cols, int rows,
       }
     }
   if (pix.size() < 4)
-    vw_throw(PixelToRayErr() << "linearize_pinhole: only " << pix.size()
+    vw_throw(PixelToRayErr() << "linearize_camera: only " << pix.size()
                              << " grid pixels could be undistorted");
 
   Vector2 f, c;
@@ -439,7 +439,7 @@ PinholeModel linearize_pinhole(PinholeModel const& model, int cols, int rows,
       snp += (norm[k](axis) - mn) * (pix[k](axis) - mp);
     }
     if (!(snn > 0))
-      vw_throw(ArgumentErr() << "linearize_pinhole: the grid's rays do not span the image");
+      vw_throw(ArgumentErr() << "linearize_camera: the grid's rays do not span the image");
     f(axis) = snp / snn;
     c(axis) = mp - f(axis) * mn;
   }

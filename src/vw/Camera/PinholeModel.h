@@ -10,7 +10,7 @@
 //   Vector2 pix = cam.point_to_pixel(Vector3(0.1, -0.2, 2));
 //   Vector3 dir = cam.pixel_to_vector(pix);          // unit, world frame
 //   cam.write_file("left.pinhole");                   // text, see docs/camera-pinhole.md
-//   PinholeModel ideal = linearize_pinhole(cam, 640, 480, &max_residual_px);
+//   PinholeModel ideal = linearize_camera(cam, 640, 480, &max_residual_px);
 //
 // Geometry. R (camera_rotation) turns camera coordinates into world ones; u, v, w (the
 // coordinate frame, in camera coordinates, orthonormal) are the camera axes along image +u
@@ -179,7 +179,7 @@ void map_pixel_row(PinholeModel const& from, PinholeModel const& to, std::int32_
 /// on those pixels. The largest distance in pixels between a grid pixel and its refit goes
 /// to *max_residual when given. ArgumentErr for an image smaller than 2x2; PixelToRayErr
 /// when too few grid pixels can be undistorted.
-PinholeModel linearize_pinhole(PinholeModel const& model, int cols, int rows,
+PinholeModel linearize_camera(PinholeModel const& model, int cols, int rows,
                                double* max_residual = nullptr);
 
 } // namespace camera

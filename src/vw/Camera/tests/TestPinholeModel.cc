@@ -1,6 +1,7 @@
 // Tests of vw/Camera/PinholeModel.h: hand-derived projections for poses and coordinate
 // frames, round trips over the whole image for every distortion, validation, camera files
-// (round trip and malformed content) and linearize_pinhole.
+// (round trip and malformed content) and linearize_camera.
+#include <vw/Camera/CAHVModel.h>
 #include <vw/Camera/PinholeModel.h>
 
 #include <gtest/gtest.h>
@@ -291,16 +292,39 @@ TEST_F(PinholeFiles, MalformedFilesNameTheFileAndLine) {
   EXPECT_THROW(PinholeModel(m_dir.string()), IOErr);  // a directory
 }
 
+TEST(PinholeModel, ConvertsExactlyToCAHV) {
+  // A non-default frame (image +u along camera -y) and a pose: the CAHV must image every
+  // point where the distortion-free pinhole does.
+  PinholeModel const cam(Vector3(10, -4, 2.5), some_rotation(), 535.9, 530.2, 342.3, 235.6,
+                         Vector3(0, -1, 0), Vector3(1, 0, 0), Vector3(0, 0, 1));
+  CAHVModel const cahv(cam);
+  EXPECT_NEAR(cahv.hc(), 342.3, 1e-9);
+  EXPECT_NEAR(cahv.vs(), 530.2, 1e-9);
+  for (double x = 0; x <= 640; x += 80)
+    for (double y = 0; y <= 480; y += 60) {
+      Vector3 const p = cam.camera_center() + cam.pixel_to_vector(Vector2(x, y)) * 7.5;
+      Vector2 const q = cahv.point_to_pixel(p);
+      EXPECT_NEAR(q(0), x, 1e-9);
+      EXPECT_NEAR(q(1), y, 1e-9);
+    }
+  // A distorted pinhole converts through its linearization.
+  PinholeModel const lin = linearize_camera(posed_camera(left_camera_tsai()), 640, 480);
+  CAHVModel const from_lin(lin);
+  Vector2 const q = from_lin.point_to_pixel(lin.camera_center() + lin.pixel_to_vector(Vector2(100, 50)));
+  EXPECT_NEAR(q(0), 100, 1e-9);
+  EXPECT_NEAR(q(1), 50, 1e-9);
+}
+
 TEST(LinearizePinhole, UndistortedModelIsItsOwnFit) {
   PinholeModel const cam = posed_camera(NullLensDistortion());
   double residual = -1;
-  PinholeModel const lin = linearize_pinhole(cam, 640, 480, &residual);
+  PinholeModel const lin = linearize_camera(cam, 640, 480, &residual);
   EXPECT_LT(residual, 1e-9);
   EXPECT_NEAR(lin.focal_length()(0), cam.focal_length()(0), 1e-9);
   EXPECT_NEAR(lin.focal_length()(1), cam.focal_length()(1), 1e-9);
   EXPECT_NEAR(lin.point_offset()(0), cam.point_offset()(0), 1e-9);
   EXPECT_NEAR(lin.point_offset()(1), cam.point_offset()(1), 1e-9);
-  EXPECT_THROW(linearize_pinhole(cam, 1, 480), ArgumentErr);
+  EXPECT_THROW(linearize_camera(cam, 1, 480), ArgumentErr);
 }
 
 TEST(LinearizePinhole, PrincipalPointShiftIsFittedExactly) {
@@ -308,7 +332,7 @@ TEST(LinearizePinhole, PrincipalPointShiftIsFittedExactly) {
   PinholeModel const cam =
       posed_camera(BrownConradyDistortion(vec({0.05, -0.02, 0, 0, 0, 0, 0, 0})), 0.01);
   double residual = -1;
-  PinholeModel const lin = linearize_pinhole(cam, 640, 480, &residual);
+  PinholeModel const lin = linearize_camera(cam, 640, 480, &residual);
   EXPECT_LT(residual, 1e-9);
   EXPECT_NEAR(lin.point_offset()(0), 342.3 + 5, 1e-9);
   EXPECT_NEAR(lin.point_offset()(1), 235.6 - 2, 1e-9);
@@ -319,7 +343,7 @@ TEST(LinearizePinhole, PrincipalPointShiftIsFittedExactly) {
 TEST(LinearizePinhole, RealCalibrationResidualIsReportedAndMeasured) {
   PinholeModel const cam = posed_camera(left_camera_tsai());
   double residual = -1;
-  PinholeModel const lin = linearize_pinhole(cam, 640, 480, &residual);
+  PinholeModel const lin = linearize_camera(cam, 640, 480, &residual);
   EXPECT_EQ(lin.lens_distortion().name(), "Null");
   EXPECT_EQ(lin.camera_center(), cam.camera_center());
   EXPECT_EQ(lin.camera_rotation(), cam.camera_rotation());
@@ -339,7 +363,7 @@ TEST(LinearizePinhole, RealCalibrationResidualIsReportedAndMeasured) {
     }
   EXPECT_GT(residual, 1.0);  // this lens is far from a pinhole
   EXPECT_NEAR(measured, residual, 0.02 * residual);
-  std::cout << "linearize_pinhole residual for left_intrinsics.yml: " << residual << " px, f = "
+  std::cout << "linearize_camera residual for left_intrinsics.yml: " << residual << " px, f = "
             << lin.focal_length() << ", c = " << lin.point_offset() << "\n";
 }
 
