@@ -9,6 +9,7 @@
 #include <fstream>
 #include <limits>
 #include <sstream>
+#include <type_traits>
 #include <vector>
 
 namespace vw::camera {
@@ -372,29 +373,35 @@ void map_pixel_row(PinholeModel const& from, PinholeModel const& to, std::int32_
   double const fu = to.m_focal(0), fv = to.m_focal(1), cu = to.m_offset(0), cv = to.m_offset(1);
   TsaiLensDistortion::Coefficients const k =
       to.m_kind == Kind::Tsai ? to.m_tsai : TsaiLensDistortion::Coefficients{};
-  for (std::int32_t i = 0; i < n; ++i) {
-    double const di = double(i);
-    double qx = q0(0) + di * dq(0), qy = q0(1) + di * dq(1), qz = q0(2) + di * dq(2);
-    if (!concentric) {
-      double const dx = d0(0) + di * dd(0), dy = d0(1) + di * dd(1), dz = d0(2) + di * dd(2);
-      double const inv_len = 1 / std::sqrt(dx * dx + dy * dy + dz * dz);
-      qx = qx * inv_len + q_offset(0);
-      qy = qy * inv_len + q_offset(1);
-      qz = qz * inv_len + q_offset(2);
+  // One loop per case, each without branches, so that it vectorizes.
+  auto run = [&](auto concentric_tag, double* __restrict out_x, double* __restrict out_y) {
+    constexpr bool kConcentric = decltype(concentric_tag)::value;
+    for (std::int32_t i = 0; i < n; ++i) {
+      double const di = double(i);
+      double qx = q0(0) + di * dq(0), qy = q0(1) + di * dq(1), qz = q0(2) + di * dq(2);
+      if constexpr (!kConcentric) {
+        double const dx = d0(0) + di * dd(0), dy = d0(1) + di * dd(1), dz = d0(2) + di * dd(2);
+        double const inv_len = 1 / std::sqrt(dx * dx + dy * dy + dz * dz);
+        qx = qx * inv_len + q_offset(0);
+        qy = qy * inv_len + q_offset(1);
+        qz = qz * inv_len + q_offset(2);
+      }
+      double const inv_z = 1 / qz;
+      double const x = qx * inv_z, y_n = qy * inv_z;
+      // Tsai (all-zero coefficients for no distortion: the same arithmetic, exact identity).
+      double const r2 = x * x + y_n * y_n;
+      double const radial = 1 + r2 * (k.k1 + r2 * (k.k2 + r2 * k.k3));
+      double const slope = radial + 2 * r2 * (k.k1 + r2 * (2 * k.k2 + 3 * k.k3 * r2));
+      double const xy2 = 2 * x * y_n;
+      double const xd = x * radial + k.p1 * xy2 + k.p2 * (r2 + 2 * x * x);
+      double const yd = y_n * radial + k.p1 * (r2 + 2 * y_n * y_n) + k.p2 * xy2;
+      bool const ok = (qz > 0) & (radial > 0) & (slope > 0);
+      out_x[i] = ok ? fu * xd + cu : nan;
+      out_y[i] = ok ? fv * yd + cv : nan;
     }
-    double const inv_z = 1 / qz;
-    double const x = qx * inv_z, y_n = qy * inv_z;
-    // Tsai (all-zero coefficients for no distortion: the same arithmetic, exact identity).
-    double const r2 = x * x + y_n * y_n;
-    double const radial = 1 + r2 * (k.k1 + r2 * (k.k2 + r2 * k.k3));
-    double const slope = radial + 2 * r2 * (k.k1 + r2 * (2 * k.k2 + 3 * k.k3 * r2));
-    double const xy2 = 2 * x * y_n;
-    double const xd = x * radial + k.p1 * xy2 + k.p2 * (r2 + 2 * x * x);
-    double const yd = y_n * radial + k.p1 * (r2 + 2 * y_n * y_n) + k.p2 * xy2;
-    bool const ok = qz > 0 && radial > 0 && slope > 0;
-    sx[i] = ok ? fu * xd + cu : nan;
-    sy[i] = ok ? fv * yd + cv : nan;
-  }
+  };
+  if (concentric) run(std::true_type(), sx, sy);
+  else run(std::false_type(), sx, sy);
 }
 
 // ---- Linearization ----------------------------------------------------------------------

@@ -32,6 +32,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <vector>
 #include <limits>
 
 namespace vw {
@@ -64,11 +65,22 @@ template <class ImplT> struct TransformBase {
     BBox2 b;
     if (out.empty()) return b;
     int32 const x0 = out.min().x(), y0 = out.min().y(), x1 = out.max().x() - 1, y1 = out.max().y() - 1;
+    auto grow = [&b](double x, double y) {
+      if (std::isfinite(x) && std::isfinite(y)) b.grow(Vector2(x, y));
+    };
     auto add = [&](int32 x, int32 y) {
       Vector2 const s = impl().reverse(Vector2(double(x), double(y)));
-      if (std::isfinite(s[0]) && std::isfinite(s[1])) b.grow(s);
+      grow(s[0], s[1]);
     };
-    for (int32 x = x0; x <= x1; ++x) { add(x, y0); add(x, y1); }
+    // The top and bottom rows through reverse_row, which functors may compute fast.
+    thread_local std::vector<double> sx_row, sy_row;
+    std::size_t const w = std::size_t(x1 - x0 + 1);
+    sx_row.resize(w);
+    sy_row.resize(w);
+    for (int32 y : {y0, y1}) {
+      impl().reverse_row(x0, y, int32(w), sx_row.data(), sy_row.data());
+      for (std::size_t i = 0; i < w; ++i) grow(sx_row[i], sy_row[i]);
+    }
     for (int32 y = y0; y <= y1; ++y) { add(x0, y); add(x1, y); }
     int32 const sx = std::max<int32>(1, (x1 - x0) / 16), sy = std::max<int32>(1, (y1 - y0) / 16);
     for (int32 y = y0; y <= y1; y += sy)
