@@ -1,6 +1,7 @@
 // The demo that `scripts/setup.sh demo` runs: a tour of what the library does so far, with
-// timings. It grows with every module (filters and transforms come next). Its one optional
-// argument is the folder of real images (default: the one scripts/setup.sh fills).
+// timings. It grows with every module. Its one optional argument is the folder of real
+// images (default: the one scripts/setup.sh fills).
+#include <vw/Camera.h>
 #include <vw/Core.h>
 #include <vw/FileIO.h>
 #include <vw/Image.h>
@@ -208,6 +209,82 @@ void demo_files(std::string const& data_dir) {
                << copy_ms << " ms\n";
 }
 
+// The chessboard photograph of opencv-doc with the calibration its package ships
+// (examples/data/left_intrinsics.yml, 640x480): the lens distortion removed by resampling to
+// the best-fit distortion-free camera; then a Bayer mosaic of a colour photo demosaiced, and
+// the exposure data of a camera JPEG.
+void demo_camera(std::string const& data_dir) {
+  using namespace vw::camera;
+  std::string const board = data_dir + "/opencv/left01.jpg";
+  if (!std::filesystem::exists(board)) {
+    vw::vw_out() << "Camera: skipped, no photograph at " << board << " (scripts/setup.sh fetches it)\n";
+    return;
+  }
+  vw::Vector<double> k(5);
+  double const coefficients[5] = {-0.26637260909660682, -0.038588898922304653, 0.0017831947042852964,
+                                  -0.00028122100441115472, 0.23839153080878486};
+  for (int i = 0; i < 5; ++i) k(i) = coefficients[i];
+  vw::Matrix3x3 identity;
+  identity.set_identity();
+  PinholeModel const lens(vw::Vector3(), identity, 535.91573396163199, 535.91573396163199,
+                          342.28315473308373, 235.57082909788173, vw::Vector3(1, 0, 0),
+                          vw::Vector3(0, 1, 0), vw::Vector3(0, 0, 1), TsaiLensDistortion(k));
+  vw::ImageView<vw::PixelGray<float>> photo;
+  vw::read_image(photo, board);
+  auto start = Clock::now();
+  double residual = 0;
+  PinholeModel const ideal = linearize_camera(lens, photo.cols(), photo.rows(), &residual);
+  vw::ImageView<vw::PixelGray<float>> undistorted =
+      camera_transform(photo, lens, ideal, vw::ConstantEdgeExtension(), vw::BicubicInterpolation());
+  double const undistort_ms = ms_since(start);
+  vw::write_image("vw_demo_undistorted.png", vw::channel_cast_rescale<vw::uint8>(vw::clamp(undistorted, 0.0f, 1.0f)));
+  CAHVModel const cahv(ideal);
+  vw::vw_out() << "Camera: " << board << " (" << photo.cols() << "x" << photo.rows() << ") undistorted in "
+               << std::fixed << std::setprecision(1) << undistort_ms << " ms into vw_demo_undistorted.png\n"
+               << "  best-fit distortion-free camera: f = " << ideal.focal_length()(0) << " px (lens "
+               << lens.focal_length()(0) << "), centre (" << ideal.point_offset()(0) << ", "
+               << ideal.point_offset()(1) << "), largest fit residual " << residual << " px\n"
+               << "  as a CAHV model: hs = " << cahv.hs() << ", hc = " << cahv.hc() << "\n";
+
+  std::string const colour = data_dir + "/opencv/fruits.jpg";
+  if (std::filesystem::exists(colour)) {
+    vw::ImageView<vw::PixelRGB<vw::uint8>> rgb;
+    vw::read_image(rgb, colour);
+    vw::ImageView<vw::uint8> mosaic(rgb.cols(), rgb.rows());  // RGGB: what a raw sensor records
+    for (vw::int32 y = 0; y < rgb.rows(); ++y)
+      for (vw::int32 x = 0; x < rgb.cols(); ++x)
+        mosaic(x, y) = rgb(x, y)[(y % 2) + (x % 2)];
+    start = Clock::now();
+    vw::ImageView<vw::PixelRGB<vw::uint8>> demosaiced = inverse_bayer_filter(mosaic, BayerPattern::RGGB);
+    double const bayer_ms = ms_since(start);
+    double squared = 0;
+    for (vw::int32 y = 0; y < rgb.rows(); ++y)
+      for (vw::int32 x = 0; x < rgb.cols(); ++x)
+        for (int c = 0; c < 3; ++c) {
+          double const d = double(demosaiced(x, y)[c]) - double(rgb(x, y)[c]);
+          squared += d * d;
+        }
+    double const psnr = 10 * std::log10(255.0 * 255.0 / (squared / (3.0 * rgb.cols() * rgb.rows())));
+    vw::vw_out() << "  " << colour << " mosaiced (RGGB) and demosaiced in " << std::fixed << std::setprecision(1)
+                 << bayer_ms << " ms: PSNR " << psnr << " dB against the original\n";
+  }
+
+  std::string const camera_jpeg = data_dir + "/opencv/board.jpg";
+  ExifView exif;
+  if (std::filesystem::exists(camera_jpeg) && exif.load_exif(camera_jpeg)) {
+    vw::vw_out() << "  EXIF of " << camera_jpeg << ": " << exif.get_make() << " " << exif.get_model();
+    try {
+      vw::vw_out() << std::fixed << ", f/" << std::setprecision(1) << exif.get_f_number() << ", 1/"
+                   << std::setprecision(0) << 1 / exif.get_exposure_time() << " s, ISO "
+                   << exif.get_iso() << ", APEX brightness " << std::setprecision(2)
+                   << exif.get_brightness_value();
+    } catch (vw::NotFoundErr const& e) {
+      vw::vw_out() << " (" << e.what() << ")";
+    }
+    vw::vw_out() << "\n";
+  }
+}
+
 } // namespace
 
 int main(int argc, char** argv) {
@@ -218,7 +295,9 @@ int main(int argc, char** argv) {
     demo_parallel();
     demo_cache();
     demo_images();
-    demo_files(argc > 1 ? argv[1] : VW_EXAMPLE_DATA_DIR);
+    std::string const data_dir = argc > 1 ? argv[1] : VW_EXAMPLE_DATA_DIR;
+    demo_files(data_dir);
+    demo_camera(data_dir);
     vw::vw_out() << "Done in " << std::fixed << std::setprecision(1) << ms_since(start)
                  << " ms\n";
   } catch (vw::Exception const& e) {
