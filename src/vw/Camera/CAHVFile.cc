@@ -126,6 +126,25 @@ void write_cmod_vector(std::ostream& os, char const* key, Vector3 const& v) {
   os << '\n';
 }
 
+void write_cmod_file(std::string const& filename, char const* model, char const* kind,
+                     CAHVModel const& linear, std::function<void(std::ostream&)> const& extra) {
+  std::ofstream out(filename);
+  if (!out) vw_throw(IOErr() << filename << ": cannot create the camera model file");
+  out << "# " << model << " camera model (JPL's text format)\n";
+  out << "Model = " << model << " = " << kind << "\n";
+  write_cmod_vector(out, "C", linear.C);
+  write_cmod_vector(out, "A", linear.A);
+  write_cmod_vector(out, "H", linear.H);
+  write_cmod_vector(out, "V", linear.V);
+  if (extra) extra(out);
+  write_cmod_scalar(out, "Hs", linear.hs());
+  write_cmod_scalar(out, "Hc", linear.hc());
+  write_cmod_scalar(out, "Vs", linear.vs());
+  write_cmod_scalar(out, "Vc", linear.vc());
+  out.flush();
+  if (!out) vw_throw(IOErr() << filename << ": write error");
+}
+
 void write_cmod_scalar(std::ostream& os, char const* key, double x) {
   os << key << " = ";
   write_number(os, x);

@@ -16,7 +16,10 @@
 #ifndef VW_CAMERA_CAHVFILE_H
 #define VW_CAMERA_CAHVFILE_H
 
+#include <vw/Camera/CAHVModel.h>
 #include <vw/Math/Vector.h>
+
+#include <functional>
 
 #include <map>
 #include <ostream>
@@ -58,6 +61,12 @@ private:
 void write_cmod_vector(std::ostream& os, char const* key, Vector3 const& v);
 /// Writes "key = x" with round-trip precision.
 void write_cmod_scalar(std::ostream& os, char const* key, double x);
+
+/// Writes a whole camera model file: a comment naming `model`, "Model = <model> = <kind>",
+/// the CAHV vectors of `linear`, what `extra` writes (the O, R, E ... lines), then the
+/// derived Hs Hc Vs Vc of `linear`. IOErr naming the file when it cannot be written.
+void write_cmod_file(std::string const& filename, char const* model, char const* kind,
+                     CAHVModel const& linear, std::function<void(std::ostream&)> const& extra = {});
 
 /// Throws the PointToPixelErr / PixelToRayErr of the CAHV family (kept out of line so that
 /// the inline projections stay small).

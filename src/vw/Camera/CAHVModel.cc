@@ -5,7 +5,6 @@
 #include <vw/Camera/PinholeModel.h>
 #include <vw/Math/Matrix.h>
 
-#include <fstream>
 #include <ostream>
 
 namespace vw::camera {
@@ -101,20 +100,7 @@ CAHVModel::CAHVModel(std::string const& filename) {
 }
 
 void CAHVModel::write_cahv(std::string const& filename) const {
-  std::ofstream out(filename);
-  if (!out) vw_throw(IOErr() << filename << ": cannot create the camera model file");
-  out << "# CAHV camera model (JPL's text format)\n";
-  out << "Model = CAHV = perspective, linear\n";
-  detail::write_cmod_vector(out, "C", C);
-  detail::write_cmod_vector(out, "A", A);
-  detail::write_cmod_vector(out, "H", H);
-  detail::write_cmod_vector(out, "V", V);
-  detail::write_cmod_scalar(out, "Hs", hs());
-  detail::write_cmod_scalar(out, "Hc", hc());
-  detail::write_cmod_scalar(out, "Vs", vs());
-  detail::write_cmod_scalar(out, "Vc", vc());
-  out.flush();
-  if (!out) vw_throw(IOErr() << filename << ": write error");
+  detail::write_cmod_file(filename, "CAHV", "perspective, linear", *this);
 }
 
 double CAHVModel::hc() const { return derive_axis(A, H).center; }

@@ -7,7 +7,6 @@
 #include <vw/Camera/CAHVRadial.h>
 
 #include <cmath>
-#include <fstream>
 #include <numbers>
 #include <ostream>
 
@@ -98,28 +97,15 @@ CAHVOREModel::CAHVOREModel(std::string const& filename) {
 }
 
 void CAHVOREModel::write_cahvore(std::string const& filename) const {
-  std::ofstream out(filename);
-  if (!out) vw_throw(IOErr() << filename << ": cannot create the camera model file");
   int const t = L == perspective ? 1 : L == fisheye ? 2 : 3;
   char const* const names[] = {"", "perspective", "fisheye", "general"};
-  CAHVModel const linear = cahv();
-  out << "# CAHVORE camera model (JPL's text format)\n";
-  out << "Model = CAHVORE = " << names[t] << "\n";
-  detail::write_cmod_vector(out, "C", C);
-  detail::write_cmod_vector(out, "A", A);
-  detail::write_cmod_vector(out, "H", H);
-  detail::write_cmod_vector(out, "V", V);
-  detail::write_cmod_vector(out, "O", O);
-  detail::write_cmod_vector(out, "R", R);
-  detail::write_cmod_vector(out, "E", E);
-  out << "T = " << t << "\n";
-  detail::write_cmod_scalar(out, "P", L);
-  detail::write_cmod_scalar(out, "Hs", linear.hs());
-  detail::write_cmod_scalar(out, "Hc", linear.hc());
-  detail::write_cmod_scalar(out, "Vs", linear.vs());
-  detail::write_cmod_scalar(out, "Vc", linear.vc());
-  out.flush();
-  if (!out) vw_throw(IOErr() << filename << ": write error");
+  detail::write_cmod_file(filename, "CAHVORE", names[t], cahv(), [&](std::ostream& out) {
+    detail::write_cmod_vector(out, "O", O);
+    detail::write_cmod_vector(out, "R", R);
+    detail::write_cmod_vector(out, "E", E);
+    out << "T = " << t << "\n";
+    detail::write_cmod_scalar(out, "P", L);
+  });
 }
 
 CAHVModel CAHVOREModel::cahv() const { return CAHVModel(C, A, H, V); }

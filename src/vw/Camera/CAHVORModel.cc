@@ -7,7 +7,6 @@
 #include <vw/Camera/CAHVRadial.h>
 
 #include <cmath>
-#include <fstream>
 #include <ostream>
 
 namespace vw::camera {
@@ -57,23 +56,10 @@ CAHVORModel::CAHVORModel(std::string const& filename) {
 }
 
 void CAHVORModel::write_cahvor(std::string const& filename) const {
-  std::ofstream out(filename);
-  if (!out) vw_throw(IOErr() << filename << ": cannot create the camera model file");
-  CAHVModel const linear = cahv();
-  out << "# CAHVOR camera model (JPL's text format)\n";
-  out << "Model = CAHVOR = perspective, distortion\n";
-  detail::write_cmod_vector(out, "C", C);
-  detail::write_cmod_vector(out, "A", A);
-  detail::write_cmod_vector(out, "H", H);
-  detail::write_cmod_vector(out, "V", V);
-  detail::write_cmod_vector(out, "O", O);
-  detail::write_cmod_vector(out, "R", R);
-  detail::write_cmod_scalar(out, "Hs", linear.hs());
-  detail::write_cmod_scalar(out, "Hc", linear.hc());
-  detail::write_cmod_scalar(out, "Vs", linear.vs());
-  detail::write_cmod_scalar(out, "Vc", linear.vc());
-  out.flush();
-  if (!out) vw_throw(IOErr() << filename << ": write error");
+  detail::write_cmod_file(filename, "CAHVOR", "perspective, distortion", cahv(), [&](std::ostream& out) {
+    detail::write_cmod_vector(out, "O", O);
+    detail::write_cmod_vector(out, "R", R);
+  });
 }
 
 CAHVModel CAHVORModel::cahv() const { return CAHVModel(C, A, H, V); }

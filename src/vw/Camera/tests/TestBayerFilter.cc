@@ -6,6 +6,7 @@
 #include <vw/Image/Manipulation.h>
 #include <vw/Image/Rasterize.h>
 
+#include "CameraTestSupport.h"
 #include "BayerTestUtils.h"
 
 #include <gtest/gtest.h>
@@ -24,8 +25,6 @@ namespace {
 constexpr BayerPattern kPatterns[] = {BayerPattern::RGGB, BayerPattern::BGGR, BayerPattern::GRBG,
                                       BayerPattern::GBRG};
 
-std::string photo(char const* name) { return std::string(VW_TEST_DATA_DIR) + "/opencv/" + name; }
-
 template <class T> ImageView<PixelRGB<T>> demosaic(ImageView<T> const& m, BayerPattern p) {
   ImageView<PixelRGB<T>> out = inverse_bayer_filter(m, p);
   return out;
@@ -36,10 +35,10 @@ template <class V> concept CanDemosaic = requires(V const& v) { inverse_bayer_fi
 } // namespace
 
 TEST(BayerFilter, BeatsBilinearOnPhotographs) {
-  if (!std::filesystem::exists(photo("fruits.jpg"))) GTEST_SKIP() << "no " << photo("fruits.jpg");
+  if (!std::filesystem::exists(data_file("fruits.jpg"))) GTEST_SKIP() << "no " << data_file("fruits.jpg");
   for (char const* name : {"fruits.jpg", "baboon.jpg", "building.jpg"}) {
     ImageView<PixelRGB<uint8_t>> full;
-    read_image(full, photo(name));
+    read_image(full, data_file(name));
     ImageView<PixelRGB<uint8_t>> rgb = crop(full, 0, 0, std::min(full.cols(), 320), std::min(full.rows(), 240));
     for (BayerPattern p : kPatterns) {
       ImageView<uint8_t> m = mosaic(rgb, p);

@@ -6,6 +6,7 @@
 // checked below on flat colours, where only the right one gives the colour back.
 #include <vw/Camera/BayerFilter.h>
 
+#include "CameraTestSupport.h"
 #include "BayerTestUtils.h"
 
 #include <gtest/gtest.h>
@@ -52,8 +53,6 @@ ImageView<PixelRGB<uint8_t>> from_bgr(cv::Mat const& bgr) {
   return out;
 }
 
-std::string photo(char const* name) { return std::string(VW_TEST_DATA_DIR) + "/opencv/" + name; }
-
 } // namespace
 
 TEST(BayerFilterOpenCV, PatternNamesMapAsDocumented) {
@@ -72,10 +71,10 @@ TEST(BayerFilterOpenCV, PatternNamesMapAsDocumented) {
 }
 
 TEST(BayerFilterOpenCV, BeatsOpenCVBilinearOnPhotographs) {
-  if (!std::filesystem::exists(photo("fruits.jpg"))) GTEST_SKIP() << "no " << photo("fruits.jpg");
+  if (!std::filesystem::exists(data_file("fruits.jpg"))) GTEST_SKIP() << "no " << data_file("fruits.jpg");
   for (char const* name : {"fruits.jpg", "baboon.jpg", "building.jpg", "lena.jpg"}) {
-    if (!std::filesystem::exists(photo(name))) continue;
-    cv::Mat bgr = cv::imread(photo(name), cv::IMREAD_COLOR);
+    if (!std::filesystem::exists(data_file(name))) continue;
+    cv::Mat bgr = cv::imread(data_file(name), cv::IMREAD_COLOR);
     ASSERT_FALSE(bgr.empty()) << name;
     bgr = bgr(cv::Rect(0, 0, std::min(bgr.cols, 256), std::min(bgr.rows, 192))).clone();
     ImageView<PixelRGB<uint8_t>> const rgb = from_bgr(bgr);

@@ -4,6 +4,7 @@
 #include <vw/Camera/Exif.h>
 #include <vw/Core/Exception.h>
 
+#include "CameraTestSupport.h"
 #include "ExifTestBlocks.h"
 
 #include <gtest/gtest.h>
@@ -305,8 +306,6 @@ constexpr Known kKnown[] = {
     {"text_motion.jpg", "Canon", "Canon PowerShot SX210 IS", 5.6, 0.05, 80, 43.883, "2012:08:17 23:45:43"},
 };
 
-std::string opencv_file(char const* name) { return std::string(VW_TEST_DATA_DIR) + "/opencv/" + name; }
-
 /// exiftool's JSON for some files (one run: exiftool starts slowly), per SourceFile as key ->
 /// raw value text (numbers unquoted, strings without their quotes); empty when exiftool is
 /// not installed.
@@ -350,11 +349,11 @@ std::map<std::string, std::map<std::string, std::string>> exiftool_json(std::vec
 } // namespace
 
 TEST(Exif, RealCameraJpegsMatchExiftoolsValues) {
-  if (!std::filesystem::exists(opencv_file("board.jpg"))) GTEST_SKIP() << "no " << opencv_file("board.jpg");
+  if (!std::filesystem::exists(data_file("board.jpg"))) GTEST_SKIP() << "no " << data_file("board.jpg");
   for (Known const& k : kKnown) {
     SCOPED_TRACE(k.file);
     ExifView v;
-    ASSERT_TRUE(v.load_exif(opencv_file(k.file)));
+    ASSERT_TRUE(v.load_exif(data_file(k.file)));
     EXPECT_TRUE(v.data().warnings().empty()) << v.data().warnings().front();
     EXPECT_EQ(v.get_make(), k.make);
     EXPECT_EQ(v.get_model(), k.model);
@@ -369,27 +368,27 @@ TEST(Exif, RealCameraJpegsMatchExiftoolsValues) {
     EXPECT_NEAR(v.get_brightness_value(), av + tv - std::log2(k.iso / 3.125), 1e-12);
   }
   // An iPhone 6 frame: Av 2.275, Tv 10.81, Sv 3.356 -> Bv 9.73 (the camera metered 9.996).
-  ExifView leuven(opencv_file("leuvenA.jpg"));
+  ExifView leuven(data_file("leuvenA.jpg"));
   EXPECT_NEAR(leuven.get_brightness_value(), 9.73, 0.01);
   // aloeL.jpg has an EXIF segment but no exposure tags.
   ExifView aloe;
-  EXPECT_TRUE(aloe.load_exif(opencv_file("aloeL.jpg")));
+  EXPECT_TRUE(aloe.load_exif(data_file("aloeL.jpg")));
   EXPECT_THROW(aloe.get_f_number(), NotFoundErr);
   // Not every opencv-doc JPEG has EXIF.
-  EXPECT_FALSE(aloe.load_exif(opencv_file("fruits.jpg")));
+  EXPECT_FALSE(aloe.load_exif(data_file("fruits.jpg")));
 }
 
 TEST(Exif, RealCameraJpegsAgreeWithExiftoolRunNow) {
-  if (!std::filesystem::exists(opencv_file("board.jpg"))) GTEST_SKIP() << "no " << opencv_file("board.jpg");
+  if (!std::filesystem::exists(data_file("board.jpg"))) GTEST_SKIP() << "no " << data_file("board.jpg");
   std::vector<std::string> files;
-  for (Known const& k : kKnown) files.push_back(opencv_file(k.file));
+  for (Known const& k : kKnown) files.push_back(data_file(k.file));
   auto const all = exiftool_json(files);
   if (all.empty()) GTEST_SKIP() << "exiftool is not installed";
   for (Known const& k : kKnown) {
     SCOPED_TRACE(k.file);
-    ASSERT_EQ(all.count(opencv_file(k.file)), 1u);
-    auto const& j = all.at(opencv_file(k.file));
-    ExifView v(opencv_file(k.file));
+    ASSERT_EQ(all.count(data_file(k.file)), 1u);
+    auto const& j = all.at(data_file(k.file));
+    ExifView v(data_file(k.file));
     auto num = [&](char const* key) { return std::stod(j.at(key)); };
     EXPECT_EQ(v.get_make(), j.at("Make"));
     EXPECT_EQ(v.get_model(), j.at("Model"));

@@ -6,6 +6,8 @@
 
 #include <gtest/gtest.h>
 
+#include "CameraTestSupport.h"
+
 #include <cmath>
 #include <sstream>
 #include <string>
@@ -14,14 +16,8 @@ using namespace vw;
 using namespace vw::camera;
 
 namespace {
+using namespace vw::camera::test;
 
-Vector<double> vec(std::initializer_list<double> v) { return Vector<double>(v.size(), v.begin()); }
-
-Matrix3x3 identity() {
-  Matrix3x3 r;
-  r.set_identity();
-  return r;
-}
 
 PinholeModel camera_with(LensDistortion const& d, double pitch = 1.0) {
   return PinholeModel(Vector3(), identity(), 500, 400, 320, 240, Vector3(1, 0, 0),

@@ -6,6 +6,8 @@
 
 #include <gtest/gtest.h>
 
+#include "CameraTestSupport.h"
+
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -18,14 +20,8 @@ using namespace vw;
 using namespace vw::camera;
 
 namespace {
+using namespace vw::camera::test;
 
-Vector<double> vec(std::initializer_list<double> v) { return Vector<double>(v.size(), v.begin()); }
-
-Matrix3x3 identity() {
-  Matrix3x3 r;
-  r.set_identity();
-  return r;
-}
 
 // Camera to world: 90 degrees about world +z (camera x -> world y, camera y -> world -x).
 Matrix3x3 rot_z90() { return Matrix3x3(0, -1, 0, 1, 0, 0, 0, 0, 1); }

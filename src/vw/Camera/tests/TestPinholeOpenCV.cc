@@ -8,6 +8,8 @@
 #include <vw/Camera/PinholeModel.h>
 
 #include <gtest/gtest.h>
+
+#include "CameraTestSupport.h"
 #include <opencv2/calib3d.hpp>
 #include <opencv2/core.hpp>
 
@@ -17,16 +19,10 @@
 #include <vector>
 
 namespace {
+using namespace vw::camera::test;
 using namespace vw;
 using namespace vw::camera;
 
-std::string data_file(std::string const& name) {
-#ifdef VW_TEST_DATA_DIR
-  return std::string(VW_TEST_DATA_DIR) + "/opencv/" + name;
-#else
-  return name;
-#endif
-}
 
 struct Calibration {
   cv::Mat camera_matrix, distortion, extrinsics;  // extrinsics: one row (rvec, tvec) per view

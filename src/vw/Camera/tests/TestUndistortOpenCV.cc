@@ -17,6 +17,8 @@
 #include <vw/Image/Transform.h>
 
 #include <gtest/gtest.h>
+
+#include "CameraTestSupport.h"
 #include <opencv2/calib3d.hpp>
 #include <opencv2/core.hpp>
 #include <opencv2/imgcodecs.hpp>
@@ -27,18 +29,12 @@
 #include <string>
 
 namespace {
+using namespace vw::camera::test;
 using namespace vw;
 using namespace vw::camera;
 
 constexpr int kMargin = 10;
 
-std::string data_file(std::string const& name) {
-#ifdef VW_TEST_DATA_DIR
-  return std::string(VW_TEST_DATA_DIR) + "/opencv/" + name;
-#else
-  return name;
-#endif
-}
 
 struct Undistortion {
   cv::Mat K, D, grey8, grey;  // grey: float32
