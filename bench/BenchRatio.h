@@ -14,6 +14,11 @@
 
 namespace vw::bench {
 
+/// The name of a benchmark run at a thread count: "base/2t".
+inline std::string threads_name(char const* base, int threads) {
+  return std::string(base) + "/" + std::to_string(threads) + "t";
+}
+
 /// The fastest of the repetitions; register with ->ComputeStatistics("min", fastest_run).
 inline double fastest_run(std::vector<double> const& v) {
   return v.empty() ? 0.0 : *std::min_element(v.begin(), v.end());

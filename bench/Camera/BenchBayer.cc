@@ -68,11 +68,6 @@ void cv_demosaic(benchmark::State& state, int threads, int code) {
 }
 
 using BenchFn = void (*)(benchmark::State&, int);
-std::string name_of(char const* base, int threads) {
-  char buf[96];
-  std::snprintf(buf, sizeof buf, "%s/%dt", base, threads);
-  return buf;
-}
 
 } // namespace
 
@@ -85,7 +80,7 @@ int main(int argc, char** argv) {
   };
   for (auto const& e : entries)
     for (int threads : {1, 2}) {
-      auto* b = benchmark::RegisterBenchmark(name_of(e.name, threads).c_str(),
+      auto* b = benchmark::RegisterBenchmark(vw::bench::threads_name(e.name, threads).c_str(),
                                              [fn = e.fn, threads](benchmark::State& s) { fn(s, threads); });
       b->UseRealTime()->Unit(benchmark::kMillisecond)->ComputeStatistics("min", vw::bench::fastest_run);
     }

@@ -374,9 +374,6 @@ void e_full_copy(benchmark::State& s, int) {
 
 
 using BenchFn = void (*)(benchmark::State&, int);
-std::string name_of(char const* base, int threads) {
-  return std::string(base) + "/" + std::to_string(threads) + "t";
-}
 
 } // namespace
 
@@ -418,7 +415,7 @@ int main(int argc, char** argv) {
   for (auto const& e : entries)
     for (int threads : {1, 2}) {
       if (!e.threaded && threads == 2) continue;
-      auto* b = benchmark::RegisterBenchmark(name_of(e.name, threads).c_str(),
+      auto* b = benchmark::RegisterBenchmark(vw::bench::threads_name(e.name, threads).c_str(),
                                              [fn = e.fn, threads](benchmark::State& s) { fn(s, threads); });
       b->UseRealTime()->Unit(benchmark::kMillisecond)->ComputeStatistics("min", vw::bench::fastest_run);
       if (e.cold) b->Iterations(3);
