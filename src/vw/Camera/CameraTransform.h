@@ -67,11 +67,7 @@ public:
     if constexpr (requires { map_pixel_row(m_dst, m_src, x0, y, n, sx, sy); }) {
       map_pixel_row(m_dst, m_src, x0, y, n, sx, sy);
     } else {
-      for (int32 i = 0; i < n; ++i) {
-        Vector2 const s = reverse(Vector2(double(x0 + i), double(y)));
-        sx[i] = s[0];
-        sy[i] = s[1];
-      }
+      TransformBase<CameraTransform>::reverse_row(x0, y, n, sx, sy);
     }
   }
   /// Source pixel -> destination pixel.
