@@ -24,6 +24,16 @@ inline double fastest_run(std::vector<double> const& v) {
   return v.empty() ? 0.0 : *std::min_element(v.begin(), v.end());
 }
 
+/// Registers fn(state, threads) as "name/<threads>t": real time, in milliseconds, with the
+/// "min" statistic. Returns the benchmark for further settings.
+template <class Fn> benchmark::internal::Benchmark* register_threaded(char const* name, int threads, Fn fn) {
+  return benchmark::RegisterBenchmark(threads_name(name, threads).c_str(),
+                                      [fn, threads](benchmark::State& s) { fn(s, threads); })
+      ->UseRealTime()
+      ->Unit(benchmark::kMillisecond)
+      ->ComputeStatistics("min", fastest_run);
+}
+
 /// Keeps per benchmark name (arguments included; iterations and real_time left out) the
 /// median real time when repetitions are on, else the single run's, and the fastest one's.
 class RatioReporter : public benchmark::ConsoleReporter {

@@ -80,9 +80,7 @@ int main(int argc, char** argv) {
   };
   for (auto const& e : entries)
     for (int threads : {1, 2}) {
-      auto* b = benchmark::RegisterBenchmark(vw::bench::threads_name(e.name, threads).c_str(),
-                                             [fn = e.fn, threads](benchmark::State& s) { fn(s, threads); });
-      b->UseRealTime()->Unit(benchmark::kMillisecond)->ComputeStatistics("min", vw::bench::fastest_run);
+      vw::bench::register_threaded(e.name, threads, e.fn);
     }
   benchmark::Initialize(&argc, argv);
   if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;

@@ -131,11 +131,7 @@ int main(int argc, char** argv) {
   };
   for (auto const& e : entries)
     for (int threads : {1, 2}) {
-      std::string const name = std::string(e.name) + "/" + std::to_string(threads) + "t";
-      benchmark::RegisterBenchmark(name.c_str(), [fn = e.fn, threads](benchmark::State& s) { fn(s, threads); })
-          ->UseRealTime()
-          ->Unit(benchmark::kMillisecond)
-          ->ComputeStatistics("min", vw::bench::fastest_run);
+      vw::bench::register_threaded(e.name, threads, e.fn);
     }
   benchmark::Initialize(&argc, argv);
   if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;

@@ -415,9 +415,7 @@ int main(int argc, char** argv) {
   for (auto const& e : entries)
     for (int threads : {1, 2}) {
       if (!e.threaded && threads == 2) continue;
-      auto* b = benchmark::RegisterBenchmark(vw::bench::threads_name(e.name, threads).c_str(),
-                                             [fn = e.fn, threads](benchmark::State& s) { fn(s, threads); });
-      b->UseRealTime()->Unit(benchmark::kMillisecond)->ComputeStatistics("min", vw::bench::fastest_run);
+      auto* b = vw::bench::register_threaded(e.name, threads, e.fn);
       if (e.cold) b->Iterations(3);
       if (e.name[0] == 'e') b->Unit(benchmark::kMicrosecond);
     }

@@ -6,6 +6,7 @@
 #include <vw/Math/Matrix.h>
 #include <vw/Math/Vector.h>
 
+#include <exception>
 #include <initializer_list>
 #include <string>
 
@@ -17,6 +18,16 @@ inline Matrix3x3 identity() {
   Matrix3x3 r;
   r.set_identity();
   return r;
+}
+
+/// The message of the exception f() throws, or "(no exception)".
+std::string what_of(auto&& f) {
+  try {
+    f();
+  } catch (std::exception const& e) {
+    return e.what();
+  }
+  return "(no exception)";
 }
 
 /// A file of opencv-doc's examples/data.

@@ -44,15 +44,6 @@ BrownConradyDistortion some_brown_conrady() {
   return BrownConradyDistortion(c);
 }
 
-std::string what_of(auto&& f) {
-  try {
-    f();
-  } catch (std::exception const& e) {
-    return e.what();
-  }
-  return "(no exception)";
-}
-
 } // namespace
 
 TEST(LensDistortion, TsaiMatchesTheHandComputedFormula) {

@@ -45,15 +45,6 @@ PinholeModel posed_camera(LensDistortion const& d, double pitch = 1) {
                       Vector3(1, 0, 0), Vector3(0, 1, 0), Vector3(0, 0, 1), d, pitch);
 }
 
-std::string what_of(auto&& f) {
-  try {
-    f();
-  } catch (std::exception const& e) {
-    return e.what();
-  }
-  return "(no exception)";
-}
-
 class PinholeFiles : public ::testing::Test {
 protected:
   void SetUp() override {
