@@ -131,6 +131,22 @@ Quat CAHVModel::camera_pose(Vector2 const&) const {
   return Quat(R);
 }
 
+void CAHVModel::point_to_pixel_row(Vector3 const* points, Vector2* pixels, std::size_t n) const {
+  for (std::size_t i = 0; i < n; ++i) {
+    double depth;
+    if (!detail::cahv_project(C, A, H, V, points[i], pixels[i], depth)) pixels[i] = detail::nan_pixel();
+  }
+}
+
+void CAHVModel::pixel_to_ray_row(Vector2 const* pixels, Vector3* centers, Vector3* directions,
+                                 std::size_t n) const {
+  for (std::size_t i = 0; i < n; ++i) {
+    bool const ok = !detail::has_nan(pixels[i]);
+    centers[i] = ok ? C : detail::nan_vector();
+    directions[i] = ok ? detail::cahv_ray(A, H, V, pixels[i][0], pixels[i][1]) : detail::nan_vector();
+  }
+}
+
 CAHVModel linearize_camera(CAHVModel const& model, int, int, double* max_residual) {
   if (max_residual) *max_residual = 0;
   return model;

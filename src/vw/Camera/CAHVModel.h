@@ -24,6 +24,7 @@
 #include <vw/Math/Vector.h>
 
 #include <cmath>
+#include <cstddef>
 #include <iosfwd>
 #include <string>
 
@@ -44,6 +45,18 @@ inline Vector3 cahv_ray(Vector3 const& A, Vector3 const& H, Vector3 const& V, do
   double const along = d0 * A[0] + d1 * A[1] + d2 * A[2];
   double const s = (along < 0 ? -1.0 : 1.0) / std::sqrt(d0 * d0 + d1 * d1 + d2 * d2);
   return Vector3(d0 * s, d1 * s, d2 * s);
+}
+
+/// The CAHV projection of `point`: true and `pix` set when it is in front ((P - C).A > 0),
+/// else false with its depth (P - C).A.
+inline bool cahv_project(Vector3 const& C, Vector3 const& A, Vector3 const& H, Vector3 const& V,
+                         Vector3 const& point, Vector2& pix, double& depth) {
+  double const p0 = point[0] - C[0], p1 = point[1] - C[1], p2 = point[2] - C[2];
+  depth = p0 * A[0] + p1 * A[1] + p2 * A[2];
+  if (!(depth > 0)) return false;
+  double const inv = 1.0 / depth;
+  pix = Vector2((p0 * H[0] + p1 * H[1] + p2 * H[2]) * inv, (p0 * V[0] + p1 * V[1] + p2 * V[2]) * inv);
+  return true;
 }
 } // namespace detail
 
@@ -89,11 +102,10 @@ public:
 
   /// PointToPixelErr when the point is not in front of the camera ((P - C).A <= 0).
   Vector2 point_to_pixel(Vector3 const& point) const override {
-    double const p0 = point[0] - C[0], p1 = point[1] - C[1], p2 = point[2] - C[2];
-    double const depth = p0 * A[0] + p1 * A[1] + p2 * A[2];
-    if (!(depth > 0)) detail::throw_point_behind("CAHV", point, depth);
-    double const inv = 1.0 / depth;
-    return Vector2((p0 * H[0] + p1 * H[1] + p2 * H[2]) * inv, (p0 * V[0] + p1 * V[1] + p2 * V[2]) * inv);
+    Vector2 pix;
+    double depth;
+    if (!detail::cahv_project(C, A, H, V, point, pix, depth)) detail::throw_point_behind("CAHV", point, depth);
+    return pix;
   }
 
   /// The unit direction of the ray through `pix`, oriented so that its A component is
@@ -103,6 +115,11 @@ public:
   }
 
   Vector3 camera_center(Vector2 const& = Vector2()) const override { return C; }
+
+  /// The row maps (CameraModel.h): NaN for points not in front; every pixel has a ray.
+  void point_to_pixel_row(Vector3 const* points, Vector2* pixels, std::size_t n) const override;
+  void pixel_to_ray_row(Vector2 const* pixels, Vector3* centers, Vector3* directions,
+                        std::size_t n) const override;
 
   /// The rotation from the camera frame (x along H', y = A x H', z along A; for an
   /// orthogonal camera y is V') to the world. NoImplErr when the image axes are mirrored

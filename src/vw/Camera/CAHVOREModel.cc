@@ -141,7 +141,7 @@ double CAHVOREModel::pupil_offset(double theta) const {
   return theta_minus_sin(theta, s) / s * (E[0] + t2 * (E[1] + t2 * E[2]));
 }
 
-Vector2 CAHVOREModel::point_to_pixel(Vector3 const& point) const {
+int CAHVOREModel::project(Vector3 const& point, Vector2& pix, double& info) const {
   Vector3 const p = point - C;
   double const zeta = dot_prod(p, O);
   Vector3 const l = p - O * zeta;
@@ -171,16 +171,9 @@ Vector2 CAHVOREModel::point_to_pixel(Vector3 const& point) const {
     theta -= step;
     converged = std::abs(step) <= 1e-12 * (1 + theta);
   }
-  if (!converged || !(theta >= 0 && theta < kPi))
-    vw_throw(PointToPixelErr() << "CAHVORE camera model: the point (" << point[0] << ", "
-                               << point[1] << ", " << point[2]
-                               << ") has no incidence angle (behind the lens, or the "
-                                  "entrance-pupil solve did not converge)");
-  if (std::abs(L) * theta >= kPi / 2)
-    vw_throw(PointToPixelErr() << "CAHVORE camera model: the point (" << point[0] << ", "
-                               << point[1] << ", " << point[2] << ") is " << theta * 180 / kPi
-                               << " degrees off the axis, more than the lens (linearity " << L
-                               << ") images");
+  if (!converged || !(theta >= 0 && theta < kPi)) return 1;
+  info = theta;
+  if (std::abs(L) * theta >= kPi / 2) return 2;
 
   // The virtual perspective point p' (p itself on the axis).
   Vector3 q = p;
@@ -191,43 +184,81 @@ Vector2 CAHVOREModel::point_to_pixel(Vector3 const& point) const {
     q = O * (lambda / chi) + l * (1 + mu);
   }
   double const depth = dot_prod(q, A);
-  if (!(depth > 0)) detail::throw_point_behind("CAHVORE", point, depth);
-  return Vector2(dot_prod(q, H) / depth, dot_prod(q, V) / depth);
+  info = depth;
+  if (!(depth > 0)) return 3;
+  pix = Vector2(dot_prod(q, H) / depth, dot_prod(q, V) / depth);
+  return 0;
 }
 
-void CAHVOREModel::back_project(Vector2 const& pix, double& theta, Vector3& dir) const {
+Vector2 CAHVOREModel::point_to_pixel(Vector3 const& point) const {
+  Vector2 pix;
+  double info = 0;
+  switch (project(point, pix, info)) {
+  case 0: return pix;
+  case 1:
+    vw_throw(PointToPixelErr() << "CAHVORE camera model: the point (" << point[0] << ", "
+                               << point[1] << ", " << point[2]
+                               << ") has no incidence angle (behind the lens, or the "
+                                  "entrance-pupil solve did not converge)");
+  case 2:
+    vw_throw(PointToPixelErr() << "CAHVORE camera model: the point (" << point[0] << ", "
+                               << point[1] << ", " << point[2] << ") is " << info * 180 / kPi
+                               << " degrees off the axis, more than the lens (linearity " << L
+                               << ") images");
+  default: detail::throw_point_behind("CAHVORE", point, info);
+  }
+}
+
+int CAHVOREModel::try_back_project(Vector2 const& pix, double& theta, Vector3& dir, double& info) const {
   Vector3 const d = detail::cahv_ray(A, H, V, pix[0], pix[1]);
   double const zeta = dot_prod(d, O);
-  if (!(zeta > 0))
-    vw_throw(PixelToRayErr() << "CAHVORE camera model: pixel " << pix
-                             << " sees no ray in front of the lens (its CAHV ray makes 90 "
-                                "degrees or more with O)");
+  if (!(zeta > 0)) return 1;
   Vector3 const lp = d - O * zeta;
   double const lpn = norm_2(lp);
   double const tp = lpn / zeta;
   if (tp == 0) {  // on the axis
     theta = 0;
     dir = d;
-    return;
+    return 0;
   }
-  double const chi = detail::invert_radial(R, tp, "CAHVORE", pix);
+  double chi = 0;
+  if (auto const r = detail::try_invert_radial(R, tp, chi); r != detail::RadialInversion::Ok) {
+    info = tp;
+    return 3 + int(r);
+  }
   if (L > 0) {
     theta = std::atan(L * chi) / L;
   } else if (L < 0) {
     double const x = L * chi;
-    if (!(std::abs(x) <= 1))
-      vw_throw(PixelToRayErr() << "CAHVORE camera model: pixel " << pix
-                               << " is beyond the field of the lens (|L chi| = " << std::abs(x)
-                               << " > 1 for the linearity " << L << ")");
+    info = std::abs(x);
+    if (!(std::abs(x) <= 1)) return 2;
     theta = std::asin(x) / L;
   } else {
     theta = chi;
   }
-  if (!(theta < kPi))
-    vw_throw(PixelToRayErr() << "CAHVORE camera model: pixel " << pix << " would see "
-                             << theta * 180 / kPi << " degrees off the axis (180 at most)");
+  info = theta;
+  if (!(theta < kPi)) return 3;
   dir = lp * (std::sin(theta) / lpn) + O * std::cos(theta);
   dir = dir / norm_2(dir);
+  return 0;
+}
+
+void CAHVOREModel::back_project(Vector2 const& pix, double& theta, Vector3& dir) const {
+  double info = 0;
+  int const status = try_back_project(pix, theta, dir, info);
+  if (status == 0) return;
+  if (status == 1)
+    vw_throw(PixelToRayErr() << "CAHVORE camera model: pixel " << pix
+                             << " sees no ray in front of the lens (its CAHV ray makes 90 "
+                                "degrees or more with O)");
+  if (status == 2)
+    vw_throw(PixelToRayErr() << "CAHVORE camera model: pixel " << pix
+                             << " is beyond the field of the lens (|L chi| = " << info
+                             << " > 1 for the linearity " << L << ")");
+  if (status == 3)
+    vw_throw(PixelToRayErr() << "CAHVORE camera model: pixel " << pix << " would see "
+                             << info * 180 / kPi << " degrees off the axis (180 at most)");
+  detail::throw_radial_failure(detail::RadialInversion(status - 3), R, info, "CAHVORE", pix);
 }
 
 Vector3 CAHVOREModel::pixel_to_vector(Vector2 const& pix) const {
@@ -242,6 +273,25 @@ Vector3 CAHVOREModel::camera_center(Vector2 const& pix) const {
   Vector3 dir;
   back_project(pix, theta, dir);
   return C + O * pupil_offset(theta);
+}
+
+void CAHVOREModel::point_to_pixel_row(Vector3 const* points, Vector2* pixels, std::size_t n) const {
+  for (std::size_t i = 0; i < n; ++i) {
+    double info;
+    if (detail::has_nan(points[i]) || project(points[i], pixels[i], info) != 0) pixels[i] = detail::nan_pixel();
+  }
+}
+
+void CAHVOREModel::pixel_to_ray_row(Vector2 const* pixels, Vector3* centers, Vector3* directions,
+                                    std::size_t n) const {
+  for (std::size_t i = 0; i < n; ++i) {
+    double theta, info;
+    if (!detail::has_nan(pixels[i]) && try_back_project(pixels[i], theta, directions[i], info) == 0) {
+      centers[i] = C + O * pupil_offset(theta);
+    } else {
+      centers[i] = directions[i] = detail::nan_vector();
+    }
+  }
 }
 
 std::ostream& operator<<(std::ostream& os, CAHVOREModel const& m) {

@@ -51,6 +51,7 @@
 #include <vw/Camera/CameraModel.h>
 #include <vw/Math/Vector.h>
 
+#include <cstddef>
 #include <iosfwd>
 #include <string>
 
@@ -107,8 +108,21 @@ public:
   /// The distance s(theta) along O of the entrance pupil for the incidence angle theta.
   double pupil_offset(double theta) const;
 
+  /// The row maps (CameraModel.h): both Newton solves as in the single-point functions,
+  /// NaN where those throw (non-convergence included).
+  void point_to_pixel_row(Vector3 const* points, Vector2* pixels, std::size_t n) const override;
+  void pixel_to_ray_row(Vector2 const* pixels, Vector3* centers, Vector3* directions,
+                        std::size_t n) const override;
+
 private:
-  // The incidence angle and the unit ray direction of the pixel.
+  // point_to_pixel: 0 and `pix`; 1 no incidence angle; 2 beyond the lens (info = theta);
+  // 3 behind the camera (info = depth).
+  int project(Vector3 const& point, Vector2& pix, double& info) const;
+  // The incidence angle and the unit ray direction of the pixel: 0; 1 not in front of the
+  // lens; 2 beyond the field (info = |L chi|); 3 beyond 180 degrees (info = theta); else the
+  // radial inversion of info failed, for the reason RadialInversion(status - 3).
+  int try_back_project(Vector2 const& pix, double& theta, Vector3& dir, double& info) const;
+  // The same, throwing PixelToRayErr.
   void back_project(Vector2 const& pix, double& theta, Vector3& dir) const;
 };
 

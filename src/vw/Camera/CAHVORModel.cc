@@ -67,21 +67,51 @@ CAHVModel CAHVORModel::cahv() const { return CAHVModel(C, A, H, V); }
 
 Quat CAHVORModel::camera_pose(Vector2 const& pix) const { return cahv().camera_pose(pix); }
 
-Vector3 CAHVORModel::pixel_to_vector(Vector2 const& pix) const {
+int CAHVORModel::back_project(Vector2 const& pix, Vector3& dir, double& tp) const {
   // The CAHV ray of the pixel: a point d of the distorted ray (see CAHVModel.h).
   Vector3 const d = detail::cahv_ray(A, H, V, pix[0], pix[1]);
   double const zeta = dot_prod(d, O);
-  if (!(zeta > 0))
+  if (!(zeta > 0)) return 1;
+  Vector3 const lp = d - O * zeta;  // distorted perpendicular part
+  tp = norm_2(lp) / zeta;
+  if (tp == 0) {
+    dir = d;
+    return 0;
+  }
+  double t = 0;
+  if (auto const r = detail::try_invert_radial(R, tp, t); r != detail::RadialInversion::Ok) return 1 + int(r);
+  Vector3 const p = O * zeta + lp * (t / tp);
+  dir = p / norm_2(p);
+  return 0;
+}
+
+Vector3 CAHVORModel::pixel_to_vector(Vector2 const& pix) const {
+  Vector3 dir;
+  double tp = 0;
+  int const status = back_project(pix, dir, tp);
+  if (status == 0) return dir;
+  if (status == 1)
     vw_throw(PixelToRayErr() << "CAHVOR camera model: pixel " << pix
                              << " sees no ray in front of the lens (its CAHV ray makes 90 "
                                 "degrees or more with O)");
-  Vector3 const lp = d - O * zeta;  // distorted perpendicular part
-  double const tp = norm_2(lp) / zeta;
-  if (tp == 0) return d;
+  detail::throw_radial_failure(detail::RadialInversion(status - 1), R, tp, "CAHVOR", pix);
+}
 
-  double const t = detail::invert_radial(R, tp, "CAHVOR", pix);
-  Vector3 const p = O * zeta + lp * (t / tp);
-  return p / norm_2(p);
+void CAHVORModel::point_to_pixel_row(Vector3 const* points, Vector2* pixels, std::size_t n) const {
+  for (std::size_t i = 0; i < n; ++i) {
+    double depth;
+    if (!project(points[i], pixels[i], depth)) pixels[i] = detail::nan_pixel();
+  }
+}
+
+void CAHVORModel::pixel_to_ray_row(Vector2 const* pixels, Vector3* centers, Vector3* directions,
+                                   std::size_t n) const {
+  for (std::size_t i = 0; i < n; ++i) {
+    double tp;
+    bool const ok = !detail::has_nan(pixels[i]) && back_project(pixels[i], directions[i], tp) == 0;
+    centers[i] = ok ? C : detail::nan_vector();
+    if (!ok) directions[i] = detail::nan_vector();
+  }
 }
 
 std::ostream& operator<<(std::ostream& os, CAHVORModel const& m) {

@@ -34,6 +34,7 @@
 #include <vw/Camera/CameraModel.h>
 #include <vw/Math/Vector.h>
 
+#include <cstddef>
 #include <iosfwd>
 #include <string>
 
@@ -68,17 +69,10 @@ public:
   /// PointToPixelErr when the point is not in front of the lens ((P - C).O <= 0) or its
   /// distorted image is not in front of the camera.
   Vector2 point_to_pixel(Vector3 const& point) const override {
-    double const p0 = point[0] - C[0], p1 = point[1] - C[1], p2 = point[2] - C[2];
-    double const zeta = p0 * O[0] + p1 * O[1] + p2 * O[2];
-    if (!(zeta > 0)) detail::throw_point_behind("CAHVOR", point, zeta);
-    double const l0 = p0 - zeta * O[0], l1 = p1 - zeta * O[1], l2 = p2 - zeta * O[2];
-    double const tau = (l0 * l0 + l1 * l1 + l2 * l2) / (zeta * zeta);
-    double const mu = R[0] + tau * (R[1] + tau * R[2]);
-    double const q0 = p0 + mu * l0, q1 = p1 + mu * l1, q2 = p2 + mu * l2;
-    double const depth = q0 * A[0] + q1 * A[1] + q2 * A[2];
-    if (!(depth > 0)) detail::throw_point_behind("CAHVOR", point, depth);
-    double const inv = 1.0 / depth;
-    return Vector2((q0 * H[0] + q1 * H[1] + q2 * H[2]) * inv, (q0 * V[0] + q1 * V[1] + q2 * V[2]) * inv);
+    Vector2 pix;
+    double depth;
+    if (!project(point, pix, depth)) detail::throw_point_behind("CAHVOR", point, depth);
+    return pix;
   }
 
   /// The unit direction of the ray through `pix` (Newton inversion of the distortion).
@@ -90,8 +84,35 @@ public:
   /// The pose of the CAHV part (see CAHVModel::camera_pose).
   Quat camera_pose(Vector2 const& = Vector2()) const override;
 
+  /// The row maps (CameraModel.h): the same arithmetic as point_to_pixel and
+  /// pixel_to_vector, NaN where they throw.
+  void point_to_pixel_row(Vector3 const* points, Vector2* pixels, std::size_t n) const override;
+  void pixel_to_ray_row(Vector2 const* pixels, Vector3* centers, Vector3* directions,
+                        std::size_t n) const override;
+
   /// The C, A, H, V part: the same camera without its distortion.
   CAHVModel cahv() const;
+
+private:
+  // point_to_pixel: true and `pix`, or false and the failing depth (zeta or p'.A).
+  bool project(Vector3 const& point, Vector2& pix, double& depth) const {
+    double const p0 = point[0] - C[0], p1 = point[1] - C[1], p2 = point[2] - C[2];
+    double const zeta = p0 * O[0] + p1 * O[1] + p2 * O[2];
+    depth = zeta;
+    if (!(zeta > 0)) return false;
+    double const l0 = p0 - zeta * O[0], l1 = p1 - zeta * O[1], l2 = p2 - zeta * O[2];
+    double const tau = (l0 * l0 + l1 * l1 + l2 * l2) / (zeta * zeta);
+    double const mu = R[0] + tau * (R[1] + tau * R[2]);
+    double const q0 = p0 + mu * l0, q1 = p1 + mu * l1, q2 = p2 + mu * l2;
+    depth = q0 * A[0] + q1 * A[1] + q2 * A[2];
+    if (!(depth > 0)) return false;
+    double const inv = 1.0 / depth;
+    pix = Vector2((q0 * H[0] + q1 * H[1] + q2 * H[2]) * inv, (q0 * V[0] + q1 * V[1] + q2 * V[2]) * inv);
+    return true;
+  }
+  // pixel_to_vector: 0 and `dir`; 1 for a ray not in front of the lens; else the radial
+  // inversion of `tp` failed and the value is 1 + its detail::RadialInversion reason.
+  int back_project(Vector2 const& pix, Vector3& dir, double& tp) const;
 };
 
 std::ostream& operator<<(std::ostream& os, CAHVORModel const& m);

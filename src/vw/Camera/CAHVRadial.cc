@@ -42,22 +42,17 @@ struct RadialMap {
 
 } // namespace
 
-double invert_radial(Vector3 const& R, double tp, char const* model, Vector2 const& pix) {
+RadialInversion try_invert_radial(Vector3 const& R, double tp, double& t_out) {
   // Solve value(t) = tp on the increasing branch [0, fold): Newton steps, with bisection
   // whenever a step leaves the bracket, so it always converges when a root exists.
   RadialMap const map{1 + R[0], R[1], R[2]};
   double lo = 0, hi = map.fold();
   if (std::isfinite(hi)) {
-    if (map.value(hi) <= tp)
-      vw_throw(PixelToRayErr() << model << " camera model: pixel " << pix
-                               << " is beyond the fold of the radial distortion (its distance "
-                                  "off O, "
-                               << tp << ", exceeds the largest the lens images, "
-                               << map.value(hi) << ")");
+    if (map.value(hi) <= tp) return RadialInversion::BeyondFold;
   } else {
     hi = std::max(tp / map.k0, 1.0);
     for (int i = 0; map.value(hi) <= tp; ++i) {
-      if (i == 64) vw_throw(PixelToRayErr() << model << " camera model: pixel " << pix << " has no ray");
+      if (i == 64) return RadialInversion::NoRoot;
       hi *= 2;
     }
   }
@@ -77,11 +72,37 @@ double invert_radial(Vector3 const& R, double tp, char const* model, Vector2 con
     converged = tiny_step || hi - lo <= 1e-15 * hi;
     t = next;
   }
-  if (!converged && map.value(t) != tp)
-    vw_throw(PixelToRayErr() << model << " camera model: the distortion inversion did not "
-                                "converge for pixel "
-                             << pix);
+  if (!converged && map.value(t) != tp) return RadialInversion::NoConvergence;
+  t_out = t;
+  return RadialInversion::Ok;
+}
+
+double invert_radial(Vector3 const& R, double tp, char const* model, Vector2 const& pix) {
+  double t = 0;
+  RadialInversion const why = try_invert_radial(R, tp, t);
+  if (why != RadialInversion::Ok) throw_radial_failure(why, R, tp, model, pix);
   return t;
+}
+
+void throw_radial_failure(RadialInversion why, Vector3 const& R, double tp, char const* model,
+                          Vector2 const& pix) {
+  switch (why) {
+  case RadialInversion::Ok: break;
+  case RadialInversion::BeyondFold: {
+    RadialMap const map{1 + R[0], R[1], R[2]};
+    vw_throw(PixelToRayErr() << model << " camera model: pixel " << pix
+                             << " is beyond the fold of the radial distortion (its distance "
+                                "off O, "
+                             << tp << ", exceeds the largest the lens images, "
+                             << map.value(map.fold()) << ")");
+  }
+  case RadialInversion::NoRoot:
+    vw_throw(PixelToRayErr() << model << " camera model: pixel " << pix << " has no ray");
+  case RadialInversion::NoConvergence: break;
+  }
+  vw_throw(PixelToRayErr() << model << " camera model: the distortion inversion did not "
+                              "converge for pixel "
+                           << pix);
 }
 
 } // namespace vw::camera::detail

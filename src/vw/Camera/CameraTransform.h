@@ -10,8 +10,10 @@
 // Output pixel p of the destination camera sees the ray (dst.camera_center(p),
 // dst.pixel_to_vector(p)); the source camera images that ray's point at one unit along it,
 // and the image is interpolated there. For concentric cameras (the same centre) the
-// distance along the ray does not matter. A point the source camera cannot image gives a
-// zero pixel.
+// distance along the ray does not matter. A destination pixel without a ray, or whose point the
+// source camera cannot image (the models' row maps give NaN: the no-projection rule of
+// CameraModel.h), gives a zero pixel whatever the edge extension. No exception is thrown or
+// caught per pixel for the built-in models.
 //
 // The models are copied into the transform (so a lazy result may outlive them), except an
 // abstract model type such as CameraModel, which is held by reference and must outlive it.
@@ -22,7 +24,6 @@
 #include <vw/Image/TransformFunctors.h>
 #include <vw/Image/TransformView.h>
 
-#include <limits>
 #include <type_traits>
 
 namespace vw {
@@ -34,15 +35,15 @@ template <class M>
 using HeldModel = std::conditional_t<std::is_abstract_v<M>, M const&, M>;
 
 /// The pixel of `to` seeing the point one unit along the ray of pixel `pix` of `from`;
-/// NaN where `to` cannot image it (the transform then gives a zero pixel).
-template <class From, class To> Vector2 map_pixel(From const& from, To const& to, Vector2 const& pix) {
-  try {
-    return to.point_to_pixel(from.camera_center(pix) + from.pixel_to_vector(pix));
-  } catch (PointToPixelErr const&) {
-  } catch (PixelToRayErr const&) {
-  }
-  double const nan = std::numeric_limits<double>::quiet_NaN();
-  return Vector2(nan, nan);
+/// NaN where either model has no projection (the transform then gives a zero pixel). By the
+/// models' row maps, so without exceptions for the built-in models.
+inline Vector2 map_pixel(CameraModel const& from, CameraModel const& to, Vector2 const& pix) {
+  Vector3 center, dir;
+  from.pixel_to_ray_row(&pix, &center, &dir, 1);
+  Vector3 const point = center + dir;
+  Vector2 out;
+  to.point_to_pixel_row(&point, &out, 1);
+  return out;
 }
 } // namespace detail
 
@@ -62,12 +63,13 @@ public:
   Vector2 reverse(Vector2 const& p) const { return detail::map_pixel(m_dst, m_src, p); }
   /// reverse() of the n pixels (x0 + i, y): by the models' own map_pixel_row(from, to, x0, y,
   /// n, sx, sy) when they have one (found by argument-dependent lookup; PinholeModel's runs
-  /// without per-pixel calls), else pixel by pixel.
+  /// without per-pixel calls), else by the destination's pixel_to_ray_row and the source's
+  /// point_to_pixel_row (map_pixel_row_by_rays).
   void reverse_row(int32 x0, int32 y, int32 n, double* sx, double* sy) const {
     if constexpr (requires { map_pixel_row(m_dst, m_src, x0, y, n, sx, sy); }) {
       map_pixel_row(m_dst, m_src, x0, y, n, sx, sy);
     } else {
-      TransformBase<CameraTransform>::reverse_row(x0, y, n, sx, sy);
+      map_pixel_row_by_rays(m_dst, m_src, x0, y, n, sx, sy);
     }
   }
   /// Source pixel -> destination pixel.

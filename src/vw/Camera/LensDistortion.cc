@@ -127,6 +127,30 @@ std::unique_ptr<LensDistortion> make_lens_distortion(std::string const& name) {
                          << "\" (known: Null, Tsai, BrownConrady)");
 }
 
+// The defaults for distortion models of users' own: the exceptions of "no such pixel" become
+// false, any other propagates.
+bool LensDistortion::try_distorted_coordinates(PinholeModel const& model, Vector2 const& p,
+                                               Vector2& out) const {
+  try {
+    out = distorted_coordinates(model, p);
+    return true;
+  } catch (PointToPixelErr const&) {
+  } catch (PixelToRayErr const&) {
+  }
+  return false;
+}
+
+bool LensDistortion::try_undistorted_coordinates(PinholeModel const& model, Vector2 const& p,
+                                                 Vector2& out) const {
+  try {
+    out = undistorted_coordinates(model, p);
+    return true;
+  } catch (PointToPixelErr const&) {
+  } catch (PixelToRayErr const&) {
+  }
+  return false;
+}
+
 // ---- Null -------------------------------------------------------------------------------
 
 std::unique_ptr<LensDistortion> NullLensDistortion::clone() const {
@@ -169,7 +193,8 @@ void TsaiLensDistortion::set_parameters(Vector<double> const& v) {
   m_c = Coefficients{v(0), v(1), v(2), v(3), v.size() == 5 ? v(4) : 0.0};
 }
 
-Vector2 TsaiLensDistortion::undistort_normalized(Coefficients const& c, Vector2 const& target) {
+bool TsaiLensDistortion::try_undistort_normalized(Coefficients const& c, Vector2 const& target,
+                                                  Vector2& result) {
   // The formula and its Jacobian d(x', y') / d(x, y): with R the radial factor and
   // R' = k1 + 2 k2 r^2 + 3 k3 r^4 its derivative in r^2 (the matrix is symmetric).
   auto g = [&c](Vector2 const& p, Matrix2x2& j) {
@@ -189,21 +214,46 @@ Vector2 TsaiLensDistortion::undistort_normalized(Coefficients const& c, Vector2 
   double const radial_d = 1 + rd2 * (c.k1 + rd2 * (c.k2 + rd2 * c.k3));
   Vector2 p = radial_d > 0.5 && radial_d < 2 ? Vector2(target / radial_d) : target;
   double const tol = 1e-13 * (1 + norm_2(target));
-  if (!newton_2d(g, target, p, tol))
+  if (!newton_2d(g, target, p, tol)) return false;
+  result = p;
+  return true;
+}
+
+Vector2 TsaiLensDistortion::undistort_normalized(Coefficients const& c, Vector2 const& target) {
+  Vector2 p;
+  if (!try_undistort_normalized(c, target, p))
     vw_throw(PixelToRayErr() << "Tsai lens distortion: cannot undistort the normalized point "
                              << target << " (no convergence; beyond the lens model's domain?)");
   return p;
 }
 
-Vector2 TsaiLensDistortion::distorted_coordinates(PinholeModel const& model,
-                                                  Vector2 const& pix) const {
+bool TsaiLensDistortion::try_distorted_coordinates(PinholeModel const& model, Vector2 const& pix,
+                                                   Vector2& out) const {
   Vector2 const f = model.focal_length(), c = model.point_offset();
   double const x = (pix(0) - c(0)) / f(0), y = (pix(1) - c(1)) / f(1);
-  if (!in_domain(m_c, x * x + y * y))
+  if (!in_domain(m_c, x * x + y * y)) return false;
+  Vector2 const d = distort_normalized(m_c, x, y);
+  out = Vector2(f(0) * d(0) + c(0), f(1) * d(1) + c(1));
+  return true;
+}
+
+Vector2 TsaiLensDistortion::distorted_coordinates(PinholeModel const& model,
+                                                  Vector2 const& pix) const {
+  Vector2 out;
+  if (!try_distorted_coordinates(model, pix, out))
     vw_throw(PointToPixelErr() << "Tsai lens distortion: the pixel " << pix
                                << " is beyond the fold of the radial distortion");
-  Vector2 const d = distort_normalized(m_c, x, y);
-  return Vector2(f(0) * d(0) + c(0), f(1) * d(1) + c(1));
+  return out;
+}
+
+bool TsaiLensDistortion::try_undistorted_coordinates(PinholeModel const& model, Vector2 const& pix,
+                                                     Vector2& out) const {
+  Vector2 const f = model.focal_length(), c = model.point_offset();
+  Vector2 n;
+  if (!try_undistort_normalized(m_c, Vector2((pix(0) - c(0)) / f(0), (pix(1) - c(1)) / f(1)), n))
+    return false;
+  out = Vector2(f(0) * n(0) + c(0), f(1) * n(1) + c(1));
+  return true;
 }
 
 Vector2 TsaiLensDistortion::undistorted_coordinates(PinholeModel const& model,
@@ -280,8 +330,14 @@ Vector2 BrownConradyDistortion::undistorted_coordinates(PinholeModel const& mode
   return brown_conrady_undistort(m_c, m_cos, m_sin, model.point_offset(), model.pixel_pitch(), pix);
 }
 
-Vector2 BrownConradyDistortion::distorted_coordinates(PinholeModel const& model,
-                                                      Vector2 const& pix) const {
+bool BrownConradyDistortion::try_undistorted_coordinates(PinholeModel const& model,
+                                                         Vector2 const& pix, Vector2& out) const {
+  out = undistorted_coordinates(model, pix);  // closed form: defined everywhere
+  return true;
+}
+
+bool BrownConradyDistortion::try_distorted_coordinates(PinholeModel const& model,
+                                                       Vector2 const& pix, Vector2& out) const {
   Vector2 const c = model.point_offset();
   double const pitch = model.pixel_pitch();
   auto g = [&](Vector2 const& p, Matrix2x2& j) {
@@ -289,7 +345,15 @@ Vector2 BrownConradyDistortion::distorted_coordinates(PinholeModel const& model,
   };
   Vector2 p = pix;
   double const tol = 1e-12 * (1 + norm_2(pix));  // ~1e-9 px; rounding is ~1e-13 px
-  if (!newton_2d(g, pix, p, tol))
+  if (!newton_2d(g, pix, p, tol)) return false;
+  out = p;
+  return true;
+}
+
+Vector2 BrownConradyDistortion::distorted_coordinates(PinholeModel const& model,
+                                                      Vector2 const& pix) const {
+  Vector2 p;
+  if (!try_distorted_coordinates(model, pix, p))
     vw_throw(PointToPixelErr() << "Brown-Conrady lens distortion: cannot distort the pixel "
                                << pix << " (no convergence; beyond the lens model's domain?)");
   return p;

@@ -10,7 +10,10 @@
 // A model has one direction in closed form and the other by a Newton iteration (to 1e-9
 // pixel or better); when the iteration cannot converge (the pixel has no preimage, e.g.
 // beyond the fold of a strong barrel distortion) undistorted_coordinates throws PixelToRayErr
-// and distorted_coordinates throws PointToPixelErr.
+// and distorted_coordinates throws PointToPixelErr. try_distorted_coordinates and
+// try_undistorted_coordinates are their non-throwing forms (false where those throw), which
+// PinholeModel's row maps use; the defaults call the throwing ones and catch, the built-in
+// models throw nothing.
 //
 // Text form of the parameters: one "name value" line per parameter, in the order of
 // parameter_names() when written; read in any order, every parameter exactly once, blank
@@ -46,6 +49,14 @@ public:
   virtual Vector2 undistorted_coordinates(PinholeModel const& model,
                                           Vector2 const& distorted_pixel) const = 0;
 
+  /// distorted_coordinates without exceptions: true and `distorted_pixel` set where it
+  /// returns, false where it throws PointToPixelErr or PixelToRayErr.
+  virtual bool try_distorted_coordinates(PinholeModel const& model, Vector2 const& undistorted_pixel,
+                                         Vector2& distorted_pixel) const;
+  /// undistorted_coordinates without exceptions, likewise.
+  virtual bool try_undistorted_coordinates(PinholeModel const& model, Vector2 const& distorted_pixel,
+                                           Vector2& undistorted_pixel) const;
+
   /// Parameter names and values, in the same order.
   virtual std::vector<std::string> parameter_names() const = 0;
   virtual Vector<double> parameters() const = 0;
@@ -74,6 +85,14 @@ public:
   std::unique_ptr<LensDistortion> clone() const override;
   Vector2 distorted_coordinates(PinholeModel const&, Vector2 const& p) const override { return p; }
   Vector2 undistorted_coordinates(PinholeModel const&, Vector2 const& p) const override { return p; }
+  bool try_distorted_coordinates(PinholeModel const&, Vector2 const& p, Vector2& out) const override {
+    out = p;
+    return true;
+  }
+  bool try_undistorted_coordinates(PinholeModel const&, Vector2 const& p, Vector2& out) const override {
+    out = p;
+    return true;
+  }
   std::vector<std::string> parameter_names() const override { return {}; }
   Vector<double> parameters() const override { return Vector<double>(); }
   void set_parameters(Vector<double> const& values) override;
@@ -105,6 +124,8 @@ public:
   std::unique_ptr<LensDistortion> clone() const override;
   Vector2 distorted_coordinates(PinholeModel const& model, Vector2 const& p) const override;
   Vector2 undistorted_coordinates(PinholeModel const& model, Vector2 const& p) const override;
+  bool try_distorted_coordinates(PinholeModel const& model, Vector2 const& p, Vector2& out) const override;
+  bool try_undistorted_coordinates(PinholeModel const& model, Vector2 const& p, Vector2& out) const override;
   std::vector<std::string> parameter_names() const override;
   Vector<double> parameters() const override;
   void set_parameters(Vector<double> const& values) override;
@@ -129,6 +150,9 @@ public:
   }
   /// Its inverse by Newton's method; PixelToRayErr when it does not converge.
   static Vector2 undistort_normalized(Coefficients const& c, Vector2 const& distorted);
+  /// The same without exceptions: false (and `undistorted` unspecified) where it throws.
+  static bool try_undistort_normalized(Coefficients const& c, Vector2 const& distorted,
+                                       Vector2& undistorted);
 
 private:
   Coefficients m_c;
@@ -164,6 +188,8 @@ public:
   std::unique_ptr<LensDistortion> clone() const override;
   Vector2 distorted_coordinates(PinholeModel const& model, Vector2 const& p) const override;
   Vector2 undistorted_coordinates(PinholeModel const& model, Vector2 const& p) const override;
+  bool try_distorted_coordinates(PinholeModel const& model, Vector2 const& p, Vector2& out) const override;
+  bool try_undistorted_coordinates(PinholeModel const& model, Vector2 const& p, Vector2& out) const override;
   std::vector<std::string> parameter_names() const override;
   Vector<double> parameters() const override;
   void set_parameters(Vector<double> const& values) override;

@@ -45,13 +45,30 @@ Vector3 LinearPushbroomModel::camera_center_at_line(double v) const {
 //   v = n . (P - position) / (n . velocity * line_period),
 // the orthographic along-track coordinate of Gupta & Hartley's model. The column is then the
 // perspective projection from C(v) (LinescanModel::column_at).
+bool LinearPushbroomModel::project(Vector3 const& point, Vector2& pix, double& line) const {
+  double const v = dot_prod(m_normal, point - m_position) * m_lines_per_unit;
+  line = v;
+  double u;
+  if (!column_at(point, camera_center_at_line(v), m_pose, u)) return false;
+  pix = Vector2(u, v);
+  return true;
+}
+
 Vector2 LinearPushbroomModel::point_to_pixel(Vector3 const& point) const {
   if (!finite3(point))
     vw_throw(PointToPixelErr() << type() << " camera model: the point " << point << " is not finite");
-  double const v = dot_prod(m_normal, point - m_position) * m_lines_per_unit;
-  double u;
-  if (!column_at(point, camera_center_at_line(v), m_pose, u)) throw_behind(point, v);
-  return Vector2(u, v);
+  Vector2 pix;
+  double v;
+  if (!project(point, pix, v)) throw_behind(point, v);
+  return pix;
+}
+
+void LinearPushbroomModel::point_to_pixel_row(Vector3 const* points, Vector2* pixels,
+                                              std::size_t n) const {
+  for (std::size_t i = 0; i < n; ++i) {
+    double v;
+    if (!finite3(points[i]) || !project(points[i], pixels[i], v)) pixels[i] = detail::nan_pixel();
+  }
 }
 
 } // namespace vw::camera

@@ -43,8 +43,13 @@ public:
   /// Closed form: every point crosses the sensor plane exactly once, at any line (no search
   /// range). PointToPixelErr if it is behind the sensor then, or not finite.
   Vector2 point_to_pixel(Vector3 const& point) const override;
+  /// The same closed form, NaN where point_to_pixel throws.
+  void point_to_pixel_row(Vector3 const* points, Vector2* pixels, std::size_t n) const override;
 
 private:
+  // point_to_pixel of a finite point: false (and its line) when it is behind the sensor.
+  bool project(Vector3 const& point, Vector2& pix, double& line) const;
+
   Vector3 m_position, m_velocity;
   Quat m_pose;
   Vector3 m_normal;          // sensor-plane normal in world coordinates

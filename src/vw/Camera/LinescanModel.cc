@@ -69,6 +69,7 @@ Quat LinescanModel::camera_pose(Vector2 const& pix) const {
   return camera_pose_at_line(pix(1));
 }
 
+// The row map's directions are computed as here, with the pose of the same line.
 Vector3 LinescanModel::pixel_to_vector(Vector2 const& pix) const {
   if (!std::isfinite(pix(0)) || !std::isfinite(pix(1)))
     vw_throw(PixelToRayErr() << type() << " camera model: pixel " << pix << " is not finite");
@@ -153,9 +154,8 @@ bool LinescanModel::solve_in(Vector3 const& point, double a, double ga, double b
   return false;
 }
 
-Vector2 LinescanModel::point_to_pixel(Vector3 const& point) const {
-  if (!finite3(point))
-    vw_throw(PointToPixelErr() << type() << " camera model: the point " << point << " is not finite");
+int LinescanModel::locate(Vector3 const& point, Vector2& pix, double& line) const {
+  if (!finite3(point)) return 1;
   double const lo = -m_margin_lines, hi = m_sensor.lines - 1 + m_margin_lines;
   // The image covers rows -0.5 to lines - 0.5 (pixel centres 0 to lines - 1), so a point on
   // the first or last line is inside whatever the round-off of its root.
@@ -173,7 +173,10 @@ Vector2 LinescanModel::point_to_pixel(Vector3 const& point) const {
     double v, u;
     if (solve_in(point, lo, glo, hi, ghi, v)) {
       bool const front = image_at(v, u);
-      if (front && v >= first_row && v <= last_row) return Vector2(u, v);
+      if (front && v >= first_row && v <= last_row) {
+        pix = Vector2(u, v);
+        return 0;
+      }
       if (!front) seen_behind = true, behind_line = v;
     }
   }
@@ -201,12 +204,59 @@ Vector2 LinescanModel::point_to_pixel(Vector3 const& point) const {
     else if (opposite_signs(g0, g1) && solve_in(point, x0, g0, x1, g1, v)) consider(v);
     x0 = x1, g0 = g1;
   }
-  if (best_gap < std::numeric_limits<double>::infinity()) return Vector2(best_u, best_v);
-  if (seen_behind) throw_behind(point, behind_line);
-  vw_throw(PointToPixelErr() << type() << " camera model: the point " << point
-                             << " is never in the sensor's plane between lines " << lo << " and "
-                             << hi << " (the image's " << m_sensor.lines << " lines and a margin of "
-                             << m_margin_lines << "): it is not seen");
+  if (best_gap < std::numeric_limits<double>::infinity()) {
+    pix = Vector2(best_u, best_v);
+    return 0;
+  }
+  line = behind_line;
+  return seen_behind ? 2 : 3;
 }
+
+Vector2 LinescanModel::point_to_pixel(Vector3 const& point) const {
+  Vector2 pix;
+  double line = 0;
+  switch (locate(point, pix, line)) {
+  case 0: return pix;
+  case 1:
+    vw_throw(PointToPixelErr() << type() << " camera model: the point " << point << " is not finite");
+  case 2: throw_behind(point, line);
+  default: break;
+  }
+  vw_throw(PointToPixelErr() << type() << " camera model: the point " << point
+                             << " is never in the sensor's plane between lines " << -m_margin_lines
+                             << " and " << m_sensor.lines - 1 + m_margin_lines << " (the image's "
+                             << m_sensor.lines << " lines and a margin of " << m_margin_lines
+                             << "): it is not seen");
+}
+
+void LinescanModel::point_to_pixel_row(Vector3 const* points, Vector2* pixels, std::size_t n) const {
+  for (std::size_t i = 0; i < n; ++i) {
+    double line;
+    if (locate(points[i], pixels[i], line) != 0) pixels[i] = detail::nan_pixel();
+  }
+}
+
+void LinescanModel::pixel_to_ray_row(Vector2 const* pixels, Vector3* centers, Vector3* directions,
+                                     std::size_t n) const {
+  // The trajectory once per line: a row of an image has one.
+  double last_line = std::numeric_limits<double>::quiet_NaN();
+  Vector3 center;
+  Quat pose;
+  for (std::size_t i = 0; i < n; ++i) {
+    Vector2 const& pix = pixels[i];
+    if (!std::isfinite(pix(0)) || !std::isfinite(pix(1))) {
+      centers[i] = directions[i] = detail::nan_vector();
+      continue;
+    }
+    if (!(pix(1) == last_line)) {
+      last_line = pix(1);
+      center = camera_center_at_line(last_line);
+      pose = camera_pose_at_line(last_line);
+    }
+    centers[i] = center;
+    directions[i] = normalize(pose.rotate(direction_camera(pix(0))));
+  }
+}
+
 
 } // namespace vw::camera

@@ -27,6 +27,8 @@
 #include <vw/Camera/CameraModel.h>
 #include <vw/FundamentalTypes.h>
 
+#include <cstddef>
+
 namespace vw {
 namespace camera {
 
@@ -88,6 +90,15 @@ public:
   /// the sensor plane in the range, or only behind the sensor.
   Vector2 point_to_pixel(Vector3 const& point) const override;
 
+  /// The row maps (CameraModel.h): the same time solve, NaN where point_to_pixel throws
+  /// (not seen, behind the sensor, not finite); rays NaN for non-finite pixels. The
+  /// trajectory is evaluated once per run of pixels on the same line. A subclass that
+  /// overrides point_to_pixel (as LinearPushbroomModel does) overrides point_to_pixel_row to
+  /// match, or the row map keeps this class's solve.
+  void point_to_pixel_row(Vector3 const* points, Vector2* pixels, std::size_t n) const override;
+  void pixel_to_ray_row(Vector2 const* pixels, Vector3* centers, Vector3* directions,
+                        std::size_t n) const override;
+
   /// Lines searched before line 0 and after the last line (default: half the image's lines,
   /// at least 16). ArgumentErr if negative or not finite.
   double search_margin_lines() const { return m_margin_lines; }
@@ -106,6 +117,9 @@ protected:
   [[noreturn]] void throw_behind(Vector3 const& point, double v) const;
 
 private:
+  // point_to_pixel without exceptions: 0 and `pix`; 1 not finite; 2 only behind the sensor
+  // (first at `line`); 3 never in the sensor's plane.
+  int locate(Vector3 const& point, Vector2& pix, double& line) const;
   double plane_distance(Vector3 const& point, double v) const;
   bool solve_in(Vector3 const& point, double a, double ga, double b, double gb, double& v) const;
 

@@ -158,6 +158,15 @@ Vector2 PinholeModel::undistorted_normalized(Vector2 const& pix) const {
   return pixel_to_normalized(m_distortion->undistorted_coordinates(*this, pix));
 }
 
+bool PinholeModel::try_undistorted_normalized(Vector2 const& pix, Vector2& n) const {
+  if (m_kind == DistortionKind::Tsai)
+    return TsaiLensDistortion::try_undistort_normalized(m_tsai, pixel_to_normalized(pix), n);
+  Vector2 ideal;
+  if (!m_distortion->try_undistorted_coordinates(*this, pix, ideal)) return false;
+  n = pixel_to_normalized(ideal);
+  return true;
+}
+
 Quat PinholeModel::camera_pose(Vector2 const&) const { return Quat(m_rotation); }
 
 void PinholeModel::coordinate_frame(Vector3& u, Vector3& v, Vector3& w) const {
@@ -331,26 +340,51 @@ void PinholeModel::read_file(std::string const& filename) {
 
 // ---- Row maps ---------------------------------------------------------------------------
 
+// The steps of point_to_pixel and pixel_to_vector, with "no projection" as NaN instead of
+// an exception (the same inline helpers, so the same values to the bit).
+void PinholeModel::point_to_pixel_row(Vector3 const* points, Vector2* pixels, std::size_t n) const {
+  for (std::size_t i = 0; i < n; ++i) {
+    double x, y, z;
+    Vector2 out = detail::nan_pixel();
+    if (ideal_normalized(points[i], x, y, z)) {  // false for NaN (z is NaN)
+      switch (m_kind) {
+      case DistortionKind::None: out = normalized_to_pixel(Vector2(x, y)); break;
+      case DistortionKind::Tsai:
+        if (TsaiLensDistortion::in_domain(m_tsai, x * x + y * y))
+          out = normalized_to_pixel(TsaiLensDistortion::distort_normalized(m_tsai, x, y));
+        break;
+      case DistortionKind::Other:
+        if (!m_distortion->try_distorted_coordinates(*this, normalized_to_pixel(Vector2(x, y)), out))
+          out = detail::nan_pixel();
+        break;
+      }
+    }
+    pixels[i] = out;
+  }
+}
+
+void PinholeModel::pixel_to_ray_row(Vector2 const* pixels, Vector3* centers, Vector3* directions,
+                                    std::size_t n) const {
+  for (std::size_t i = 0; i < n; ++i) {
+    Vector2 const& pix = pixels[i];
+    Vector2 nc;
+    bool const ok = !detail::has_nan(pix) &&
+                    (m_kind == DistortionKind::None ? (nc = pixel_to_normalized(pix), true)
+                                                    : try_undistorted_normalized(pix, nc));
+    centers[i] = ok ? m_center : detail::nan_vector();
+    directions[i] = ok ? ray_of_normalized(nc) : detail::nan_vector();
+  }
+}
+
 void map_pixel_row(PinholeModel const& from, PinholeModel const& to, std::int32_t x0,
                    std::int32_t y, std::int32_t n, double* sx, double* sy) {
   using Kind = PinholeModel::DistortionKind;
   double const nan = std::numeric_limits<double>::quiet_NaN();
-  // The general route, one pixel at a time: a source with distortion needs its iterative
-  // undistortion per pixel anyway, and a destination without the fast Tsai path calls its
-  // distortion model (which may throw) per pixel.
+  // The general route, by the two models' row maps: a source with distortion needs its
+  // iterative undistortion per pixel anyway, and a destination without the fast Tsai path
+  // calls its distortion model per pixel.
   if (from.m_kind != Kind::None || to.m_kind == Kind::Other) {
-    for (std::int32_t i = 0; i < n; ++i) {
-      Vector2 const p(double(x0 + i), double(y));
-      try {
-        Vector2 const q = to.point_to_pixel(from.camera_center(p) + from.pixel_to_vector(p));
-        sx[i] = q(0);
-        sy[i] = q(1);
-      } catch (PointToPixelErr const&) {
-        sx[i] = sy[i] = nan;
-      } catch (PixelToRayErr const&) {
-        sx[i] = sy[i] = nan;
-      }
-    }
+    map_pixel_row_by_rays(from, to, x0, y, n, sx, sy);
     return;
   }
   // Pixel (x, y) of `from` has the world direction d = F (nx, ny, 1) with nx, ny its

@@ -36,6 +36,7 @@
 #include <vw/Math/Vector.h>
 
 #include <cmath>
+#include <cstddef>
 #include <cstdint>
 #include <memory>
 #include <string>
@@ -81,6 +82,11 @@ public:
   Vector3 pixel_to_vector(Vector2 const& pix) const override;
   Vector3 camera_center(Vector2 const& = Vector2()) const override { return m_center; }
   Quat camera_pose(Vector2 const& = Vector2()) const override;
+  /// The row maps (CameraModel.h): the same arithmetic as the single-point functions, no
+  /// exceptions (for lens distortions of your own, their try_ functions' defaults catch).
+  void point_to_pixel_row(Vector3 const* points, Vector2* pixels, std::size_t n) const override;
+  void pixel_to_ray_row(Vector2 const* pixels, Vector3* centers, Vector3* directions,
+                        std::size_t n) const override;
 
   // ---- Parameters ----
   Vector2 focal_length() const { return m_focal; }
@@ -118,6 +124,11 @@ private:
   [[noreturn]] void throw_not_in_front(Vector3 const& point, double z) const;
   [[noreturn]] void throw_outside_lens(Vector3 const& point) const;
   Vector2 undistorted_normalized(Vector2 const& pix) const;  // the non-None pixel_to_vector part
+  bool try_undistorted_normalized(Vector2 const& pix, Vector2& n) const;  // and without exceptions
+  // The image-frame coordinates of `point`: true (x = X/Z, y = Y/Z) when it is in front.
+  bool ideal_normalized(Vector3 const& point, double& x, double& y, double& z) const;
+  // The unit world direction of the normalized coordinate n.
+  Vector3 ray_of_normalized(Vector2 const& n) const;
 
   Vector3 m_center;
   Matrix3x3 m_rotation;      // camera -> world
@@ -133,15 +144,21 @@ private:
   TsaiLensDistortion::Coefficients m_tsai;
 };
 
-inline Vector2 PinholeModel::point_to_pixel(Vector3 const& point) const {
+inline bool PinholeModel::ideal_normalized(Vector3 const& point, double& x, double& y, double& z) const {
   double const dx = point(0) - m_center(0), dy = point(1) - m_center(1),
                dz = point(2) - m_center(2);
   Matrix3x3 const& m = m_to_image;
-  double const z = m(2, 0) * dx + m(2, 1) * dy + m(2, 2) * dz;
-  if (!(z > 0)) throw_not_in_front(point, z);
+  z = m(2, 0) * dx + m(2, 1) * dy + m(2, 2) * dz;
+  if (!(z > 0)) return false;
   double const inv_z = 1 / z;
-  double const x = (m(0, 0) * dx + m(0, 1) * dy + m(0, 2) * dz) * inv_z;
-  double const y = (m(1, 0) * dx + m(1, 1) * dy + m(1, 2) * dz) * inv_z;
+  x = (m(0, 0) * dx + m(0, 1) * dy + m(0, 2) * dz) * inv_z;
+  y = (m(1, 0) * dx + m(1, 1) * dy + m(1, 2) * dz) * inv_z;
+  return true;
+}
+
+inline Vector2 PinholeModel::point_to_pixel(Vector3 const& point) const {
+  double x, y, z;
+  if (!ideal_normalized(point, x, y, z)) throw_not_in_front(point, z);
   switch (m_kind) {
   case DistortionKind::None: return normalized_to_pixel(Vector2(x, y));
   case DistortionKind::Tsai:
@@ -152,14 +169,18 @@ inline Vector2 PinholeModel::point_to_pixel(Vector3 const& point) const {
   return m_distortion->distorted_coordinates(*this, normalized_to_pixel(Vector2(x, y)));
 }
 
-inline Vector3 PinholeModel::pixel_to_vector(Vector2 const& pix) const {
-  Vector2 const n = m_kind == DistortionKind::None ? pixel_to_normalized(pix) : undistorted_normalized(pix);
+inline Vector3 PinholeModel::ray_of_normalized(Vector2 const& n) const {
   Matrix3x3 const& m = m_from_image;  // takes (x, y, 1) to world
   double const wx = m(0, 0) * n(0) + m(0, 1) * n(1) + m(0, 2);
   double const wy = m(1, 0) * n(0) + m(1, 1) * n(1) + m(1, 2);
   double const wz = m(2, 0) * n(0) + m(2, 1) * n(1) + m(2, 2);
   double const inv_len = 1 / std::sqrt(wx * wx + wy * wy + wz * wz);
   return Vector3(wx * inv_len, wy * inv_len, wz * inv_len);
+}
+
+inline Vector3 PinholeModel::pixel_to_vector(Vector2 const& pix) const {
+  return ray_of_normalized(m_kind == DistortionKind::None ? pixel_to_normalized(pix)
+                                                          : undistorted_normalized(pix));
 }
 
 /// A row of CameraTransform's pixel map between two pinholes: for i < n, (sx[i], sy[i]) is

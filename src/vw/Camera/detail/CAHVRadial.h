@@ -18,6 +18,16 @@ namespace vw::camera::detail {
 /// polynomial (where its slope first vanishes) or the iteration does not converge.
 double invert_radial(Vector3 const& R, double tp, char const* model, Vector2 const& pix);
 
+/// Why invert_radial has no answer.
+enum class RadialInversion { Ok, BeyondFold, NoRoot, NoConvergence };
+
+/// invert_radial without exceptions: Ok and `t` set, or the reason it would throw.
+RadialInversion try_invert_radial(Vector3 const& R, double tp, double& t);
+
+/// The PixelToRayErr invert_radial throws for the failure `why` (not Ok).
+[[noreturn]] void throw_radial_failure(RadialInversion why, Vector3 const& R, double tp,
+                                       char const* model, Vector2 const& pix);
+
 } // namespace vw::camera::detail
 
 #endif // VW_CAMERA_CAHVRADIAL_H

@@ -5,6 +5,8 @@
 
 #include <gtest/gtest.h>
 
+#include "RowMapCheck.h"
+
 #include <cmath>
 #include <fstream>
 #include <random>
@@ -236,4 +238,19 @@ TEST(CAHVModel, LinearizeIsTheModelItself) {
   EXPECT_EQ(residual, 0);
   EXPECT_EQ(lin.H, cam.H);
   EXPECT_EQ(lin.V, cam.V);
+}
+
+TEST(CAHVModel, RowMapsMatchTheSinglePointFunctions) {
+  using namespace vw::camera::test;
+  CAHVModel const cam(1.0, Vector2(1 / 800.0, 1 / 820.0), 511.5, 383.5, Vector3(2, -1, 0.5),
+                      Vector3(0.1, 0.2, 1), Vector3(1, 0, -0.1), Vector3(0, 1, -0.2));
+  std::vector<Vector3> points = sphere_points(cam.C, 7, 500);
+  points.push_back(cam.C);                   // on the centre: depth 0
+  points.push_back(Vector3(NAN, 0, 1));
+  std::vector<Vector2> pixels = pixel_grid(-3000, 4000, -3000, 4000, 15, 15);
+  pixels.push_back(Vector2(NAN, 3));
+  RowMapCounts const n = check_row_maps(cam, points, pixels);
+  EXPECT_GT(n.points_imaged, 200);
+  EXPECT_GT(n.points_refused, 200);  // the half-sphere behind, the centre, NaN
+  EXPECT_EQ(n.pixels_without, 1);    // every finite pixel has a ray
 }

@@ -8,6 +8,9 @@
 
 #include <gtest/gtest.h>
 
+#include "CameraTestSupport.h"
+#include "RowMapCheck.h"
+
 #include <cmath>
 #include <fstream>
 #include <iostream>
@@ -364,4 +367,42 @@ TEST(CAHVOREModel, LinearizeCameraTransform) {
     }
   EXPECT_LT(worst, 1e-3);
   EXPECT_GT(moved, 5);  // the transform did resample
+}
+
+TEST(CAHVOREModel, RowMapsMatchTheSinglePointFunctions) {
+  using namespace vw::camera::test;
+  Vector3 const C(0.2, -0.1, 0.3), A(0, 0, 1), H(100, 0, 0), V(0, 100, 0), O(0, 0, 1);
+  // A perspective lens with a moving pupil, a narrow one (nothing 45 degrees off the axis),
+  // a stereographic-like one whose field ends (|L chi| > 1), a folded fisheye, and a pupil so
+  // far out that the incidence-angle solve fails for points close to the lens.
+  CAHVOREModel const models[] = {
+      CAHVOREModel(C, A, H, V, O, Vector3(0, -0.05, 0.01), Vector3(0.01, -0.005, 0.001), 1),
+      CAHVOREModel(C, A, H, V, O, Vector3(), Vector3(), 2),
+      CAHVOREModel(C, A, H, V, O, Vector3(), Vector3(0.02, 0, 0), -0.5),
+      CAHVOREModel(C, A, H, V, O, Vector3(0, -0.3, 0), Vector3(), 0),
+      CAHVOREModel(C, A, H, V, O, Vector3(), Vector3(5, 0, 0), 0)};
+  for (CAHVOREModel const& cam : models) {
+    std::vector<Vector3> points = sphere_points(C, 2, 400);
+    for (Vector3 const& p : sphere_points(C, 0.05, 200)) points.push_back(p);
+    points.push_back(C);
+    points.push_back(Vector3(NAN, NAN, 0));
+    std::vector<Vector2> pixels = pixel_grid(-600, 600, -500, 500, 49, 41);
+    pixels.push_back(Vector2(INFINITY, 0));
+    RowMapCounts const n = check_row_maps(cam, points, pixels);
+    EXPECT_GT(n.points_imaged, 30) << cam;
+    EXPECT_GT(n.points_refused, 0) << cam;  // the fisheyes image nearly the whole sphere
+    EXPECT_GT(n.pixels_with_ray, 20) << cam;
+    EXPECT_GT(n.pixels_without, 0) << cam;
+  }
+  // The failures the row maps must report, each seen through the single-point API.
+  auto refused = [](CAHVOREModel const& cam, std::vector<Vector3> const& pts, char const* why) {
+    int count = 0;
+    for (Vector3 const& p : pts)
+      count += what_of([&] { cam.point_to_pixel(p); }).find(why) != std::string::npos;
+    return count;
+  };
+  EXPECT_GT(refused(models[1], sphere_points(C, 2, 400), "more than the lens"), 0);
+  EXPECT_GT(refused(models[4], sphere_points(C, 0.05, 200), "did not converge"), 0);
+  EXPECT_NE(what_of([&] { models[2].pixel_to_vector(Vector2(590, 0)); }).find("beyond the field"), std::string::npos);
+  EXPECT_NE(what_of([&] { models[3].pixel_to_vector(Vector2(500, 0)); }).find("fold"), std::string::npos);
 }

@@ -7,6 +7,9 @@
 
 #include <gtest/gtest.h>
 
+#include "CameraTestSupport.h"
+#include "RowMapCheck.h"
+
 #include <cmath>
 #include <fstream>
 #include <iostream>
@@ -294,4 +297,26 @@ TEST(CAHVORModel, LinearizeCameraTransformOfARenderedPlane) {
             << " before the transform)\n";
   EXPECT_LT(worst, 0.2);
   EXPECT_GT(worst_unfixed, 10 * worst);
+}
+
+TEST(CAHVORModel, RowMapsMatchTheSinglePointFunctions) {
+  using namespace vw::camera::test;
+  // O tilted 26.6 degrees off A towards +x: far to the left, CAHV rays are 90 degrees or
+  // more from O; R folds at t' = 0.544 (see BadParameters).
+  CAHVORModel const cam(Vector3(0.5, 0, 0), Vector3(0, 0, 1), Vector3(1000, 0, 512),
+                        Vector3(0, 1000, 512), normalize(Vector3(0.5, 0, 1)), Vector3(0, -0.5, 0));
+  std::vector<Vector3> points = sphere_points(cam.C, 3, 600);
+  points.push_back(cam.C);
+  points.push_back(Vector3(0, NAN, 0));
+  std::vector<Vector2> pixels = pixel_grid(-3000, 3000, -1000, 2000, 41, 21);
+  pixels.push_back(Vector2(2500, 512));   // beyond the fold, 37 degrees from O
+  pixels.push_back(Vector2(-3000, 512));  // ray more than 90 degrees from O
+  pixels.push_back(Vector2(NAN, 0));
+  EXPECT_NE(what_of([&] { cam.pixel_to_vector(Vector2(2500, 512)); }).find("fold"), std::string::npos);
+  EXPECT_THROW(cam.pixel_to_vector(Vector2(-3000, 512)), PixelToRayErr);
+  RowMapCounts const n = check_row_maps(cam, points, pixels);
+  EXPECT_GT(n.points_imaged, 100);
+  EXPECT_GT(n.points_refused, 250);
+  EXPECT_GT(n.pixels_with_ray, 20);
+  EXPECT_GT(n.pixels_without, 100);
 }

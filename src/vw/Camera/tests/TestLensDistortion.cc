@@ -201,3 +201,35 @@ TEST(LensDistortion, MalformedParametersNameTheSourceAndLine) {
   EXPECT_THROW(BrownConradyDistortion(vec({1, 2, 3, 4, 5})), ArgumentErr);
   EXPECT_THROW(NullLensDistortion().set_parameters(vec({1})), ArgumentErr);
 }
+
+// The non-throwing forms: true and the same pixel where the throwing ones return, false
+// exactly where they throw.
+TEST(LensDistortion, TryFormsAgreeWithTheThrowingOnes) {
+  TsaiLensDistortion const strong(vec({-0.5, 0, 0, 0}));
+  BrownConradyDistortion const bc(vec({0, 0, 3e-7, 0, 0, 0, 0, 0}));
+  NullLensDistortion const null;
+  int refused = 0;
+  for (LensDistortion const* d : std::initializer_list<LensDistortion const*>{&strong, &bc, &null}) {
+    PinholeModel const cam = camera_with(*d);
+    for (int j = -12; j <= 12; ++j)
+      for (int i = -12; i <= 12; ++i) {
+        Vector2 const p(320 + 100.0 * i, 240 + 80.0 * j);
+        for (bool forward : {true, false}) {
+          Vector2 expected, got;
+          bool threw = false;
+          try {
+            expected = forward ? d->distorted_coordinates(cam, p) : d->undistorted_coordinates(cam, p);
+          } catch (PointToPixelErr const&) {
+            threw = true;
+          } catch (PixelToRayErr const&) {
+            threw = true;
+          }
+          bool const ok = forward ? d->try_distorted_coordinates(cam, p, got) : d->try_undistorted_coordinates(cam, p, got);
+          ASSERT_EQ(ok, !threw) << d->name() << " " << p << (forward ? " distort" : " undistort");
+          if (ok) EXPECT_EQ(got, expected) << d->name() << " " << p;
+          refused += threw;
+        }
+      }
+  }
+  EXPECT_GT(refused, 100);  // the strong barrel beyond its fold both ways, Brown-Conrady's inverse far out
+}

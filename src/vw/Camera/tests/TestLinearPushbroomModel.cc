@@ -5,6 +5,8 @@
 
 #include <gtest/gtest.h>
 
+#include "RowMapCheck.h"
+
 #include <cmath>
 #include <string>
 
@@ -156,4 +158,20 @@ TEST(LinearPushbroomModel, Errors) {
   LinescanSensor bad = sensor();
   bad.line_period = -0.01;
   EXPECT_THROW(LinearPushbroomModel(bad, Vector3(), Vector3(0, 1, 0), down()), ArgumentErr);
+}
+
+TEST(LinearPushbroomModel, RowMapsMatchTheSinglePointFunctions) {
+  using namespace vw::camera::test;
+  LinearPushbroomModel const cam = general_camera();
+  // All around the camera at line 500: half behind the sensor.
+  Vector2 const mid(480, 500);
+  std::vector<Vector3> points = sphere_points(cam.camera_center(mid), 3000, 500);
+  points.push_back(Vector3(NAN, 0, 0));
+  points.push_back(Vector3(0, -INFINITY, 0));
+  std::vector<Vector2> pixels = pixel_grid(-100, 1100, -100, 2100, 13, 23);
+  pixels.push_back(Vector2(1, NAN));
+  RowMapCounts const n = check_row_maps(cam, points, pixels);
+  EXPECT_GT(n.points_imaged, 150);
+  EXPECT_GT(n.points_refused, 150);
+  EXPECT_EQ(n.pixels_without, 1);
 }

@@ -5,6 +5,9 @@
 
 #include <gtest/gtest.h>
 
+#include "CameraTestSupport.h"
+#include "RowMapCheck.h"
+
 #include <cmath>
 #include <string>
 #include <vector>
@@ -221,4 +224,28 @@ TEST(LinescanModel, PointsNotSeenThrow) {
   EXPECT_NO_THROW(cam.point_to_pixel(Vector3(0, -150, 0)));
   cam.set_search_margin_lines(0);
   EXPECT_THROW(cam.point_to_pixel(Vector3(0, -150, 0)), PointToPixelErr);
+}
+
+TEST(LinescanModel, RowMapsMatchTheSinglePointFunctions) {
+  using namespace vw::camera::test;
+  WobblingScanner const cam;
+  // Ground points seen once, several times (the swinging pointing), never (far along the
+  // track), above the scanner (crossed from behind), and not finite.
+  std::vector<Vector3> points;
+  for (int j = 0; j <= 60; ++j)
+    for (int i = 0; i <= 6; ++i) points.push_back(Vector3(-400 + 130.0 * i, -600 + 20.0 * j, 0));
+  points.push_back(Vector3(0, 20, 3000));
+  points.push_back(Vector3(0, 1e5, 0));
+  points.push_back(Vector3(INFINITY, 0, 0));
+  points.push_back(Vector3(0, NAN, 0));
+  // Rows of pixels (one line each, as camera_transform asks), and non-finite ones.
+  std::vector<Vector2> pixels = pixel_grid(-50, 850, -20, 1020, 37, 9);
+  pixels.push_back(Vector2(INFINITY, 3));
+  pixels.push_back(Vector2(4, NAN));
+  EXPECT_NE(what_of([&] { cam.point_to_pixel(Vector3(0, 1e5, 0)); }).find("never"), std::string::npos);
+  RowMapCounts const n = check_row_maps(cam, points, pixels);
+  EXPECT_GT(n.points_imaged, 100);
+  EXPECT_GT(n.points_refused, 100);
+  EXPECT_EQ(n.pixels_with_ray, 37 * 9);
+  EXPECT_EQ(n.pixels_without, 2);
 }

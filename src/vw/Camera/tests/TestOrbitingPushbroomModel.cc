@@ -7,6 +7,8 @@
 
 #include <gtest/gtest.h>
 
+#include "RowMapCheck.h"
+
 #include <cmath>
 #include <cstdio>
 #include <random>
@@ -338,4 +340,24 @@ TEST(OrbitingPushbroomModel, RandomPointsGiveAPixelOnTheirRayOrAnError) {
   std::printf("random points: %d seen, %d not seen\n", seen, not_seen);
   EXPECT_GT(seen, 20);
   EXPECT_GT(not_seen, 20);
+}
+
+TEST(OrbitingPushbroomModel, RowMapsMatchTheSinglePointFunctions) {
+  using namespace vw::camera::test;
+  OrbitingPushbroomModel const cam = orbiter();
+  // Ground points of the image and beyond it (not seen), and points around the orbiter.
+  std::vector<Vector3> points;
+  for (int j = 0; j <= 12; ++j)
+    for (int i = 0; i <= 8; ++i) {
+      Vector2 const p(-2000 + 750.0 * i, -3000 + 833.0 * j);
+      points.push_back(cam.camera_center(p) + cam.pixel_to_vector(p) * 2.1e5);
+    }
+  for (Vector3 const& p : sphere_points(cam.camera_center(Vector2(1000, 2000)), 5e4, 100)) points.push_back(p);
+  points.push_back(Vector3(NAN, 0, 0));
+  std::vector<Vector2> pixels = pixel_grid(0, 1999, 0, 3999, 9, 17);
+  pixels.push_back(Vector2(NAN, 7));
+  RowMapCounts const n = check_row_maps(cam, points, pixels);
+  EXPECT_GT(n.points_imaged, 50);
+  EXPECT_GT(n.points_refused, 50);
+  EXPECT_EQ(n.pixels_without, 1);
 }

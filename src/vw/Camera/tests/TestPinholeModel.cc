@@ -6,6 +6,8 @@
 
 #include <gtest/gtest.h>
 
+#include "RowMapCheck.h"
+
 #include "CameraTestSupport.h"
 
 #include <cmath>
@@ -405,4 +407,51 @@ TEST(PinholeModel, MapPixelRowEqualsThePerPixelMap) {
       EXPECT_GT(nan_count, 100) << "some rays must miss";
     }
   }
+}
+
+namespace {
+// A lens distortion of a user's own (only the throwing API): a shift of the pixel, defined
+// only for pixels within 300 of the point offset. Exercises the catching try_ defaults.
+class WindowDistortion final : public LensDistortion {
+public:
+  std::string name() const override { return "Window"; }
+  std::unique_ptr<LensDistortion> clone() const override { return std::make_unique<WindowDistortion>(*this); }
+  Vector2 distorted_coordinates(PinholeModel const& m, Vector2 const& p) const override {
+    if (norm_2(p - m.point_offset()) > 300) vw_throw(PointToPixelErr() << "outside the window");
+    return p + Vector2(1.5, -0.5);
+  }
+  Vector2 undistorted_coordinates(PinholeModel const& m, Vector2 const& p) const override {
+    if (norm_2(p - m.point_offset()) > 300) vw_throw(PixelToRayErr() << "outside the window");
+    return p - Vector2(1.5, -0.5);
+  }
+  std::vector<std::string> parameter_names() const override { return {}; }
+  Vector<double> parameters() const override { return Vector<double>(); }
+  void set_parameters(Vector<double> const&) override {}
+};
+} // namespace
+
+TEST(PinholeModel, RowMapsMatchTheSinglePointFunctions) {
+  PinholeModel const cams[] = {posed_camera(NullLensDistortion()), posed_camera(left_camera_tsai()),
+                               posed_camera(TsaiLensDistortion(vec({-1.0, 0, 0, 0}))),  // fold at r 0.58
+                               posed_camera(some_brown_conrady(), 0.01),
+                               posed_camera(WindowDistortion())};
+  for (PinholeModel const& cam : cams) {
+    SCOPED_TRACE(cam.lens_distortion().name());
+    std::vector<Vector3> points = sphere_points(cam.camera_center(), 4, 2000);
+    points.push_back(cam.camera_center());
+    points.push_back(Vector3(1, NAN, 2));
+    std::vector<Vector2> pixels = pixel_grid(-700, 1400, -700, 1200, 31, 29);
+    pixels.push_back(Vector2(NAN, NAN));
+    RowMapCounts const n = check_row_maps(cam, points, pixels);
+    EXPECT_GT(n.points_imaged, 100);
+    EXPECT_GT(n.points_refused, 1000);  // behind, and beyond the lenses' domains
+    EXPECT_GT(n.pixels_with_ray, 20);
+    EXPECT_GT(n.pixels_without, 0);
+  }
+  // The failures that are not "behind the camera" happen on this grid: the strong barrel
+  // does not undistort far out, the window refuses both ways.
+  EXPECT_THROW(cams[2].pixel_to_vector(Vector2(1400, 1200)), PixelToRayErr);
+  EXPECT_THROW(cams[4].pixel_to_vector(Vector2(1400, 1200)), PixelToRayErr);
+  EXPECT_THROW(cams[4].point_to_pixel(cams[0].camera_center() + cams[0].pixel_to_vector(Vector2(-300, 235))),
+               PointToPixelErr);
 }
