@@ -2,12 +2,19 @@
 // console output and keeps the real time of each benchmark by name, so the program can
 // print its ratio table (ours against the peer's) after the runs, and the "min" statistic
 // (the fastest repetition, the steadier figure on a loaded machine: contention only adds).
+// And the agreement checks: a program compares its results with the peer's once, before
+// timing (record_agreement, with a tolerance it states), and each timed benchmark of that
+// pair starts with `if (!agrees(state, key)) return;`, which fails it with SkipWithError
+// when the two disagree. A failed benchmark has no time, so its ratio is not printed, and
+// the program's exit status (agreement_exit_status) says so.
 #ifndef VW_BENCH_BENCHRATIO_H
 #define VW_BENCH_BENCHRATIO_H
 
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
+#include <cmath>
+#include <cstdio>
 #include <map>
 #include <string>
 #include <vector>
@@ -34,6 +41,61 @@ template <class Fn> benchmark::internal::Benchmark* register_threaded(char const
       ->ComputeStatistics("min", fastest_run);
 }
 
+/// The outcome of one comparison with the peer: the largest absolute difference found and the
+/// tolerance it must not exceed (NaN never agrees).
+struct Agreement {
+  double max_diff = 0;
+  double tolerance = 0;
+  bool ok() const { return max_diff <= tolerance; }
+};
+
+inline std::map<std::string, Agreement>& agreement_table() {
+  static std::map<std::string, Agreement> table;
+  return table;
+}
+
+/// max over i < n of |ours(i) - theirs(i)| (NaN if any difference is NaN).
+template <class Ours, class Theirs> double max_abs_difference(long n, Ours const& ours, Theirs const& theirs) {
+  double worst = 0;
+  for (long i = 0; i < n; ++i) {
+    double const d = std::abs(double(ours(i)) - double(theirs(i)));
+    if (!(d <= worst)) worst = d;  // keeps a NaN
+  }
+  return worst;
+}
+
+/// Records (and prints) the comparison `key`: ours and the peer's differ by at most
+/// max_diff, allowed `tolerance`.
+inline Agreement const& record_agreement(std::string const& key, double max_diff, double tolerance) {
+  Agreement const a{max_diff, tolerance};
+  std::printf("check %-44s max difference %-10.4g tolerance %-10.4g %s\n", key.c_str(), max_diff,
+              tolerance, a.ok() ? "ok" : "FAILED");
+  return agreement_table()[key] = a;
+}
+
+/// True when the comparison `key` was recorded and agrees; otherwise fails the benchmark
+/// with SkipWithError naming it (run it before the timing loop, and return when false).
+inline bool agrees(benchmark::State& state, std::string const& key) {
+  auto const it = agreement_table().find(key);
+  if (it == agreement_table().end()) {
+    state.SkipWithError(("no agreement check recorded for " + key).c_str());
+    return false;
+  }
+  if (it->second.ok()) return true;
+  char buf[256];
+  std::snprintf(buf, sizeof buf, "%s: ours and the peer's differ by %g, more than the tolerance %g",
+                key.c_str(), it->second.max_diff, it->second.tolerance);
+  state.SkipWithError(buf);
+  return false;
+}
+
+/// 0 when every recorded comparison agrees, else 1 (for main's return).
+inline int agreement_exit_status() {
+  for (auto const& [key, a] : agreement_table())
+    if (!a.ok()) return 1;
+  return 0;
+}
+
 /// Keeps per benchmark name (arguments included; iterations and real_time left out) the
 /// median real time when repetitions are on, else the single run's, and the fastest one's.
 class RatioReporter : public benchmark::ConsoleReporter {
@@ -41,6 +103,7 @@ public:
   void ReportRuns(std::vector<Run> const& runs) override {
     ConsoleReporter::ReportRuns(runs);
     for (Run const& r : runs) {
+      if (r.error_occurred) continue;  // failed (e.g. its agreement check): no time, no ratio
       std::string const name = key(r.run_name.str());
       if (r.run_type == Run::RT_Aggregate && r.aggregate_name == "median")
         m_median[name] = r.GetAdjustedRealTime();

@@ -12,7 +12,11 @@
 //                                                        the same pose and intrinsics
 // OpenCV has no CAHV model: its pinhole projectPoints (same geometry as a CAHV) is the
 // reference; the ratio table is time(vw) / time(OpenCV) of the medians and of the fastest
-// repetitions (run with --benchmark_repetitions=5 for the steadier figures).
+// repetitions (run with --benchmark_repetitions=5 for the steadier figures). Only the CAHV
+// computes the same pixels as projectPoints: before timing, both project every point and must
+// agree within 1e-9 px (the same double arithmetic, reordered: ~1e-12 px is rounding), or
+// the CAHV and OpenCV benchmarks fail. The distorted models have no OpenCV counterpart; their
+// ratios are costs relative to a frame camera.
 #include <vw/Camera/CAHVModel.h>
 #include <vw/Camera/CAHVORModel.h>
 #include <vw/Camera/CAHVOREModel.h>
@@ -106,9 +110,14 @@ template <class Model> void backward(benchmark::State& state, Model const& model
   state.SetItemsProcessed(state.iterations() * kPoints);
 }
 
-void cahv_forward(benchmark::State& s) { forward(s, inputs().cahv); }
+constexpr char kCheck[] = "cahv/point_to_pixel vs cv::projectPoints (px)";
+
+void cahv_forward(benchmark::State& s) {
+  if (vw::bench::agrees(s, kCheck)) forward(s, inputs().cahv);
+}
 void cahv_backward(benchmark::State& s) { backward(s, inputs().cahv); }
 void cahv_forward_virtual(benchmark::State& s) {
+  if (!vw::bench::agrees(s, kCheck)) return;
   CameraModel const* base = &inputs().cahv;
   benchmark::DoNotOptimize(base);  // keeps the call virtual
   forward(s, *base);
@@ -120,6 +129,7 @@ void cahvore_backward(benchmark::State& s) { backward(s, inputs().cahvore); }
 void fisheye_forward(benchmark::State& s) { forward(s, inputs().fisheye); }
 void fisheye_backward(benchmark::State& s) { backward(s, inputs().fisheye); }
 void cv_project(benchmark::State& state) {
+  if (!vw::bench::agrees(state, kCheck)) return;
   Inputs& in = inputs();
   for (auto _ : state) {
     cv::projectPoints(in.cv_points, in.rvec, in.tvec, in.K, cv::noArray(), in.cv_pixels);
@@ -157,7 +167,7 @@ int main(int argc, char** argv) {
     Vector2 const p = in.cahv.point_to_pixel(in.points[i]);
     worst = std::max(worst, std::hypot(p[0] - in.cv_pixels[i].x, p[1] - in.cv_pixels[i].y));
   }
-  std::printf("CAHV vs OpenCV pinhole on the same points: max difference %.3g px\n", worst);
+  vw::bench::record_agreement(kCheck, worst, 1e-9);
 
   vw::bench::RatioReporter rep;
   benchmark::RunSpecifiedBenchmarks(&rep);
@@ -171,5 +181,5 @@ int main(int argc, char** argv) {
     if (t == 0 || cv_time == 0) continue;
     std::printf("%-30s %12.1f %9.3f %9.3f\n", e.name, kPoints / t, t / cv_time, m / cv_min);
   }
-  return 0;
+  return vw::bench::agreement_exit_status();
 }

@@ -10,6 +10,10 @@
 //   cv_remap_only  remap with the maps precomputed (what OpenCV costs when the maps are reused)
 // For uint8 gray and float32 images. Printed: the ratio time(vw) / time(OpenCV), medians of
 // the repetitions and fastest; the goal is <= 1.2 against maps + remap.
+// Before timing, both outputs are compared away from the border (64 px): they must agree
+// within 2 grey levels for uint8 and 1 for float32 (OpenCV rounds source positions to 1/32
+// px, and for uint8 interpolates in fixed point and rounds; on this texture that is up to 1
+// level), or that type's benchmarks fail.
 #include <vw/Camera/CameraTransform.h>
 #include <vw/Camera/PinholeModel.h>
 #include <vw/Core/Settings.h>
@@ -81,7 +85,12 @@ template <class T> Images<T>& images() {
   return im;
 }
 
+template <class T> std::string check_key() {
+  return std::string(sizeof(T) == 1 ? "uint8" : "float32") + " vw vs OpenCV (grey levels)";
+}
+
 template <class T> void run_vw(benchmark::State& s) {
+  if (!vw::bench::agrees(s, check_key<T>())) return;
   Images<T>& im = images<T>();
   for (auto _ : s) {
     im.out = linearize_camera_transform(im.image, lens().model);
@@ -90,6 +99,7 @@ template <class T> void run_vw(benchmark::State& s) {
 }
 
 template <class T> void run_cv(benchmark::State& s, bool with_maps) {
+  if (!vw::bench::agrees(s, check_key<T>())) return;
   Images<T>& im = images<T>();
   for (auto _ : s) {
     if (with_maps)
@@ -115,8 +125,8 @@ template <class T> void check() {
       sum += d;
       ++n;
     }
-  std::printf("check %-7s vw vs OpenCV: max %.3f, mean %.4f grey levels\n",
-              sizeof(T) == 1 ? "uint8" : "float32", max_diff, sum / double(n));
+  std::printf("%s: mean difference %.4f\n", check_key<T>().c_str(), sum / double(n));
+  vw::bench::record_agreement(check_key<T>(), max_diff, sizeof(T) == 1 ? 2.0 : 1.0);
 }
 
 } // namespace
@@ -152,5 +162,5 @@ int main(int argc, char** argv) {
                   rep.time(b), rep.time(a) / rep.time(b), rep.min_time(a) / rep.min_time(b));
     }
   std::printf("goal: <= 1.2 against maps + remap (the map computation included on both sides)\n");
-  return 0;
+  return vw::bench::agreement_exit_status();
 }

@@ -10,6 +10,11 @@
 // Prints points/s and time(model) / time(projectPoints) of the medians
 // (--benchmark_repetitions=5) and of the fastest repetitions: how much the time solve costs
 // next to a frame camera.
+// Every point is built on the ray of a random pixel, and the pinhole's points so that it
+// images them at that same pixel: before timing, the models' point_to_pixel and OpenCV's
+// projectPoints must give the same pixels within 1e-6 px (the time solve's tolerance is
+// 1e-10 lines; the rest is rounding at ranges of 2e5 m), or the point_to_pixel benchmarks
+// and OpenCV's fail. pixel_to_vector has no OpenCV counterpart (a cost, not checked).
 #include <vw/Camera/LinearPushbroomModel.h>
 #include <vw/Camera/OrbitingPushbroomModel.h>
 
@@ -18,6 +23,7 @@
 #include <BenchRatio.h>
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <random>
@@ -89,7 +95,10 @@ Inputs& inputs() {
   return in;
 }
 
+constexpr char kCheck[] = "point_to_pixel vs projectPoints (px)";
+
 template <class Model> void p2p(benchmark::State& state, Model const& cam, std::vector<Vector3> const& pts) {
+  if (!vw::bench::agrees(state, kCheck)) return;
   for (auto _ : state)
     for (Vector3 const& p : pts) benchmark::DoNotOptimize(cam.point_to_pixel(p));
   state.SetItemsProcessed(state.iterations() * int64_t(pts.size()));
@@ -100,6 +109,7 @@ template <class Model> void p2v(benchmark::State& state, Model const& cam) {
   state.SetItemsProcessed(state.iterations() * int64_t(inputs().pixels.size()));
 }
 void cv_project(benchmark::State& state) {
+  if (!vw::bench::agrees(state, kCheck)) return;
   Inputs& in = inputs();
   for (auto _ : state) {
     cv::projectPoints(in.cv_points, in.rvec, in.tvec, in.K, cv::noArray(), in.cv_pixels);
@@ -128,12 +138,22 @@ int main(int argc, char** argv) {
   reg("cv/projectPoints", cv_project);
   benchmark::Initialize(&argc, argv);
   if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+  {  // the agreement check: all three image each point at the pixel it was built from
+    cv::projectPoints(in.cv_points, in.rvec, in.tvec, in.K, cv::noArray(), in.cv_pixels);
+    double worst = 0;
+    for (int i = 0; i < kPoints; ++i) {
+      Vector2 const cvp(in.cv_pixels[i].x, in.cv_pixels[i].y);
+      worst = std::max({worst, norm_inf(lin.point_to_pixel(in.linear_points[i]) - cvp),
+                        norm_inf(orb.point_to_pixel(in.orbit_points[i]) - cvp)});
+    }
+    vw::bench::record_agreement(kCheck, worst, 1e-6);
+  }
   vw::bench::RatioReporter rep;
   benchmark::RunSpecifiedBenchmarks(&rep);
   benchmark::Shutdown();
 
   double const cv_t = rep.time("cv/projectPoints"), cv_min = rep.min_time("cv/projectPoints");
-  if (cv_t == 0) return 0;
+  if (cv_t == 0) return vw::bench::agreement_exit_status();
   std::printf("\n%-24s %14s %14s %9s %9s\n", "per 10000 points", "points/s", "fastest pts/s",
               "median", "fastest");
   std::printf("%-24s %14s %14s %9s %9s\n", "", "", "", "/ cv", "/ cv");
@@ -144,5 +164,5 @@ int main(int argc, char** argv) {
     std::printf("%-24s %14.4g %14.4g %9.2f %9.2f\n", name, kPoints / (t * 1e-6), kPoints / (m * 1e-6),
                 t / cv_t, m / cv_min);
   }
-  return 0;
+  return vw::bench::agreement_exit_status();
 }

@@ -17,6 +17,16 @@
 //                   cv::initUndistortRectifyMap (CV_32FC1).
 // Printed: points/s (pixels/s) and the ratio time(vw) / time(OpenCV), medians of 5
 // repetitions and fastest.
+// Before timing, each pair is checked (vw::bench::record_agreement) and its benchmarks fail
+// when ours and OpenCV's differ by more than:
+//   point_to_pixel     1e-9 px: the same closed form in double (rounding is ~1e-12 px)
+//   pixel_to_vector    none 1e-9 px; Tsai 0.05 px in the image (the normalized difference
+//                      times f): OpenCV stops after 5 fixed-point iterations, which leaves
+//                      up to a few hundredths of a pixel at this lens' corners
+//   undistort          interior (16 px margin) 1.0 grey level: OpenCV rounds source positions
+//                      to 1/32 px, on a texture with up to ~20 levels per pixel
+//   undistort map      0.001 px: OpenCV's float maps round to ~1e-4 px
+// Brown-Conrady has no OpenCV counterpart: its ratio is a cost against Tsai, not checked.
 #include <vw/Camera/CameraTransform.h>
 #include <vw/Camera/PinholeModel.h>
 #include <vw/Image/ImageView.h>
@@ -29,6 +39,8 @@
 #include <BenchRatio.h>
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <functional>
 #include <random>
@@ -123,6 +135,15 @@ Inputs& inputs() {
   static Inputs in;
   return in;
 }
+
+// The agreement check of each pair of benchmarks (recorded in check_against_opencv).
+constexpr char kP2pNone[] = "point_to_pixel none vs projectPoints (px)";
+constexpr char kP2pTsai[] = "point_to_pixel Tsai vs projectPoints (px)";
+constexpr char kP2vNone[] = "pixel_to_vector none vs undistortPoints (px)";
+constexpr char kP2vTsai[] = "pixel_to_vector Tsai vs undistortPoints (px)";
+constexpr char kUndistort[] = "undistort vs cv::undistort (grey levels)";
+constexpr char kUndistortRemap[] = "undistort vs maps + remap (grey levels)";
+constexpr char kMap[] = "undistort map vs initUndistortRectifyMap (px)";
 
 template <class Cam> void project_vw(benchmark::State& state, Cam const& cam) {
   Inputs& in = inputs();
@@ -253,6 +274,68 @@ void undistort_cv(benchmark::State& state, bool via_maps) {
   state.SetItemsProcessed(state.iterations() * Inputs::kCols * Inputs::kRows);
 }
 
+// Runs each pair once and records how far ours and OpenCV's results are apart.
+void check_against_opencv() {
+  using vw::bench::max_abs_difference;
+  using vw::bench::record_agreement;
+  Inputs& in = inputs();
+  std::vector<cv::Point2d> cv_px;
+  long const n = kPoints;
+  for (bool distorted : {false, true}) {
+    PinholeModel const& cam = distorted ? in.tsai : in.ideal;
+    cv::projectPoints(in.cv_points, in.rvec, in.tvec, in.K, distorted ? in.dist5 : in.no_dist, cv_px);
+    for (int i = 0; i < kPoints; ++i) in.out[i] = cam.point_to_pixel(in.points[i]);
+    double const d = std::max(max_abs_difference(n, [&](long i) { return in.out[i](0); }, [&](long i) { return cv_px[i].x; }),
+                              max_abs_difference(n, [&](long i) { return in.out[i](1); }, [&](long i) { return cv_px[i].y; }));
+    record_agreement(distorted ? kP2pTsai : kP2pNone, d, 1e-9);
+    // Back projection: OpenCV gives normalized camera coordinates; ours is a world direction,
+    // taken to the ideal camera's normalized coordinates by its projection.
+    cv::undistortPoints(in.cv_pixels, cv_px, in.K, distorted ? in.dist5 : in.no_dist);
+    double worst = 0;
+    for (int i = 0; i < kPoints; ++i) {
+      Vector3 const dir = cam.pixel_to_vector(in.pixels[i]);
+      Vector2 const nrm = in.ideal.pixel_to_normalized(in.ideal.point_to_pixel(in.ideal.camera_center() + dir));
+      worst = std::max({worst, std::abs(nrm(0) - cv_px[i].x) * in.K.at<double>(0, 0),
+                        std::abs(nrm(1) - cv_px[i].y) * in.K.at<double>(1, 1)});
+    }
+    record_agreement(distorted ? kP2vTsai : kP2vNone, worst, distorted ? 0.05 : 1e-9);
+  }
+  // The image: the interior, away from the zero border where the two round differently.
+  {
+    RasterizeOptions opt;
+    opt.num_threads = 1;
+    rasterize_parallel(camera_transform(in.image, in.big_distorted, in.big_ideal, ZeroEdgeExtension(),
+                                        BilinearInterpolation()),
+                       in.undistorted, opt);
+    auto interior = [&](cv::Mat const& theirs) {
+      double worst = 0;
+      for (int y = 16; y < Inputs::kRows - 16; ++y)
+        for (int x = 16; x < Inputs::kCols - 16; ++x)
+          worst = std::max(worst, double(std::abs(in.undistorted(x, y) - theirs.at<float>(y, x))));
+      return worst;
+    };
+    cv::setNumThreads(1);
+    cv::undistort(in.cv_image, in.cv_undistorted, in.K2, in.dist5, in.K2);
+    record_agreement(kUndistort, interior(in.cv_undistorted), 1.0);
+    cv::initUndistortRectifyMap(in.K2, in.dist5, cv::noArray(), in.K2, in.cv_image.size(), CV_32FC1,
+                                in.map_x, in.map_y);
+    cv::Mat remapped;
+    cv::remap(in.cv_image, remapped, in.map_x, in.map_y, cv::INTER_LINEAR, cv::BORDER_CONSTANT, cv::Scalar(0));
+    record_agreement(kUndistortRemap, interior(remapped), 1.0);
+  }
+  // The map: OpenCV's (computed above) against ours, interior.
+  {
+    std::vector<double> sx(Inputs::kCols), sy(Inputs::kCols);
+    double worst = 0;
+    for (int y = 0; y < Inputs::kRows; ++y) {
+      map_pixel_row(in.big_ideal, in.big_distorted, 0, y, Inputs::kCols, sx.data(), sy.data());
+      for (int x = 0; x < Inputs::kCols; ++x)
+        worst = std::max({worst, std::abs(sx[x] - in.map_x.at<float>(y, x)), std::abs(sy[x] - in.map_y.at<float>(y, x))});
+    }
+    record_agreement(kMap, worst, 1e-3);
+  }
+}
+
 } // namespace
 
 int main(int argc, char** argv) {
@@ -262,29 +345,34 @@ int main(int argc, char** argv) {
   struct Entry {
     char const* name;
     std::function<void(benchmark::State&)> fn;
+    char const* check;  // its agreement check, or null (no OpenCV counterpart)
   };
   std::vector<Entry> const entries = {
-      {"p2p_none/vw", [&](benchmark::State& s) { project_vw(s, in.ideal); }},
-      {"p2p_none/vw_virtual", [&](benchmark::State& s) { project_vw(s, ideal_base); }},
-      {"p2p_none/cv_projectPoints", [](benchmark::State& s) { project_cv(s, false); }},
-      {"p2p_tsai/vw", [&](benchmark::State& s) { project_vw(s, in.tsai); }},
-      {"p2p_tsai/vw_virtual", [&](benchmark::State& s) { project_vw(s, tsai_base); }},
-      {"p2p_tsai/vw_generic_distortion", project_vw_generic_tsai},
-      {"p2p_tsai/cv_projectPoints", [](benchmark::State& s) { project_cv(s, true); }},
-      {"p2p_brown/vw", [&](benchmark::State& s) { project_vw(s, in.brown); }},
-      {"p2v_none/vw", [&](benchmark::State& s) { back_project_vw(s, in.ideal); }},
-      {"p2v_none/cv_undistortPoints", [](benchmark::State& s) { back_project_cv(s, false); }},
-      {"p2v_tsai/vw", [&](benchmark::State& s) { back_project_vw(s, in.tsai); }},
-      {"p2v_tsai/cv_undistortPoints", [](benchmark::State& s) { back_project_cv(s, true); }},
-      {"undistort/vw_camera_transform", undistort_vw},
-      {"undistort/cv_undistort", [](benchmark::State& s) { undistort_cv(s, false); }},
-      {"undistort/cv_maps_and_remap", [](benchmark::State& s) { undistort_cv(s, true); }},
-      {"undistort_map/vw_models", undistort_map_vw},
-      {"undistort_map/vw_map_pixel_row", undistort_map_vw_rows},
-      {"undistort_map/cv_initUndistortRectifyMap", undistort_map_cv},
+      {"p2p_none/vw", [&](benchmark::State& s) { project_vw(s, in.ideal); }, kP2pNone},
+      {"p2p_none/vw_virtual", [&](benchmark::State& s) { project_vw(s, ideal_base); }, kP2pNone},
+      {"p2p_none/cv_projectPoints", [](benchmark::State& s) { project_cv(s, false); }, kP2pNone},
+      {"p2p_tsai/vw", [&](benchmark::State& s) { project_vw(s, in.tsai); }, kP2pTsai},
+      {"p2p_tsai/vw_virtual", [&](benchmark::State& s) { project_vw(s, tsai_base); }, kP2pTsai},
+      {"p2p_tsai/vw_generic_distortion", project_vw_generic_tsai, kP2pTsai},
+      {"p2p_tsai/cv_projectPoints", [](benchmark::State& s) { project_cv(s, true); }, kP2pTsai},
+      {"p2p_brown/vw", [&](benchmark::State& s) { project_vw(s, in.brown); }, nullptr},
+      {"p2v_none/vw", [&](benchmark::State& s) { back_project_vw(s, in.ideal); }, kP2vNone},
+      {"p2v_none/cv_undistortPoints", [](benchmark::State& s) { back_project_cv(s, false); }, kP2vNone},
+      {"p2v_tsai/vw", [&](benchmark::State& s) { back_project_vw(s, in.tsai); }, kP2vTsai},
+      {"p2v_tsai/cv_undistortPoints", [](benchmark::State& s) { back_project_cv(s, true); }, kP2vTsai},
+      {"undistort/vw_camera_transform", undistort_vw, kUndistort},
+      {"undistort/cv_undistort", [](benchmark::State& s) { undistort_cv(s, false); }, kUndistort},
+      {"undistort/cv_maps_and_remap", [](benchmark::State& s) { undistort_cv(s, true); }, kUndistortRemap},
+      {"undistort_map/vw_models", undistort_map_vw, kMap},
+      {"undistort_map/vw_map_pixel_row", undistort_map_vw_rows, kMap},
+      {"undistort_map/cv_initUndistortRectifyMap", undistort_map_cv, kMap},
   };
+  check_against_opencv();
   for (auto const& e : entries)
-    benchmark::RegisterBenchmark(e.name, e.fn)
+    benchmark::RegisterBenchmark(e.name, [&e](benchmark::State& s) {
+      if (e.check && !vw::bench::agrees(s, e.check)) return;
+      e.fn(s);
+    })
         ->UseRealTime()
         ->Unit(benchmark::kMicrosecond)
         ->ComputeStatistics("min", vw::bench::fastest_run);
@@ -322,5 +410,5 @@ int main(int argc, char** argv) {
     std::printf("%-34s %12.1f %12.1f %8.3f %8.3f\n", r.what, n / tx, n / ty, tx / ty, mx / my);
   }
   std::printf("* OpenCV has no Brown-Conrady model: against cv::projectPoints with Tsai.\n");
-  return 0;
+  return vw::bench::agreement_exit_status();
 }

@@ -1,10 +1,13 @@
 // Times parallel_for's dispatch against OpenMP and a serial loop, over items of a few
-// microseconds (about a small tile's work), and a ThreadPool submit/get round trip.
+// microseconds (about a small tile's work), and a ThreadPool submit/get round trip. After
+// timing, parallel_for's and OpenMP's outputs must equal the serial loop's exactly (the same
+// function of each index), or the benchmark fails (SkipWithError).
 #include <vw/Core/ThreadPool.h>
 
 #include <benchmark/benchmark.h>
 
 #include <cmath>
+#include <string>
 #include <vector>
 
 namespace {
@@ -17,6 +20,15 @@ double item_work(std::size_t i) {
   double s = 0;
   for (int k = 0; k < kWorkPerItem; ++k) s += std::sqrt(static_cast<double>(i * kWorkPerItem + k));
   return s;
+}
+
+// Fails `state` unless `out` holds item_work(i) at every i (bit for bit).
+void check_items(benchmark::State& state, std::vector<double> const& out) {
+  for (std::size_t i = 0; i < out.size(); ++i)
+    if (out[i] != item_work(i)) {
+      state.SkipWithError(("item " + std::to_string(i) + " differs from the serial loop's").c_str());
+      return;
+    }
 }
 
 void BM_SerialLoop(benchmark::State& state) {
@@ -37,6 +49,7 @@ void BM_ParallelFor(benchmark::State& state) {
     vw::parallel_for(n, [&](std::size_t i) { out[i] = item_work(i); }, kThreads);
     benchmark::DoNotOptimize(out.data());
   }
+  check_items(state, out);
   state.SetItemsProcessed(state.iterations() * static_cast<long>(n));
 }
 
@@ -50,6 +63,7 @@ void BM_OpenMPFor(benchmark::State& state) {
     for (long i = 0; i < n; ++i) out[static_cast<std::size_t>(i)] = item_work(static_cast<std::size_t>(i));
     benchmark::DoNotOptimize(out.data());
   }
+  check_items(state, out);
   state.SetItemsProcessed(state.iterations() * n);
 }
 BENCHMARK(BM_OpenMPFor)->Arg(16)->Arg(256)->Arg(4096)->UseRealTime();

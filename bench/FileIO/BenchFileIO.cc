@@ -223,30 +223,55 @@ void write_cv(benchmark::State& s, Codec const& c) {
 }
 #endif
 
-// The two sides must agree on the pixels: a lossless read through vw equals the source,
-// and for JPEG vw and OpenCV decode the same file to the same values.
-void check_reads(std::vector<Codec> const& cs) {
+// The agreement checks, before timing (each benchmark of "<codec>_<op>" fails when its check
+// does): a read through vw must give OpenCV's pixels exactly (the same file, the same
+// libjpeg / libpng / libtiff decoders; without OpenCV, the source for the lossless codecs);
+// a file vw writes must read back as the source exactly (lossless), or for JPEG within 2
+// grey levels of what OpenCV's file (same quality, same libjpeg) decodes to: the two
+// encoders may round the colour conversion and the chroma downsampling differently.
+double max_rgb_diff(ImageView<RGB8> const& a, ImageView<RGB8> const& b) {
+  if (a.cols() != b.cols() || a.rows() != b.rows()) return 255;
+  double worst = 0;
+  for (int32 y = 0; y < a.rows(); ++y)
+    for (int32 x = 0; x < a.cols(); ++x)
+      for (int ch = 0; ch < 3; ++ch) worst = std::max(worst, std::abs(double(a(x, y)[ch]) - double(b(x, y)[ch])));
+  return worst;
+}
+#if VW_BENCH_HAVE_OPENCV
+ImageView<RGB8> from_bgr(cv::Mat const& m) {
+  ImageView<RGB8> im(m.cols, m.rows);
+  for (int32 y = 0; y < m.rows; ++y)
+    for (int32 x = 0; x < m.cols; ++x) {
+      auto const* p = m.ptr<unsigned char>(y) + 3 * x;
+      im(x, y) = RGB8(p[2], p[1], p[0]);
+    }
+  return im;
+}
+#endif
+
+void check_against_opencv(std::vector<Codec> const& cs) {
   for (Codec const& c : cs) {
+    bool const lossless = c.name != "jpeg";
     ImageView<RGB8> im;
     read_image(im, input_file(c));
-    long differ = 0;
 #if VW_BENCH_HAVE_OPENCV
-    cv::Mat m = cv::imread(input_file(c), cv::IMREAD_COLOR);
-    for (int32 y = 0; y < kSize; ++y)
-      for (int32 x = 0; x < kSize; ++x) {
-        auto const* p = m.ptr<unsigned char>(y) + 3 * x;
-        differ += im(x, y)[0] != p[2] || im(x, y)[1] != p[1] || im(x, y)[2] != p[0];
-      }
-    std::printf("check %-13s vw read vs cv::imread: %ld of %d pixels differ\n", c.name.c_str(),
-                differ, kSize * kSize);
+    vw::bench::record_agreement(c.name + "_read vs cv::imread", max_rgb_diff(im, from_bgr(cv::imread(input_file(c), cv::IMREAD_COLOR))), 0);
+#else
+    vw::bench::record_agreement(c.name + "_read vs cv::imread", lossless ? max_rgb_diff(im, image()) : 0, 0);
 #endif
-    if (c.name != "jpeg") {
-      differ = 0;
-      for (int32 y = 0; y < kSize; ++y)
-        for (int32 x = 0; x < kSize; ++x) differ += im(x, y) != image()(x, y);
-      std::printf("check %-13s vw read vs source:     %ld of %d pixels differ\n", c.name.c_str(),
-                  differ, kSize * kSize);
+    std::string const ours = file("check_vw_" + c.name + c.ext);
+    vw_write(c, ours);
+    ImageView<RGB8> back;
+    read_image(back, ours);
+    double diff = lossless ? max_rgb_diff(back, image()) : 0;
+#if VW_BENCH_HAVE_OPENCV
+    if (!lossless) {
+      std::string const theirs = file("check_cv_" + c.name + c.ext);
+      cv::imwrite(theirs, image_bgr(), c.cv_params);
+      diff = max_rgb_diff(back, from_bgr(cv::imread(theirs, cv::IMREAD_COLOR)));
     }
+#endif
+    vw::bench::record_agreement(c.name + "_write vs cv::imwrite", diff, lossless ? 0 : 2);
   }
 }
 
@@ -269,7 +294,9 @@ int main(int argc, char** argv) {
         Fn fn = std::string(op) == "read" ? side.read : side.write;
         std::string const name = c.name + "_" + op + "/" + side.name;
         int const threads = side.threads;
-        benchmark::RegisterBenchmark(name.c_str(), [fn, &c, threads](benchmark::State& s) {
+        std::string const key = c.name + "_" + op + (std::string(op) == "read" ? " vs cv::imread" : " vs cv::imwrite");
+        benchmark::RegisterBenchmark(name.c_str(), [fn, &c, threads, key](benchmark::State& s) {
+          if (!vw::bench::agrees(s, key)) return;
           vw_settings().set_default_num_threads(threads);
           fn(s, c);
         })
@@ -281,7 +308,7 @@ int main(int argc, char** argv) {
   if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
   image();
   for (Codec const& c : cs) input_file(c);  // written before any timing
-  if (!std::getenv("VW_BENCH_NO_CHECK")) check_reads(cs);
+  check_against_opencv(cs);
   vw::bench::RatioReporter rep;
   benchmark::RunSpecifiedBenchmarks(&rep);
   benchmark::Shutdown();
@@ -304,5 +331,5 @@ int main(int argc, char** argv) {
   std::error_code ec;
   if (std::getenv("VW_BENCH_KEEP")) std::printf("files kept in %s\n", work_dir().c_str());
   else fs::remove_all(work_dir(), ec);
-  return 0;
+  return vw::bench::agreement_exit_status();
 }

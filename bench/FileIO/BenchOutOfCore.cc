@@ -5,7 +5,10 @@
 //   linear  write_image(out, channel_cast<uint8>(0.5f * DiskImageView(in) + 0.25f), options)
 //           vs vips: in.linear(0.5, 0.25, uchar).write_to_file(...)
 // Output of linear is uint8 on both sides (vips linear --uchar; without it vips writes float,
-// four times the bytes), both with the same rounding (checked on the outputs). Deflate at
+// four times the bytes), both with the same rounding. The outputs are compared on their
+// top-left 4096x4096 after each vips case: they must be equal (tolerance 0 pixels: the same
+// arithmetic and lossless files), or the vips case fails (SkipWithError) and its ratio is not
+// printed. Deflate at
 // level 6 with the horizontal predictor on both sides (what vw's TIFF writer uses for
 // integer samples), 2 threads each (vw_settings().set_default_num_threads(2),
 // vips_concurrency_set(2)), the vw system cache set to 256 MB.
@@ -237,6 +240,8 @@ double vips_linear() {
 
 std::map<std::string, double> g_peak_rss;  // the largest peak over the repetitions, MB
 
+double compare_outputs(std::string const& a, std::string const& b);
+
 void run(benchmark::State& s, std::string const& name, double (*body)()) {
   for (auto _ : s) {
     ChildResult const r = in_child(body);
@@ -251,24 +256,31 @@ void run(benchmark::State& s, std::string const& name, double (*body)()) {
   std::error_code ec;
   s.counters["out_MB"] = double(fs::file_size(output_path(name), ec)) / 1e6;
   s.SetItemsProcessed(int64_t(s.iterations()) * int64_t(g_size) * g_size);
+  // The peer ran after ours: their outputs must be the same pixels.
+  if (name.rfind("vips_", 0) == 0 && fs::exists(output_path("vw_" + name.substr(5)), ec)) {
+    std::string const ours = "vw_" + name.substr(5), key = ours + " vs " + name + " (pixels)";
+    vw::bench::record_agreement(key, compare_outputs(ours, name), 0);
+    vw::bench::agrees(s, key);
+  }
 }
 
-// The two sides' outputs of a case, compared on their top-left 4096x4096 (the tiles there).
-void compare_outputs(std::string const& a, std::string const& b) {
+// The number of pixels where the two sides' outputs of a case differ, on their top-left
+// 4096x4096 (the tiles there); NaN when they cannot be compared.
+double compare_outputs(std::string const& a, std::string const& b) {
 #if VW_BENCH_HAVE_VIPS
   ChildResult const r = in_child([&] {
     vips_start();
     int const n = std::min(4096, g_size);
     auto x = vips::VImage::new_from_file(output_path(a).c_str()).crop(0, 0, n, n);
     auto y = vips::VImage::new_from_file(output_path(b).c_str()).crop(0, 0, n, n);
-    double const differ = (x != y).bandor().avg() / 255.0 * n * n;  // 255 where they differ
-    std::printf("check %s vs %s (top-left %dx%d): %.0f pixels differ\n", a.c_str(), b.c_str(), n, n, differ);
-    return 0.0;
+    return (x != y).bandor().avg() / 255.0 * n * n;  // 255 where they differ
   });
   if (!r.ok) std::printf("check %s vs %s: %s\n", a.c_str(), b.c_str(), r.message.c_str());
+  return r.ok ? r.seconds : std::nan("");
 #else
   (void)a;
   (void)b;
+  return std::nan("");
 #endif
 }
 
@@ -340,14 +352,12 @@ int main(int argc, char** argv) {
   benchmark::RunSpecifiedBenchmarks(&rep);
   benchmark::Shutdown();
 
-  compare_outputs("vw_copy", "vips_copy");
-  compare_outputs("vw_linear", "vips_linear");
   std::printf("\n%-26s %8s %8s %8s %8s %10s %10s   %s\n", "ratio = vw / vips", "vw_s", "vips_s",
               "median", "fastest", "vw_RSS_MB", "vips_RSS", "goal");
   for (std::string const op : {"copy", "linear"}) {
     std::string const v = "vw_" + op + "/manual_time", p = "vips_" + op + "/manual_time";
     double const tv = rep.time(v), tp = rep.time(p);
-    if (tv == 0 && tp == 0) continue;
+    if (tv == 0 || tp == 0) continue;  // not run, or failed (its agreement check included)
     std::printf("%-26s %8.2f %8.2f %8.3f %8.3f %10.0f %10.0f   time <= 1.2, vw RSS <= 512\n",
                 op.c_str(), tv, tp, tp > 0 ? tv / tp : 0.0,
                 rep.min_time(p) > 0 ? rep.min_time(v) / rep.min_time(p) : 0.0, g_peak_rss["vw_" + op],
@@ -356,5 +366,5 @@ int main(int argc, char** argv) {
   std::error_code ec;
   for (char const* who : {"vw_copy", "vips_copy", "vw_linear", "vips_linear"}) fs::remove(output_path(who), ec);
   if (!g_keep) fs::remove(input_path(), ec);
-  return 0;
+  return vw::bench::agreement_exit_status();
 }

@@ -10,6 +10,11 @@
 // The table at the end gives vw time / peer time (medians and fastest of the repetitions) and
 // the calibration of fft_convolution_is_faster: ns per tap of the spatial loop and ns per
 // cost unit of the FFT route.
+// Before timing, each vw result is compared with OpenCV's, or its benchmarks (and OpenCV's)
+// fail: the spectra within 1e-5 ||x||_2 per bin (float32 FFT rounding grows as about
+// eps log2(N) ||x||_2, 3e-3 here, i.e. 1.4e-6 ||x||_2; rfft against the first half of
+// cv::dft's complex output), the convolutions within 1e-4 (outputs ~0.5; the FFT route's
+// float32 rounding is ~1e-6). The spatial loop is a calibration, not a peer: not checked.
 #include <vw/Core/Settings.h>
 #include <vw/Core/ThreadPool.h>
 #include <vw/Image/FFT.h>
@@ -22,6 +27,9 @@
 #include <BenchRatio.h>
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
+#include <cmath>
+#include <complex>
 #include <cstdio>
 #include <cstring>
 #include <random>
@@ -154,6 +162,43 @@ void conv_spatial(benchmark::State& s, int threads, int ki) {
   (void)pw;
 }
 
+// The agreement checks, one per pair of benchmarks.
+void check_against_opencv() {
+  set_threads(2);
+  auto& f = fft_inputs();
+  double norm2 = 0;
+  for (float v : f.image) norm2 += double(v) * v;
+  double const scale = std::sqrt(norm2);
+  cv::Mat full;
+  cv::dft(f.mat, full, cv::DFT_COMPLEX_OUTPUT);
+  auto spectrum_diff = [&](ImageView<std::complex<float>> const& ours) {
+    double worst = 0;
+    for (int32 y = 0; y < ours.rows(); ++y)
+      for (int32 x = 0; x < ours.cols(); ++x) {
+        cv::Vec2f const t = full.at<cv::Vec2f>(y, x);
+        worst = std::max(worst, double(std::abs(ours(x, y) - std::complex<float>(t[0], t[1]))));
+      }
+    return worst / scale;
+  };
+  vw::bench::record_agreement("fft4096 fft vs cv::dft (/ ||x||_2)", spectrum_diff(fft(f.image)), 1e-5);
+  vw::bench::record_agreement("fft4096 rfft vs cv::dft (/ ||x||_2)", spectrum_diff(rfft(f.image)), 1e-5);
+  auto& c = conv_inputs();
+  for (int ki = 0; ki < 3; ++ki) {
+    ImageView<float> const& k = c.kernels[ki];
+    rasterize_parallel(fft_convolution_filter(c.image, k), c.out, RasterizeOptions{2, 0});
+    cv::Mat flipped, theirs;
+    cv::flip(as_mat(k), flipped, -1);
+    cv::filter2D(c.mat, theirs, CV_32F, flipped, cv::Point(k.cols() - 1 - k.cols() / 2, k.rows() - 1 - k.rows() / 2),
+                 0, cv::BORDER_REPLICATE);
+    float const* t = theirs.ptr<float>();
+    vw::bench::record_agreement("conv2048_k" + std::to_string(kKernelSizes[ki]) + " vs cv::filter2D",
+                                vw::bench::max_abs_difference(long(kConvSize) * kConvSize,
+                                                              [&](long i) { return c.out.data()[i]; },
+                                                              [&](long i) { return t[i]; }),
+                                1e-4);
+  }
+}
+
 std::string name_of(std::string const& what, int threads) { return what + "/" + std::to_string(threads) + "t"; }
 
 } // namespace
@@ -165,15 +210,17 @@ int main(int argc, char** argv) {
       b->UseRealTime()->Unit(benchmark::kMillisecond)->ComputeStatistics("min", vw::bench::fastest_run);
       return b;
     };
-    reg("fft4096/vw_fft", [threads](benchmark::State& s) { fft_vw(s, threads); });
-    reg("fft4096/cv_dft_complex", [threads](benchmark::State& s) { fft_cv(s, threads); });
-    reg("fft4096/vw_rfft", [threads](benchmark::State& s) { rfft_vw(s, threads); });
-    reg("fft4096/cv_dft_packed", [threads](benchmark::State& s) { rfft_cv(s, threads); });
+    std::string const kFft = "fft4096 fft vs cv::dft (/ ||x||_2)", kRfft = "fft4096 rfft vs cv::dft (/ ||x||_2)";
+    using vw::bench::agrees;
+    reg("fft4096/vw_fft", [threads, kFft](benchmark::State& s) { if (agrees(s, kFft)) fft_vw(s, threads); });
+    reg("fft4096/cv_dft_complex", [threads, kFft](benchmark::State& s) { if (agrees(s, kFft)) fft_cv(s, threads); });
+    reg("fft4096/vw_rfft", [threads, kRfft](benchmark::State& s) { if (agrees(s, kRfft)) rfft_vw(s, threads); });
+    reg("fft4096/cv_dft_packed", [threads, kRfft](benchmark::State& s) { if (agrees(s, kRfft)) rfft_cv(s, threads); });
     for (int ki = 0; ki < 3; ++ki) {
-      std::string const k = "conv2048_k" + std::to_string(kKernelSizes[ki]);
-      reg(k + "/vw_fft", [threads, ki](benchmark::State& s) { conv_vw(s, threads, ki, 0); });
-      reg(k + "/vw_fft_tiles256", [threads, ki](benchmark::State& s) { conv_vw(s, threads, ki, 256); });
-      reg(k + "/cv_filter2D", [threads, ki](benchmark::State& s) { conv_cv(s, threads, ki); });
+      std::string const k = "conv2048_k" + std::to_string(kKernelSizes[ki]), key = k + " vs cv::filter2D";
+      reg(k + "/vw_fft", [threads, ki, key](benchmark::State& s) { if (agrees(s, key)) conv_vw(s, threads, ki, 0); });
+      reg(k + "/vw_fft_tiles256", [threads, ki, key](benchmark::State& s) { if (agrees(s, key)) conv_vw(s, threads, ki, 256); });
+      reg(k + "/cv_filter2D", [threads, ki, key](benchmark::State& s) { if (agrees(s, key)) conv_cv(s, threads, ki); });
       reg(k + "/spatial_loop", [threads, ki](benchmark::State& s) { conv_spatial(s, threads, ki); })->Iterations(1);
     }
   }
@@ -181,6 +228,7 @@ int main(int argc, char** argv) {
   if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
   fft_inputs();
   conv_inputs();
+  check_against_opencv();
   vw::bench::RatioReporter rep;
   benchmark::RunSpecifiedBenchmarks(&rep);
   benchmark::Shutdown();
@@ -214,5 +262,5 @@ int main(int argc, char** argv) {
                 spatial_ms * 1e6 / taps, fft_ms * 1e6 / units,
                 fft_convolution_is_faster(k, k, kConvSize, 32) ? "yes" : "no");
   }
-  return 0;
+  return vw::bench::agreement_exit_status();
 }

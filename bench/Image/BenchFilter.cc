@@ -6,6 +6,10 @@
 // All with constant edge extension (BORDER_REPLICATE), into destinations allocated once. The
 // table at the end gives time(vw) / time(OpenCV), median of the repetitions
 // (--benchmark_repetitions=5) and fastest; the goal is <= 1.0.
+// Before timing, each filter's output is compared with OpenCV's over the whole image: they
+// must agree within 1e-4 (inputs in [0, 1], outputs up to ~5 for the random kernels; float32
+// sums of up to 625 taps in another order differ by ~1e-6, and OpenCV rounds its Gaussian
+// kernel to float), or both benchmarks of that filter fail.
 #include <vw/Core/Settings.h>
 #include <vw/Image/Filter.h>
 #include <vw/Image/ImageView.h>
@@ -117,6 +121,44 @@ void sep7_cv(benchmark::State& s, int t) {
 
 using BenchFn = void (*)(benchmark::State&, int);
 
+#if VW_BENCH_HAVE_OPENCV
+// Runs each pair once and records the largest difference between the outputs.
+void check_against_opencv() {
+  Inputs& in = inputs();
+  set_threads(2);
+  long const n = long(kSize) * kSize;
+  auto gray_diff = [&] {
+    float const* theirs = in.mgray_out.ptr<float>();
+    return vw::bench::max_abs_difference(n, [&](long i) { return in.gray_out.data()[i]; }, [&](long i) { return theirs[i]; });
+  };
+  struct Pair { char const* key; BenchFn vw; bool rgb; };
+  Pair const pairs[] = {{"gauss_gray", gauss_gray_vw, false}, {"gauss_rgb", gauss_rgb_vw, true},
+                        {"conv5", conv5_vw, false}, {"sep7", sep7_vw, false}};
+  for (Pair const& p : pairs) {
+    if (p.rgb) {
+      in.rgb_out = gaussian_filter(in.rgb, 3.0);
+      cv::GaussianBlur(in.mrgb, in.mrgb_out, cv::Size(kGaussSize, kGaussSize), 3.0, 3.0, cv::BORDER_REPLICATE);
+      float const* ours = reinterpret_cast<float const*>(in.rgb_out.data());
+      float const* theirs = in.mrgb_out.ptr<float>();
+      vw::bench::record_agreement(p.key, vw::bench::max_abs_difference(3 * n, [&](long i) { return ours[i]; }, [&](long i) { return theirs[i]; }), 1e-4);
+      continue;
+    }
+    if (p.vw == gauss_gray_vw) {
+      in.gray_out = gaussian_filter(in.gray, 3.0);
+      cv::GaussianBlur(in.mgray, in.mgray_out, cv::Size(kGaussSize, kGaussSize), 3.0, 3.0, cv::BORDER_REPLICATE);
+    } else if (p.vw == conv5_vw) {
+      in.gray_out = convolution_filter(in.gray, in.k5);
+      cv::filter2D(in.mgray, in.mgray_out, CV_32F, in.k5_flipped, cv::Point(2, 2), 0, cv::BORDER_REPLICATE);
+    } else {
+      in.gray_out = separable_convolution_filter(in.gray, in.kx7, in.ky7);
+      cv::sepFilter2D(in.mgray, in.mgray_out, CV_32F, in.kx7_flipped, in.ky7_flipped, cv::Point(3, 3), 0,
+                      cv::BORDER_REPLICATE);
+    }
+    vw::bench::record_agreement(p.key, gray_diff(), 1e-4);
+  }
+}
+#endif
+
 } // namespace
 
 int main(int argc, char** argv) {
@@ -131,11 +173,21 @@ int main(int argc, char** argv) {
   };
   for (auto const& e : entries)
     for (int threads : {1, 2}) {
-      vw::bench::register_threaded(e.name, threads, e.fn);
+      std::string const key = std::string(e.name).substr(0, std::string(e.name).find('/'));
+      BenchFn const fn = e.fn;
+      vw::bench::register_threaded(e.name, threads, [key, fn](benchmark::State& s, int t) {
+#if VW_BENCH_HAVE_OPENCV
+        if (!vw::bench::agrees(s, key)) return;
+#endif
+        fn(s, t);
+      });
     }
   benchmark::Initialize(&argc, argv);
   if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
   inputs();  // allocate and fill before any timing
+#if VW_BENCH_HAVE_OPENCV
+  check_against_opencv();
+#endif
   vw::bench::RatioReporter rep;
   benchmark::RunSpecifiedBenchmarks(&rep);
   benchmark::Shutdown();
@@ -153,5 +205,5 @@ int main(int argc, char** argv) {
       if (tv == 0 || tc == 0) continue;
       std::printf("%-36s %9.2f %9.2f %8.3f %8.3f   <= 1.0\n", label, tv, tc, tv / tc, mv / mc);
     }
-  return 0;
+  return vw::bench::agreement_exit_status();
 }

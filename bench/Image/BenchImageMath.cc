@@ -11,8 +11,14 @@
 // destinations are allocated once; "cold" runs allocate the destination (and OpenCV its
 // temporaries) in every iteration. The table at the end gives the ratios of the median times
 // (--benchmark_repetitions=5) and of the fastest repetitions.
+// Before timing, each expression's result is compared with its peers' (one step of a on
+// copies), or all benchmarks of that letter fail: a, b within 1e-6 (values in [1, 4); the
+// peers round in float or double, one or two ulps), c within 2e-6 against the fused loop
+// (vw's exp, sin, sqrt are within two ulps of std::), d within 1 grey level (OpenCV's
+// fixed-point weights round differently). e has no peer.
 #include <vw/Core/Settings.h>
 #include <vw/Core/ThreadPool.h>
+#include <vw/Image/Algorithms.h>
 #include <vw/Image/ImageMath.h>
 #include <vw/Image/ImageView.h>
 #include <vw/Image/Rasterize.h>
@@ -415,13 +421,20 @@ int main(int argc, char** argv) {
   for (auto const& e : entries)
     for (int threads : {1, 2}) {
       if (!e.threaded && threads == 2) continue;
-      auto* b = vw::bench::register_threaded(e.name, threads, e.fn);
+      char const letter[2] = {e.name[0], 0};
+      BenchFn const fn = e.fn;
+      bool const checked = letter[0] != 'e';
+      auto* b = vw::bench::register_threaded(e.name, threads, [fn, checked, key = std::string(letter)](benchmark::State& s, int t) {
+        if (checked && !vw::bench::agrees(s, key)) return;
+        fn(s, t);
+      });
       if (e.cold) b->Iterations(3);
       if (e.name[0] == 'e') b->Unit(benchmark::kMicrosecond);
     }
   benchmark::Initialize(&argc, argv);
   if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
   inputs();  // allocate and fill before any timing
+  check_against_peers();
   vw::bench::RatioReporter rep;
   benchmark::RunSpecifiedBenchmarks(&rep);
   benchmark::Shutdown();
@@ -452,5 +465,5 @@ int main(int argc, char** argv) {
     std::printf("e 256x256 crop / full 4096x4096 copy: %.5f (pixel ratio %.5f); building "
                 "crop+transpose+flip views: %.1f ns\n",
                 crop / full, 1.0 / 256, rep.time("e/build_views/1t") * 1000.0);
-  return 0;
+  return vw::bench::agreement_exit_status();
 }

@@ -8,6 +8,11 @@
 //      and offset); built when <vw/Image/Filter.h> is there.
 // Ratios are time(vw) / time(OpenCV) of the medians (--benchmark_repetitions=5) and of the
 // fastest repetitions.
+// Before timing, each pair's outputs are compared at the output pixels whose source position
+// is at least 3 px inside the image (the borders blend with zero differently): bilinear and
+// the chain within 1 grey level (of 0..255, OpenCV's 1/32 px positions on a texture of up to
+// ~32 levels per pixel), bicubic within 2 (its fixed-point weight tables as well), or that
+// pair's benchmarks fail.
 #include <vw/Core/Settings.h>
 #include <vw/Image/ImageMath.h>
 #include <vw/Image/ImageView.h>
@@ -26,6 +31,7 @@
 #include <BenchRatio.h>
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
@@ -129,6 +135,51 @@ void f_cv(benchmark::State& state, int threads) {
 
 using BenchFn = void (*)(benchmark::State&, int);
 
+#if VW_BENCH_HAVE_OPENCV
+// The largest |ours - theirs| over output pixels (x, y) (at `offset` in the output plane)
+// whose source position is 3 px or more inside the source.
+double interior_difference(ImageView<float> const& ours, cv::Mat const& theirs, Vector2i offset) {
+  Inputs& in = inputs();
+  double worst = 0;
+  for (int32 y = 0; y < ours.rows(); ++y)
+    for (int32 x = 0; x < ours.cols(); ++x) {
+      double const X = x + offset[0], Y = y + offset[1];
+      double const w = in.M(2, 0) * X + in.M(2, 1) * Y + in.M(2, 2);
+      double const sx = (in.M(0, 0) * X + in.M(0, 1) * Y + in.M(0, 2)) / w;
+      double const sy = (in.M(1, 0) * X + in.M(1, 1) * Y + in.M(1, 2)) / w;
+      if (sx < 3 || sy < 3 || sx > kSize - 4 || sy > kSize - 4) continue;
+      worst = std::max(worst, double(std::abs(ours(x, y) - theirs.at<float>(y, x))));
+    }
+  return worst;
+}
+
+void check_against_opencv() {
+  Inputs& in = inputs();
+  RasterizeOptions opt;
+  opt.num_threads = 2;
+  cv::setNumThreads(2);
+  rasterize_parallel(transform(in.src, HomographyTransform(in.H), ZeroEdgeExtension(), BilinearInterpolation()), in.dst, opt);
+  cv::warpPerspective(in.msrc, in.mdst, in.cM, in.msrc.size(), cv::INTER_LINEAR | cv::WARP_INVERSE_MAP,
+                      cv::BORDER_CONSTANT, cv::Scalar(0));
+  vw::bench::record_agreement("h_bilinear", interior_difference(in.dst, in.mdst, Vector2i()), 1.0);
+  rasterize_parallel(transform(in.src, HomographyTransform(in.H), ZeroEdgeExtension(), BicubicInterpolation()), in.dst, opt);
+  cv::warpPerspective(in.msrc, in.mdst, in.cM, in.msrc.size(), cv::INTER_CUBIC | cv::WARP_INVERSE_MAP,
+                      cv::BORDER_CONSTANT, cv::Scalar(0));
+  vw::bench::record_agreement("h_bicubic", interior_difference(in.dst, in.mdst, Vector2i()), 2.0);
+#if VW_BENCH_HAVE_FILTER
+  rasterize_parallel(gaussian_filter(crop(transform(in.src, HomographyTransform(in.H)), in.bbox), 2.0) * 0.5f + 0.1f,
+                     in.small_dst, opt);
+  int const ksize = gaussian_kernel_size(2.0);
+  cv::Rect const roi(in.bbox.min().x(), in.bbox.min().y(), in.bbox.width(), in.bbox.height());
+  cv::warpPerspective(in.msrc, in.mtmp, in.cM, in.msrc.size(), cv::INTER_LINEAR | cv::WARP_INVERSE_MAP,
+                      cv::BORDER_CONSTANT, cv::Scalar(0));
+  cv::GaussianBlur(in.mtmp(roi), in.mblur, cv::Size(ksize, ksize), 2.0, 2.0, cv::BORDER_REPLICATE | cv::BORDER_ISOLATED);
+  in.mblur.convertTo(in.mout, CV_32F, 0.5, 0.1);
+  vw::bench::record_agreement("f_chain", interior_difference(in.small_dst, in.mout, in.bbox.min()), 1.0);
+#endif
+}
+#endif
+
 } // namespace
 
 int main(int argc, char** argv) {
@@ -151,11 +202,21 @@ int main(int argc, char** argv) {
   };
   for (auto const& e : entries)
     for (int threads : {1, 2}) {
-      vw::bench::register_threaded(e.name, threads, e.fn);
+      std::string const key = std::string(e.name).substr(0, std::string(e.name).find('/'));
+      BenchFn const fn = e.fn;
+      vw::bench::register_threaded(e.name, threads, [key, fn](benchmark::State& s, int t) {
+#if VW_BENCH_HAVE_OPENCV
+        if (!vw::bench::agrees(s, key)) return;
+#endif
+        fn(s, t);
+      });
     }
   benchmark::Initialize(&argc, argv);
   if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
   inputs();
+#if VW_BENCH_HAVE_OPENCV
+  check_against_opencv();
+#endif
   vw::bench::RatioReporter rep;
   benchmark::RunSpecifiedBenchmarks(&rep);
   benchmark::Shutdown();
@@ -181,5 +242,5 @@ int main(int argc, char** argv) {
       line(what, vw_name, cv_name, r.goal);
     }
   }
-  return 0;
+  return vw::bench::agreement_exit_status();
 }

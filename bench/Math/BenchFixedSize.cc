@@ -2,7 +2,10 @@
 // each timed over the same 4096 random inputs with vw::Math and with Eigen in one process.
 // After the runs it prints the ratio vw / Eigen of each pair: of the median real times when
 // repeated (--benchmark_repetitions=5), and of the fastest repetitions, which is the steadier
-// figure on a loaded machine (contention only ever adds time).
+// figure on a loaded machine (contention only ever adds time). Before timing, each op's
+// results in both libraries are compared on all inputs: they must agree within 1e-14 (the
+// inputs are in [-1, 1]; the libraries may sum in another order, a few ulps), or that op's
+// two benchmarks fail.
 #include <vw/Math/Matrix.h>
 #include <vw/Math/Vector.h>
 
@@ -127,6 +130,27 @@ void eigen_normalize(benchmark::State& s) {
   run(s, out, [&](std::size_t i) -> Eigen::Vector3d { return in.ev[i].normalized(); });
 }
 
+// The largest difference between the two libraries' results of each op, over all inputs.
+void check_against_eigen() {
+  auto const& in = inputs();
+  double worst[5] = {0, 0, 0, 0, 0};
+  auto grow = [](double& w, double d) { w = std::max(w, std::abs(d)); };
+  for (std::size_t n = 0; n < kCount; ++n) {
+    vw::Vector3 const mv = in.vm[n] * in.vv[n], cr = vw::cross_prod(in.vv[n], in.vv2[n]), nz = vw::normalize(in.vv[n]);
+    Eigen::Vector3d const emv = in.em[n] * in.ev[n], ecr = in.ev[n].cross(in.ev2[n]), enz = in.ev[n].normalized();
+    vw::Matrix3x3 const mm = in.vm[n] * in.vm2[n];
+    Eigen::Matrix3d const emm = in.em[n] * in.em2[n];
+    for (int i = 0; i < 3; ++i) {
+      grow(worst[0], mv(i) - emv(i));
+      grow(worst[2], cr(i) - ecr(i));
+      grow(worst[4], nz(i) - enz(i));
+      for (int j = 0; j < 3; ++j) grow(worst[1], mm(i, j) - emm(i, j));
+    }
+    grow(worst[3], vw::dot_prod(in.vv[n], in.vv2[n]) - in.ev[n].dot(in.ev2[n]));
+  }
+  char const* ops[] = {"mat3_vec", "mat3_mat3", "cross", "dot", "normalize"};
+  for (int k = 0; k < 5; ++k) vw::bench::record_agreement(std::string(ops[k]) + " vw vs Eigen", worst[k], 1e-14);
+}
 
 } // namespace
 
@@ -135,11 +159,17 @@ int main(int argc, char** argv) {
   void (*vw_fns[])(benchmark::State&) = {vw_mat_vec, vw_mat_mat, vw_cross, vw_dot, vw_normalize};
   void (*eigen_fns[])(benchmark::State&) = {eigen_mat_vec, eigen_mat_mat, eigen_cross, eigen_dot,
                                             eigen_normalize};
+  check_against_eigen();
   for (int k = 0; k < 5; ++k) {
-    benchmark::RegisterBenchmark((std::string("vw/") + ops[k]).c_str(), vw_fns[k])
-        ->ComputeStatistics("min", vw::bench::fastest_run);
-    benchmark::RegisterBenchmark((std::string("eigen/") + ops[k]).c_str(), eigen_fns[k])
-        ->ComputeStatistics("min", vw::bench::fastest_run);
+    std::string const key = std::string(ops[k]) + " vw vs Eigen";
+    for (bool ours : {true, false}) {
+      auto* fn = ours ? vw_fns[k] : eigen_fns[k];
+      benchmark::RegisterBenchmark((std::string(ours ? "vw/" : "eigen/") + ops[k]).c_str(),
+                                   [fn, key](benchmark::State& s) {
+                                     if (vw::bench::agrees(s, key)) fn(s);
+                                   })
+          ->ComputeStatistics("min", vw::bench::fastest_run);
+    }
   }
   benchmark::Initialize(&argc, argv);
   if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
@@ -157,5 +187,5 @@ int main(int argc, char** argv) {
     std::printf("%-10s %12.1f %12.1f %7.3f %12.1f %12.1f %9.3f\n", op, v, e, v / e, vmin, emin,
                 vmin / emin);
   }
-  return 0;
+  return vw::bench::agreement_exit_status();
 }
