@@ -13,7 +13,7 @@
 // Before timing, each vw result is compared with OpenCV's, or its benchmarks (and OpenCV's)
 // fail: the spectra within 1e-5 ||x||_2 per bin (float32 FFT rounding grows as about
 // eps log2(N) ||x||_2, 3e-3 here, i.e. 1.4e-6 ||x||_2; rfft against the first half of
-// cv::dft's complex output), the convolutions within 1e-4 (outputs ~0.5; the FFT route's
+// cv::dft's complex output), the convolutions within 1e-5 (outputs ~0.5; the FFT route's
 // float32 rounding is ~1e-6). The spatial loop is a calibration, not a peer: not checked.
 #include <vw/Core/Settings.h>
 #include <vw/Core/ThreadPool.h>
@@ -195,7 +195,7 @@ void check_against_opencv() {
                                 vw::bench::max_abs_difference(long(kConvSize) * kConvSize,
                                                               [&](long i) { return c.out.data()[i]; },
                                                               [&](long i) { return t[i]; }),
-                                1e-4);
+                                1e-5);
   }
 }
 

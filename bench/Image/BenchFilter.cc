@@ -7,7 +7,7 @@
 // table at the end gives time(vw) / time(OpenCV), median of the repetitions
 // (--benchmark_repetitions=5) and fastest; the goal is <= 1.0.
 // Before timing, each filter's output is compared with OpenCV's over the whole image: they
-// must agree within 1e-4 (inputs in [0, 1], outputs up to ~5 for the random kernels; float32
+// must agree within 1e-5 (inputs in [0, 1], outputs up to ~5 for the random kernels; float32
 // sums of up to 625 taps in another order differ by ~1e-6, and OpenCV rounds its Gaussian
 // kernel to float), or both benchmarks of that filter fail.
 #include <vw/Core/Settings.h>
@@ -140,7 +140,7 @@ void check_against_opencv() {
       cv::GaussianBlur(in.mrgb, in.mrgb_out, cv::Size(kGaussSize, kGaussSize), 3.0, 3.0, cv::BORDER_REPLICATE);
       float const* ours = reinterpret_cast<float const*>(in.rgb_out.data());
       float const* theirs = in.mrgb_out.ptr<float>();
-      vw::bench::record_agreement(p.key, vw::bench::max_abs_difference(3 * n, [&](long i) { return ours[i]; }, [&](long i) { return theirs[i]; }), 1e-4);
+      vw::bench::record_agreement(p.key, vw::bench::max_abs_difference(3 * n, [&](long i) { return ours[i]; }, [&](long i) { return theirs[i]; }), 1e-5);
       continue;
     }
     if (p.vw == gauss_gray_vw) {
@@ -154,7 +154,7 @@ void check_against_opencv() {
       cv::sepFilter2D(in.mgray, in.mgray_out, CV_32F, in.kx7_flipped, in.ky7_flipped, cv::Point(3, 3), 0,
                       cv::BORDER_REPLICATE);
     }
-    vw::bench::record_agreement(p.key, gray_diff(), 1e-4);
+    vw::bench::record_agreement(p.key, gray_diff(), 1e-5);
   }
 }
 #endif

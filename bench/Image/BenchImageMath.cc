@@ -381,6 +381,59 @@ void e_full_copy(benchmark::State& s, int) {
 
 using BenchFn = void (*)(benchmark::State&, int);
 
+// The agreement checks, recorded under the letter of the benchmarks they guard.
+void check_against_peers() {
+  using vw::bench::max_abs_difference;
+  using vw::bench::record_agreement;
+  auto& in = inputs();
+  set_threads(2);
+  long const n = long(kPixels);
+  auto raw_vs = [&](ImageView<float> const& ours, float const* theirs) {
+    return max_abs_difference(n, [&](long i) { return ours.data()[i]; }, [&](long i) { return theirs[i]; });
+  };
+  double a = 0, b = 0, c = 0;
+  {  // a: one step, on copies
+    ImageView<float> bg = copy(in.bg);
+    bg += 0.1f * (in.src - bg);
+    RawArray rbg = raw_array();
+    std::memcpy(rbg.get(), in.rbg.get(), kPixels * sizeof(float));
+    fused_iir(rbg.get(), in.rsrc.get(), kPixels);
+    a = raw_vs(bg, rbg.get());
+#if VW_BENCH_HAVE_OPENCV
+    cv::Mat m1 = in.mbg.clone(), m2 = in.mbg.clone(), t;
+    cv::subtract(in.msrc, m1, t);
+    cv::scaleAdd(t, 0.1, m1, m1);
+    cv::addWeighted(in.msrc, 0.1, m2, 0.9, 0.0, m2);
+    a = std::max({a, raw_vs(bg, m1.ptr<float>()), raw_vs(bg, m2.ptr<float>())});
+#endif
+  }
+  {
+    ImageView<float> const ours = abs(in.a - in.b) * 0.5f + min(in.a, in.b) * in.c;
+    RawArray out = raw_array();
+    fused_mix(out.get(), in.ra.get(), in.rb.get(), in.rc.get(), kPixels);
+    b = raw_vs(ours, out.get());
+#if VW_BENCH_HAVE_OPENCV
+    cv::Mat t1, t2, dst;
+    cv_mix(in, t1, t2, dst);
+    b = std::max(b, raw_vs(ours, dst.ptr<float>()));
+#endif
+    ImageView<float> const ours_c = sqrt(exp(in.a)) + sin(in.b);
+    fused_transcendental(out.get(), in.ra.get(), in.rb.get(), kPixels);
+    c = raw_vs(ours_c, out.get());
+  }
+  record_agreement("a", a, 1e-6);
+  record_agreement("b", b, 1e-6);
+  record_agreement("c", c, 2e-6);
+#if VW_BENCH_HAVE_MANIPULATION && VW_BENCH_HAVE_OPENCV
+  auto& rgb = rgb_inputs();
+  ImageView<PixelGray<uint8>> const gray = weighted_rgb_to_gray(rgb.rgb);
+  cv::Mat mgray;
+  cv::cvtColor(rgb.mrgb, mgray, cv::COLOR_RGB2GRAY);
+  uint8 const* t = mgray.ptr<uint8>();
+  record_agreement("d", max_abs_difference(n, [&](long i) { return gray.data()[i].v(); }, [&](long i) { return t[i]; }), 1.0);
+#endif
+}
+
 } // namespace
 
 int main(int argc, char** argv) {

@@ -9,10 +9,11 @@
 // Ratios are time(vw) / time(OpenCV) of the medians (--benchmark_repetitions=5) and of the
 // fastest repetitions.
 // Before timing, each pair's outputs are compared at the output pixels whose source position
-// is at least 3 px inside the image (the borders blend with zero differently): bilinear and
-// the chain within 1 grey level (of 0..255, OpenCV's 1/32 px positions on a texture of up to
-// ~32 levels per pixel), bicubic within 2 (its fixed-point weight tables as well), or that
-// pair's benchmarks fail.
+// is at least 3 px inside the image (the borders blend with zero differently): bilinear
+// within 1.5 grey levels (of 0..255: OpenCV rounds positions to 1/32 px, i.e. weights off by
+// up to 1/64 per axis, on a texture of up to ~34 levels per pixel: ~1.1), bicubic within 2
+// (its fixed-point weight tables as well), the chain (blurred after the warp) within 1, or
+// that pair's benchmarks fail. Measured: 0.87, 0.95, 0.06.
 #include <vw/Core/Settings.h>
 #include <vw/Image/ImageMath.h>
 #include <vw/Image/ImageView.h>
@@ -161,7 +162,7 @@ void check_against_opencv() {
   rasterize_parallel(transform(in.src, HomographyTransform(in.H), ZeroEdgeExtension(), BilinearInterpolation()), in.dst, opt);
   cv::warpPerspective(in.msrc, in.mdst, in.cM, in.msrc.size(), cv::INTER_LINEAR | cv::WARP_INVERSE_MAP,
                       cv::BORDER_CONSTANT, cv::Scalar(0));
-  vw::bench::record_agreement("h_bilinear", interior_difference(in.dst, in.mdst, Vector2i()), 1.0);
+  vw::bench::record_agreement("h_bilinear", interior_difference(in.dst, in.mdst, Vector2i()), 1.5);
   rasterize_parallel(transform(in.src, HomographyTransform(in.H), ZeroEdgeExtension(), BicubicInterpolation()), in.dst, opt);
   cv::warpPerspective(in.msrc, in.mdst, in.cM, in.msrc.size(), cv::INTER_CUBIC | cv::WARP_INVERSE_MAP,
                       cv::BORDER_CONSTANT, cv::Scalar(0));
