@@ -258,5 +258,4 @@ void LinescanModel::pixel_to_ray_row(Vector2 const* pixels, Vector3* centers, Ve
   }
 }
 
-
 } // namespace vw::camera
