@@ -60,6 +60,7 @@
 #include <cstdint>
 #include <limits>
 #include <type_traits>
+#include <utility>
 #include <vector>
 
 namespace vw {
@@ -76,29 +77,27 @@ constexpr int bayer_color(BayerPattern pattern, int64 x, int64 y) {
 
 namespace detail {
 
-/// The type the kernels sum in (in sixteenths): wide enough for 28 * max + 16 * max.
+/// Demosaics the w x h region whose top-left pixel is (x0, y0) of a mosaic of `cols` columns
+/// (BayerFilter.cc). rows[j], for j < h + 4, is the mosaic's row y0 - 2 + j, already
+/// reflected at the top and bottom edges; it points at column c0 and holds columns
+/// [c0, c1), which must contain every column the region reads (the reflection at the left
+/// and right edges is the kernel's). Out rows are `ostride` pixels apart.
 template <class T>
-using BayerAcc_t = std::conditional_t<
-    std::is_floating_point_v<T>, T,
-    std::conditional_t<sizeof(T) == 1, int16_t,
-                       std::conditional_t<sizeof(T) == 2, int32_t,
-                                          std::conditional_t<sizeof(T) == 4, int64_t, double>>>>;
-
-/// Demosaics a w x h tile whose top-left pixel is (x0, y0) of the mosaic. `src` holds the
-/// mosaic's rows y0 - 2 .. y0 + h + 1 (already edge-extended), each split by column parity:
-/// row j's columns ex0 + 2m are at src[(2j) * L + m], its columns ex0 + 2m + 1 at
-/// src[(2j + 1) * L + m], for m < L (ex0 even, at most x0 - 2; L covering x0 + w + 1). Out
-/// rows are `ostride` pixels apart.
-template <class T>
-void bayer_demosaic_tile(BayerAcc_t<T> const* src, std::ptrdiff_t L, int32 ex0, int32 w, int32 h, int32 x0,
-                         int32 y0, BayerPattern pattern, PixelRGB<T>* out, std::ptrdiff_t ostride);
+void bayer_demosaic_rows(T const* const* rows, int32 c0, int32 c1, int32 cols, int32 x0, int32 w, int32 y0,
+                         int32 h, BayerPattern pattern, PixelRGB<T>* out, std::ptrdiff_t ostride);
 
 // Defined in BayerFilter.cc for the channel types int8 .. uint64, float and double.
 
-/// The value of a one-channel pixel.
-template <class P> auto bayer_value(P const& p) {
-  if constexpr (IsCompound_v<P>) return p[0];
-  else return p;
+/// [lo, hi) of the indices that [a, b) reads with reflection about the edges of [0, n)
+/// (a >= -2, b <= n + 2 and [a, b) reaching into [0, n)).
+inline std::pair<int32, int32> bayer_reflected_range(int32 a, int32 b, int32 n) {
+  int32 lo = std::max(a, 0), hi = std::min(b, n);
+  for (int32 i : {a, a + 1, b - 2, b - 1})
+    if (i >= a && i < b) {
+      int32 const m = ReflectEdgeExtension::map(i, n);
+      lo = std::min(lo, m), hi = std::max(hi, m + 1);
+    }
+  return {lo, hi};
 }
 
 template <class P>
@@ -129,74 +128,88 @@ public:
   MemoryReads reads_memory(MemoryLayout const& dest) const { return reads_elsewhere(view_reads_memory(m_child, dest)); }
   ViewT const& child() const { return m_child; }
 
+  /// The region of the child that the pixels of `out` read: `out` grown by 2 on every side,
+  /// with what falls outside the mosaic reflected back in (empty for an empty `out`).
+  BBox2i source_bbox(BBox2i const& out) const {
+    if (out.empty() || cols() == 0 || rows() == 0) return BBox2i();
+    auto const [x_lo, x_hi] = detail::bayer_reflected_range(out.min().x() - 2, out.max().x() + 2, cols());
+    auto const [y_lo, y_hi] = detail::bayer_reflected_range(out.min().y() - 2, out.max().y() + 2, rows());
+    return BBox2i(x_lo, y_lo, x_hi - x_lo, y_hi - y_lo);
+  }
+
   /// One pixel (computes its 5x5 neighbourhood: rasterize whole regions instead).
   pixel_type operator()(int32 x, int32 y, int32 = 0) const { return prerasterize(BBox2i(x, y, 1, 1))(x, y); }
 
   prerasterize_type prerasterize(BBox2i const& bbox) const {
     ImageView<pixel_type> out = vw::detail::scratch_image<pixel_type>(bbox.width(), bbox.height(), 1);
-    if (!bbox.empty()) compute(out, bbox);
+    if (!bbox.empty()) compute(out.data(), out.rstride(), bbox);
     return prerasterize_type(std::move(out), bbox.min().x(), bbox.min().y(), cols(), rows());
   }
+  /// Writes the bbox region into dest: straight into its memory when its rows are
+  /// contiguous RGB pixels of the channel type (an ImageView, a window of one), which saves
+  /// prerasterize's copy (the rasterizer asks for this: PrefersDirectRasterize below).
   template <class DestT> void rasterize(DestT const& dest, BBox2i const& bbox) const {
+    vw::detail::check_rasterize_sizes(1, bbox, dest.cols(), dest.rows(), dest.planes());
+    if constexpr (requires { dest.cstride(); dest.rstride(); } &&
+                  std::is_same_v<decltype(dest.data()), pixel_type*>) {
+      if (dest.cstride() == 1) {
+        if (!bbox.empty()) compute(dest.data(), dest.rstride(), bbox);
+        return;
+      }
+    }
     vw::rasterize(prerasterize(bbox), dest, bbox);
   }
 
 private:
-  using Acc = detail::BayerAcc_t<channel_type>;
+  using T = channel_type;
 
-  void compute(ImageView<pixel_type> const& out, BBox2i const& bbox) const {
+  /// The pixels of bbox into out, whose rows are ostride pixels apart.
+  void compute(pixel_type* out, std::ptrdiff_t ostride, BBox2i const& bbox) const {
     int32 const W = cols(), H = rows();
     if (W == 0 || H == 0) vw_throw(ArgumentErr() << "inverse_bayer_filter: an empty mosaic has no pixels");
-    int32 const x0 = bbox.min().x(), y0 = bbox.min().y(), w = bbox.width(), h = bbox.height();
-    // The extended rows y0 - 2 .. y0 + h + 1 over the columns ex0 .. ex0 + 2L - 1, split by
-    // column parity so that every tap of the kernels is a unit-stride read.
-    int32 const ex0 = (x0 - 2) & ~int32(1);
-    std::ptrdiff_t const L = (std::ptrdiff_t(x0) + w + 2 - ex0 + 1) / 2 + 1;
-    static thread_local std::vector<int32> xs;
-    xs.resize(std::size_t(2 * L));
-    int32 sx0 = W, sx1 = 0;
-    for (std::ptrdiff_t i = 0; i < 2 * L; ++i) {
-      xs[i] = ReflectEdgeExtension::map(ex0 + int32(i), W);
-      sx0 = std::min(sx0, xs[i]), sx1 = std::max(sx1, xs[i] + 1);
-    }
-    int32 sy0 = H, sy1 = 0;
-    for (int32 j = 0; j < h + 4; ++j) {
-      int32 const my = ReflectEdgeExtension::map(y0 - 2 + j, H);
-      sy0 = std::min(sy0, my), sy1 = std::max(sy1, my + 1);
-    }
-    auto const pre = m_child.prerasterize(BBox2i(sx0, sy0, sx1 - sx0, sy1 - sy0));
-    static thread_local std::vector<Acc> padded;
-    padded.resize(std::size_t(2 * L) * std::size_t(h + 4));
-    for (int32 j = 0; j < h + 4; ++j) {
-      int32 const my = ReflectEdgeExtension::map(y0 - 2 + j, H);
-      auto const row = pre.row(my, 0);
-      Acc* e = padded.data() + std::ptrdiff_t(2 * j) * L;
-      Acc* o = e + L;
-      // Columns inside the image are read straight (the loop vectorizes); only the few
-      // reflected ones at the edges go through the index table.
-      std::ptrdiff_t const m0 = std::clamp<std::ptrdiff_t>((-ex0 + 1) / 2, 0, L);
-      std::ptrdiff_t const m1 = std::clamp<std::ptrdiff_t>((std::ptrdiff_t(W) - ex0) / 2, m0, L);
-      for (std::ptrdiff_t m = 0; m < m0; ++m) {
-        e[m] = Acc(detail::bayer_value(row[xs[2 * m]]));
-        o[m] = Acc(detail::bayer_value(row[xs[2 * m + 1]]));
+    int32 const y0 = bbox.min().y(), h = bbox.height();
+    BBox2i const src = source_bbox(bbox);
+    int32 const c0 = src.min().x(), sw = src.width(), r0 = src.min().y();
+    auto const pre = m_child.prerasterize(src);
+    using Row = decltype(pre.row(0, 0));
+    // Rows of the channel type in memory are read where they are; any other child's rows
+    // are first copied into a row buffer.
+    constexpr bool in_memory = requires { Row::unit_stride; } &&
+                               std::is_same_v<decltype(std::declval<Row>()[0]), T&>;
+    std::vector<T const*> src_rows(std::size_t(h) + 4);
+    if constexpr (in_memory) {
+      for (int32 j = 0; j < h + 4; ++j) src_rows[j] = &pre.row(ReflectEdgeExtension::map(y0 - 2 + j, H), 0)[c0];
+    } else {
+      // The one per-thread scratch buffer of this view, reused from tile to tile so that a
+      // band does not allocate: the copied rows. Only this thread uses it, only in this call.
+      static thread_local std::vector<T> copied;
+      copied.resize(std::size_t(sw) * std::size_t(src.height()));
+      for (int32 r = 0; r < src.height(); ++r) {
+        auto const row = pre.row(r0 + r, 0);
+        T* dst = copied.data() + std::ptrdiff_t(r) * sw;
+        for (int32 i = 0; i < sw; ++i) {
+          auto const& v = row[c0 + i];
+          if constexpr (IsCompound_v<std::remove_cvref_t<decltype(v)>>) dst[i] = T(v[0]);
+          else dst[i] = T(v);
+        }
       }
-      for (std::ptrdiff_t m = m0; m < m1; ++m) {
-        int32 const x = ex0 + 2 * int32(m);
-        e[m] = Acc(detail::bayer_value(row[x]));
-        o[m] = Acc(detail::bayer_value(row[x + 1]));
-      }
-      for (std::ptrdiff_t m = m1; m < L; ++m) {
-        e[m] = Acc(detail::bayer_value(row[xs[2 * m]]));
-        o[m] = Acc(detail::bayer_value(row[xs[2 * m + 1]]));
-      }
+      for (int32 j = 0; j < h + 4; ++j)
+        src_rows[j] = copied.data() + std::ptrdiff_t(ReflectEdgeExtension::map(y0 - 2 + j, H) - r0) * sw;
     }
-    detail::bayer_demosaic_tile<channel_type>(padded.data(), L, ex0, w, h, x0, y0, m_pattern, out.data(),
-                                              out.rstride());
+    detail::bayer_demosaic_rows<T>(src_rows.data(), c0, c0 + sw, W, bbox.min().x(), bbox.width(), y0, h, m_pattern, out,
+                                   ostride);
   }
 
   ViewT m_child;
   BayerPattern m_pattern;
 };
+
+} // namespace camera
+
+/// The rasterizer lets the Bayer view write a memory destination's tiles itself.
+template <class ViewT> struct PrefersDirectRasterize<camera::BayerFilterView<ViewT>> : std::true_type {};
+
+namespace camera {
 
 /// The colour image behind the Bayer mosaic `image` (one channel, one plane; any channel
 /// type), as a lazy view of PixelRGB of that channel type. ArgumentErr for a multi-plane

@@ -17,6 +17,7 @@
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
+#include <map>
 #include <string>
 
 using namespace vw;
@@ -70,7 +71,10 @@ TEST(BayerFilterOpenCV, PatternNamesMapAsDocumented) {
     }
 }
 
+// Also at least the PSNR the scalar kernels had on these crops (the lowest over the four
+// patterns, rounded down to 0.01 dB).
 TEST(BayerFilterOpenCV, BeatsOpenCVBilinearOnPhotographs) {
+  std::map<std::string, double> const min_psnr = {{"fruits.jpg", 37.17}, {"baboon.jpg", 24.46}, {"building.jpg", 39.16}};
   if (!std::filesystem::exists(data_file("fruits.jpg"))) GTEST_SKIP() << "no " << data_file("fruits.jpg");
   for (char const* name : {"fruits.jpg", "baboon.jpg", "building.jpg", "lena.jpg"}) {
     if (!std::filesystem::exists(data_file(name))) continue;
@@ -93,6 +97,9 @@ TEST(BayerFilterOpenCV, BeatsOpenCVBilinearOnPhotographs) {
                   name, int(m.ours), p_ours, p_bil, psnr(rgb, cv_ea, border),
                   psnr(rgb, ref, border));
       EXPECT_GE(p_ours, p_bil + 1.5) << name;
+      if (auto it = min_psnr.find(name); it != min_psnr.end()) {
+        EXPECT_GE(p_ours, it->second) << name;
+      }
       EXPECT_GE(p_ours, psnr(rgb, cv_ea, border) + 1.5) << name << " pattern " << int(m.ours);
       // The tests' own bilinear reference is OpenCV's, up to rounding.
       int worst = 0;
