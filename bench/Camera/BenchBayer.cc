@@ -9,11 +9,13 @@
 // The mosaic is that of a colour image (smooth colour fields with sensor-like noise), so the
 // runs can be checked: the three are different demosaicing algorithms, so "the same pixels"
 // means the same colour image up to each algorithm's interpolation error. Each benchmark
-// fails (SkipWithError) unless its result is within kMinPsnr dB of the original colour
-// image away from the 4-pixel border where the edge handling differs, and ours is also
-// within kMinPsnr of each of OpenCV's. The figure is met with several dB to spare (the
-// program prints the measured ones) and is missed by far by a wrong pattern, a swapped
-// channel order or a broken kernel (about 15 dB or less).
+// fails (SkipWithError) unless the PSNR of its result against the original colour image is
+// at least kMinPsnr (30 dB), away from the 4-pixel border where the edge handling differs,
+// and ours also scores that against each of OpenCV's. It is met with 8 dB or more to spare (the
+// program prints the measured ones: about 39 to 44) and missed by far by a wrong pattern (15
+// dB) or red and blue swapped (21 dB). (The noise here is independent per channel, which
+// the gradient correction does not expect: on it ours scores about 1 dB below bilinear.
+// Quality is measured on photographs, in the tests.)
 #include <vw/Camera/BayerFilter.h>
 #include <vw/Image/Algorithms.h>
 #include <vw/Image/ImageView.h>

@@ -384,3 +384,28 @@ TEST(BayerFilter, SourceBBoxIsAllItReads) {
     }
   }
 }
+
+// A memory destination is written in place (the rasterizer's direct path): a window of a
+// larger image gets the region's pixels and nothing around it changes; a destination whose
+// pixels are not contiguous (a transposed one) goes through prerasterize and gets the same.
+TEST(BayerFilter, RasterizesStraightIntoMemory) {
+  static_assert(PrefersDirectRasterize<BayerFilterView<ImageView<uint8_t>>>::value);
+  ImageView<uint8_t> const m = random_mosaic<uint8_t>(77, 21, 41);
+  auto const view = inverse_bayer_filter(m, BayerPattern::GBRG);
+  ImageView<PixelRGB<uint8_t>> const whole = view;
+  PixelRGB<uint8_t> const fill(1, 2, 3);
+  ImageView<PixelRGB<uint8_t>> big(90, 30);
+  std::fill(big.begin(), big.end(), fill);
+  BBox2i const region(3, 2, 71, 17);
+  view.rasterize(crop(big, 10, 5, 71, 17), region);
+  for (int32 y = 0; y < 30; ++y)
+    for (int32 x = 0; x < 90; ++x) {
+      bool const inside = x >= 10 && x < 81 && y >= 5 && y < 22;
+      ASSERT_EQ(big(x, y), inside ? whole(x - 7, y - 3) : fill) << x << "," << y;
+    }
+  ImageView<PixelRGB<uint8_t>> t(21, 77);
+  view.rasterize(transpose(t), BBox2i(0, 0, 77, 21));
+  for (int32 y = 0; y < 21; ++y)
+    for (int32 x = 0; x < 77; ++x) ASSERT_EQ(t(y, x), whole(x, y));
+  EXPECT_THROW(view.rasterize(crop(big, 0, 0, 5, 5), BBox2i(0, 0, 6, 5)), ArgumentErr);
+}
