@@ -44,6 +44,12 @@
 // colour comes out exactly.
 // Edges are extended by reflection about the border pixel (-1 reads 1, n reads n - 2), which
 // keeps the Bayer phase.
+//
+// The kernels (BayerFilter.cc) work on pixel pairs (chroma, green) of a row, so the phase is
+// chosen per row, not per pixel; for uint8 and uint16 they are SIMD (Google Highway, the
+// instruction set chosen at run time), the other channel types and the two columns at each
+// edge take a scalar path with the same integers. The mosaic's rows are read where they are
+// when the child is in memory, and a memory destination is written in place.
 #ifndef VW_CAMERA_BAYERFILTER_H
 #define VW_CAMERA_BAYERFILTER_H
 
