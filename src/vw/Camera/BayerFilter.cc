@@ -134,6 +134,8 @@ namespace detail {
 HWY_EXPORT(bayer_pairs_u8);
 HWY_EXPORT(bayer_pairs_u16);
 
+int64_t bayer_simd_targets() { return HWY_TARGETS; }
+
 namespace {
 
 /// The type the kernels sum in (in sixteenths): wide enough for 28 * max + 16 * max.

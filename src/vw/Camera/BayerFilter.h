@@ -94,6 +94,10 @@ void bayer_demosaic_rows(T const* const* rows, int32 c0, int32 c1, int32 cols, i
 
 // Defined in BayerFilter.cc for the channel types int8 .. uint64, float and double.
 
+/// The instruction sets (Highway's HWY_* target bits) the SIMD kernels were compiled for; the
+/// best one the CPU has runs. For tests, which try each (hwy::SetSupportedTargetsForTest).
+int64_t bayer_simd_targets();
+
 /// [lo, hi) of the indices that [a, b) reads with reflection about the edges of [0, n)
 /// (a >= -2, b <= n + 2 and [a, b) reaching into [0, n)).
 inline std::pair<int32, int32> bayer_reflected_range(int32 a, int32 b, int32 n) {

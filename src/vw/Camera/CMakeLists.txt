@@ -6,3 +6,7 @@
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(HWY REQUIRED IMPORTED_TARGET libhwy)
 vw_add_module(Camera PRIVATE_LIBRARIES PkgConfig::HWY)
+# TestBayerFilter runs the kernels on each instruction set (hwy::SetSupportedTargetsForTest).
+if(TARGET vwCamera_TestBayerFilter)
+  target_link_libraries(vwCamera_TestBayerFilter PRIVATE PkgConfig::HWY)
+endif()

@@ -13,6 +13,7 @@
 #include "BayerTestUtils.h"
 
 #include <gtest/gtest.h>
+#include <hwy/targets.h>
 
 #include <algorithm>
 #include <cmath>
@@ -323,6 +324,28 @@ TEST(BayerFilter, MatchesThePlainKernels) {
       for (int32 x = 0; x < 37; ++x)
         for (int c = 0; c < 3; ++c) ASSERT_NEAR(got(x, y)[c], want(x, y)[c], 1e-6f) << x << "," << y;
   }
+}
+
+// The same on every instruction set the kernels were compiled for that this CPU runs (the
+// rest of the tests see only the best one).
+TEST(BayerFilter, EveryInstructionSetGivesThePlainKernels) {
+  int64_t const runnable = camera::detail::bayer_simd_targets() & hwy::SupportedTargets();
+  int tried = 0;
+  for (int64_t bits = runnable; bits != 0; bits &= bits - 1) {
+    int64_t const target = bits & -bits;
+    hwy::SetSupportedTargetsForTest(target);
+    SCOPED_TRACE(hwy::TargetName(target));
+    unsigned seed = 500;
+    for (int32 w : {7, 33, 67, 131})
+      for (int32 h : {1, 6}) {
+        expect_matches_reference<uint8_t>(w, h, ++seed);
+        expect_matches_reference<uint16_t>(w, h, ++seed);
+      }
+    ++tried;
+  }
+  hwy::SetSupportedTargetsForTest(0);
+  EXPECT_GE(tried, 1);
+  std::printf("instruction sets tried: %d\n", tried);
 }
 
 // source_bbox(out) is the 5x5 neighbourhood of out, reflected at the edges: known answers.
