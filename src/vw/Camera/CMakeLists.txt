@@ -8,5 +8,6 @@ pkg_check_modules(HWY REQUIRED IMPORTED_TARGET libhwy)
 vw_add_module(Camera PRIVATE_LIBRARIES PkgConfig::HWY)
 # TestBayerFilter runs the kernels on each instruction set (hwy::SetSupportedTargetsForTest).
 if(TARGET vwCamera_TestBayerFilter)
-  target_link_libraries(vwCamera_TestBayerFilter PRIVATE PkgConfig::HWY)
+  # The library only: its usage flags (-DHWY_SHARED_DEFINE) would not match the shared PCH.
+  target_link_libraries(vwCamera_TestBayerFilter PRIVATE ${HWY_LINK_LIBRARIES})
 endif()
