@@ -207,24 +207,26 @@ template <class T>
 void bayer_demosaic_rows(T const* const* rows, int32 c0, int32 c1, int32 cols, int32 x0, int32 w, int32 y0,
                          int32 h, BayerPattern pattern, PixelRGB<T>* out, std::ptrdiff_t ostride) {
   using A = Acc<T>;
-  (void)c1;
   int32 const x1 = x0 + w;
+  VW_DEBUG_ASSERT(c0 <= std::max(x0 - 2, 0) && c1 >= std::min(x1 + 2, cols),
+                  LogicErr() << "bayer_demosaic_rows: columns [" << c0 << ", " << c1 << ") do not cover the region");
   // Columns [xa, xb) have their whole window inside the mosaic.
   int32 const xa = std::max(x0, 2), xb = std::max(xa, std::min(x1, cols - 2));
   for (int32 j = 0; j < h; ++j) {
     int32 const y = y0 + j;
     T const* const r[5] = {rows[j], rows[j + 1], rows[j + 2], rows[j + 3], rows[j + 4]};
-    PixelRGB<T>* o = out + std::ptrdiff_t(j) * ostride - x0;  // o[x] is pixel x
+    PixelRGB<T>* const orow = out + std::ptrdiff_t(j) * ostride;
+    auto o = [&](int32 x) -> PixelRGB<T>& { return orow[x - x0]; };  // pixel x of the row
     // This row's chroma columns have parity pc, and its chroma is red or blue.
     int32 const pc = bayer_color(pattern, 0, y) == 1 ? 1 : 0;
     int const chroma = bayer_color(pattern, pc, y);
     auto pixel_at_edge = [&](int32 x) {
       auto at = [&](int dx, int dy) { return A(r[2 + dy][ReflectEdgeExtension::map(x + dx, cols) - c0]); };
-      one_pixel<T>(at, r[2][x - c0], bayer_color(pattern, x, y), chroma, o[x]);
+      one_pixel<T>(at, r[2][x - c0], bayer_color(pattern, x, y), chroma, o(x));
     };
     auto pixel_inside = [&](int32 x) {
       auto at = [&](int dx, int dy) { return A(r[2 + dy][x + dx - c0]); };
-      one_pixel<T>(at, r[2][x - c0], bayer_color(pattern, x, y), chroma, o[x]);
+      one_pixel<T>(at, r[2][x - c0], bayer_color(pattern, x, y), chroma, o(x));
     };
     for (int32 x = x0; x < std::min(xa, x1); ++x) pixel_at_edge(x);
     if (xa < xb) {
@@ -233,13 +235,13 @@ void bayer_demosaic_rows(T const* const* rows, int32 c0, int32 c1, int32 cols, i
       std::size_t const n = xs < xb ? std::size_t(xb - xs) / 2 : 0;
       T const* const rs[5] = {r[0] + (xs - c0), r[1] + (xs - c0), r[2] + (xs - c0), r[3] + (xs - c0),
                               r[4] + (xs - c0)};
-      std::size_t k = n > 0 ? pairs_dispatch<T>(rs, reinterpret_cast<T*>(o + xs), n, chroma == 0) : 0;
+      std::size_t k = n > 0 ? pairs_dispatch<T>(rs, reinterpret_cast<T*>(&o(xs)), n, chroma == 0) : 0;
       for (; k < n; ++k) {
         int32 const x = xs + 2 * int32(k);
         auto at = [&](int dx, int dy) { return A(r[2 + dy][x + dx - c0]); };
         auto at1 = [&](int dx, int dy) { return A(r[2 + dy][x + 1 + dx - c0]); };
-        chroma_pixel<T>(at, r[2][x - c0], o[x][chroma], o[x][1], o[x][2 - chroma]);
-        green_pixel<T>(at1, r[2][x + 1 - c0], o[x + 1][1], o[x + 1][chroma], o[x + 1][2 - chroma]);
+        chroma_pixel<T>(at, r[2][x - c0], o(x)[chroma], o(x)[1], o(x)[2 - chroma]);
+        green_pixel<T>(at1, r[2][x + 1 - c0], o(x + 1)[1], o(x + 1)[chroma], o(x + 1)[2 - chroma]);
       }
       for (int32 x = xs + 2 * int32(n); x < xb; ++x) pixel_inside(x);
     }
