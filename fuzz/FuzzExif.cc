@@ -1,13 +1,11 @@
 // Fuzz target of the EXIF reader (src/vw/Camera/ExifData.h, Exif.h). Any bytes, parsed
-// (1) as a TIFF-structured EXIF block in memory, (2) as a file (a JPEG or TIFF when they
-// start like one) through ExifView::load_exif, and (3) wrapped in a JPEG APP1 "Exif" segment
+// (1) as a TIFF-structured EXIF block in memory, (2) as a whole file's bytes in memory (a JPEG or TIFF
+// when they start like one) through ExifView::load_exif, and (3) wrapped in a JPEG APP1 "Exif" segment
 // and loaded likewise, either load or give vw::IOErr; every value of every entry decodes,
 // within the documented limits; the getters return a value or vw::NotFoundErr. Anything else
 // (a crash, another exception, a sanitizer report, a hang) is a finding.
 #include <vw/Camera/Exif.h>
 #include <vw/Core/Exception.h>
-
-#include "FuzzInputFile.h"
 
 #include <cstddef>
 #include <cstdint>
@@ -48,10 +46,10 @@ template <class F> void getter(F f) {
   }
 }
 
-void load(std::string const& file) {
+void load(uint8_t const* bytes, std::size_t size) {
   ExifView v;
   try {
-    bool const has = v.load_exif(file);
+    bool const has = v.load_exif(bytes, size, "fuzz input");
     check(has == v.has_exif());
   } catch (vw::IOErr const&) {
     check(v.data().empty());
@@ -78,13 +76,13 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   } catch (vw::IOErr const&) {
     check(d.empty());
   }
-  load(vw::fuzz::write_input_file(data, size, ".exif"));
+  load(data, size);
   if (size + 8 <= 0xFFFF) {
     std::vector<uint8_t> jpeg = {0xFF, 0xD8, 0xFF, 0xE1, uint8_t((size + 8) >> 8), uint8_t(size + 8),
                                  'E',  'x',  'i',  'f',  0,    0};
     jpeg.insert(jpeg.end(), data, data + size);
     for (uint8_t b : {0xFF, 0xDA, 0x00, 0x02, 0xFF, 0xD9}) jpeg.push_back(b);
-    load(vw::fuzz::write_input_file(jpeg.data(), jpeg.size(), ".exif"));
+    load(jpeg.data(), jpeg.size());
   }
   return 0;
 }

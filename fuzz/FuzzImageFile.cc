@@ -1,6 +1,6 @@
-// Fuzz target of an image file driver: any bytes, saved as a file with the extension
+// Fuzz target of an image file driver: any bytes, as a file of the extension
 // VW_FUZZ_EXTENSION (".png", ".jpg": set per target in fuzz/<format>.cmake), opened through
-// DiskImageResource::open and read whole, either decode or give a vw::Exception; anything
+// DiskImageResource::open (from memory where the driver can, FuzzInputFile.h) and read whole, either decode or give a vw::Exception; anything
 // else (a crash, another exception, a sanitizer report) is a finding. Images over 4096x4096
 // are only opened, not read. The decoded pixels then go through the masked, multi-channel
 // and nodata paths (FuzzReadPaths.h).
@@ -19,9 +19,8 @@
 
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
-  std::string const& file = vw::fuzz::write_input_file(data, size, VW_FUZZ_EXTENSION);
   try {
-    auto res = vw::DiskImageResource::open(file);
+    auto res = vw::fuzz::open_input(data, size, VW_FUZZ_EXTENSION);
     if (res->cols() <= 0 || res->rows() <= 0 || res->planes() <= 0) std::abort();
     if (res->cols() > 4096 || res->rows() > 4096 ||
         int64_t(res->cols()) * res->rows() > int64_t(4096) * 4096)

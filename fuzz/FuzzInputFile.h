@@ -1,5 +1,6 @@
-// For the fuzz targets of file drivers: the input bytes saved as a file with the extension
-// the driver is registered for, one file per process, removed at exit.
+// For the fuzz targets of file drivers: the input bytes opened in memory (MemorySource) by
+// the drivers that read from memory, else saved as a file with the extension the driver is
+// registered for, one file per process, removed at exit.
 #ifndef VW_FUZZ_FUZZINPUTFILE_H
 #define VW_FUZZ_FUZZINPUTFILE_H
 
@@ -8,6 +9,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <vw/FileIO/DiskImageResource.h>
 #include <string>
 
 #include <unistd.h>
@@ -28,6 +30,14 @@ inline std::string const& write_input_file(uint8_t const* data, std::size_t size
   if (size && std::fwrite(data, 1, size, fp) != size) std::abort();
   if (std::fclose(fp) != 0) std::abort();
   return name;
+}
+
+/// The input as a resource of the driver for extension: from memory (no file) where the
+/// driver reads from memory, else from the file above.
+inline DiskImageResourcePtr open_input(uint8_t const* data, std::size_t size, std::string const& extension) {
+  if (extension == ".png" || extension == ".jpg" || extension == ".tif")
+    return DiskImageResource::open(MemorySource(data, size, "fuzz_input" + extension));
+  return DiskImageResource::open(write_input_file(data, size, extension.c_str()));
 }
 
 } // namespace vw::fuzz

@@ -1,4 +1,4 @@
-// Fuzz target of the TIFF driver: any bytes, saved as a .tif file, opened through
+// Fuzz target of the TIFF driver: any bytes, read from memory (MemorySource), opened through
 // DiskImageResource::open and read, either decode or give a vw::Exception; anything else (a
 // crash, another exception, a sanitizer report) is a finding. Images of up to 16 MB are read
 // whole and in native blocks; larger ones only in their first and last native blocks (when
@@ -84,11 +84,10 @@ void rewrite_tags(vw::DiskImageResource const& res) {
 } // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
-  std::string const& file = vw::fuzz::write_input_file(data, size, ".tif");
   try {
     g_flags = size > 0 ? data[size / 2] : 0;
     g_nodata = vw::fuzz::nodata_from(data, size);
-    auto res = vw::DiskImageResource::open(file);
+    auto res = vw::fuzz::open_input(data, size, ".tif");
     rewrite_tags(*res);
     int32_t const cols = res->cols(), rows = res->rows();
     if (cols <= 0 || rows <= 0 || res->planes() <= 0) std::abort();

@@ -27,3 +27,7 @@ if(VIPS_FOUND)
 else()
   message(STATUS "libvips (vips-cpp) not found: bench_fileio_out_of_core runs without its peer")
 endif()
+
+# bench_fileio_streaming: a lazy 30000x30000 RGB expression written to PNG and JPEG through
+# the ordered row-band sink, with the time and the peak resident memory.
+vw_add_benchmark(bench_fileio_streaming BenchStreamingWrite.cc LIBRARIES vwFileIO)

@@ -51,6 +51,8 @@ public:
   /// file has none (see read_exif_file in ExifData.h); IOErr when it cannot be read or its
   /// EXIF block is malformed as a whole (one bad entry is skipped; data().warnings()).
   bool load_exif(std::string const& filename);
+  /// The same from a whole file's bytes in memory, named `name` (filename() then).
+  bool load_exif(void const* bytes, std::size_t size, std::string const& name);
   bool has_exif() const { return m_loaded; }
   std::string const& filename() const { return m_filename; }
   /// Every tag read, for generic queries.

@@ -342,30 +342,48 @@ bool read_jpeg_exif(std::FILE* fp, uint64 file_size, std::string const& name, Ex
 
 } // namespace
 
-bool read_exif_file(std::string const& filename, ExifData& data) {
-  data.clear();
-  FilePtr fp(std::fopen(filename.c_str(), "rb"));
-  if (!fp) vw_throw(IOErr() << "cannot open \"" << filename << "\" to read its EXIF data");
-  if (std::fseek(fp.get(), 0, SEEK_END) != 0) vw_throw(IOErr() << "cannot seek in \"" << filename << "\"");
-  long const end = std::ftell(fp.get());
+namespace {
+
+// The EXIF block of the JPEG or TIFF file open on fp (named filename in messages).
+bool read_exif_stream(std::FILE* fp, std::string const& filename, ExifData& data) {
+  if (std::fseek(fp, 0, SEEK_END) != 0) vw_throw(IOErr() << "cannot seek in \"" << filename << "\"");
+  long const end = std::ftell(fp);
   if (end < 0) vw_throw(IOErr() << "cannot tell the size of \"" << filename << "\"");
   uint64 const size = uint64(end);
-  std::rewind(fp.get());
+  std::rewind(fp);
   uint8_t head[4] = {};
-  std::size_t const got = std::fread(head, 1, 4, fp.get());
-  if (std::ferror(fp.get())) vw_throw(IOErr() << "cannot read \"" << filename << "\"");
+  std::size_t const got = std::fread(head, 1, 4, fp);
+  if (std::ferror(fp)) vw_throw(IOErr() << "cannot read \"" << filename << "\"");
   if (got >= 2 && head[0] == 0xFF && head[1] == 0xD8) {
-    std::fseek(fp.get(), 2, SEEK_SET);
-    return read_jpeg_exif(fp.get(), size, filename, data);
+    std::fseek(fp, 2, SEEK_SET);
+    return read_jpeg_exif(fp, size, filename, data);
   }
   if (got == 4 && ((head[0] == 'I' && head[1] == 'I' && head[2] == 42 && head[3] == 0) ||
                    (head[0] == 'M' && head[1] == 'M' && head[2] == 0 && head[3] == 42) ||
                    (head[0] == 'I' && head[1] == 'I' && head[2] == 43 && head[3] == 0) ||
                    (head[0] == 'M' && head[1] == 'M' && head[2] == 0 && head[3] == 43))) {
-    data.parse(FileSource(fp.get(), 0, size, filename), filename);
+    data.parse(FileSource(fp, 0, size, filename), filename);
     return data.has_exif_ifd();
   }
   return false;  // another format
+}
+
+} // namespace
+
+bool read_exif_file(std::string const& filename, ExifData& data) {
+  data.clear();
+  FilePtr fp(std::fopen(filename.c_str(), "rb"));
+  if (!fp) vw_throw(IOErr() << "cannot open \"" << filename << "\" to read its EXIF data");
+  return read_exif_stream(fp.get(), filename, data);
+}
+
+bool read_exif_bytes(void const* bytes, std::size_t size, std::string const& name, ExifData& data) {
+  data.clear();
+  // The same reader as for a file, over a stream on the bytes (an empty one reads as empty).
+  static unsigned char none = 0;
+  FilePtr fp(::fmemopen(size ? const_cast<void*>(bytes) : &none, size, "rb"));
+  if (!fp) vw_throw(IOErr() << "cannot open \"" << name << "\" in memory to read its EXIF data");
+  return read_exif_stream(fp.get(), name, data);
 }
 
 } // namespace camera

@@ -130,6 +130,9 @@ private:
 /// be opened or read, or its EXIF block (or, in a JPEG, the marker segments before it) is
 /// malformed as a whole.
 bool read_exif_file(std::string const& filename, ExifData& data);
+/// The same for a whole JPEG or TIFF file's bytes in memory (size bytes at bytes), named
+/// `name` in messages: the same checks, answers and exceptions as for the file.
+bool read_exif_bytes(void const* bytes, std::size_t size, std::string const& name, ExifData& data);
 
 } // namespace camera
 } // namespace vw

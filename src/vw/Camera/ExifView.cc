@@ -28,6 +28,13 @@ bool ExifView::load_exif(std::string const& filename) {
   return m_loaded;
 }
 
+bool ExifView::load_exif(void const* bytes, std::size_t size, std::string const& name) {
+  m_filename = name;
+  m_loaded = false;
+  m_loaded = read_exif_bytes(bytes, size, name, m_data);
+  return m_loaded;
+}
+
 double ExifView::first_number(std::initializer_list<uint16_t> tags, bool positive) const {
   for (uint16_t tag : tags) {
     ExifValue const* v = m_data.find(tag);

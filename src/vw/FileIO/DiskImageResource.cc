@@ -88,10 +88,22 @@ bool needs_temporary(ImageFormat const& mem, ImageFormat const& file) {
   return mem.planes != file.planes && mem.planes == 1 && file.pixel_format == VW_PIXEL_SCALAR;
 }
 
-std::vector<unsigned char> temporary(ImageFormat const& f) {
-  return std::vector<unsigned char>(std::size_t(f.cols) * std::size_t(f.rows) * std::size_t(f.planes) *
-                                    channel_size(f.channel_type) * std::size_t(num_channels(f.pixel_format)));
-}
+// A bbox-sized buffer in the resource's own format (its planes as planes), for the pixels on
+// their way between a one-plane buffer of N-channel pixels and an N-plane resource. Its
+// values are the file's as they are: the one convert() next to it does the rescaling.
+struct FileFormatTemporary {
+  std::vector<unsigned char> pixels;
+  ImageBuffer buffer;
+  FileFormatTemporary(DiskImageResource const& resource, BBox2i const& bbox) {
+    ImageFormat f = resource.format();
+    f.cols = bbox.width();
+    f.rows = bbox.height();
+    pixels.resize(std::size_t(f.cols) * std::size_t(f.rows) * std::size_t(f.planes) * channel_size(f.channel_type) *
+                  std::size_t(num_channels(f.pixel_format)));
+    buffer = ImageBuffer::contiguous(pixels.data(), f);
+    buffer.rescale = false;
+  }
+};
 
 } // namespace
 
@@ -117,42 +129,41 @@ DiskImageResourcePtr DiskImageResource::open(std::string const& filename) {
   return find_driver(filename).open_fn(filename);
 }
 
+DiskImageResourcePtr DiskImageResource::open(MemorySource const& source) {
+  std::string const ext = normalize_extension(std::filesystem::path(source.name()).extension().string());
+  if (ext == ".png") return DiskImageResourcePNG::construct_open_memory(source);
+  if (ext == ".jpg" || ext == ".jpeg") return DiskImageResourceJPEG::construct_open_memory(source);
+  if (ext == ".tif" || ext == ".tiff") return DiskImageResourceTIFF::construct_open_memory(source);
+  vw_throw(IOErr() << "\"" << source.name() << "\": file type \"" << (ext.size() > 1 ? ext : std::string("(no extension)"))
+                   << "\" cannot be read from memory");
+}
+
 DiskImageResourcePtr DiskImageResource::create(std::string const& filename, ImageFormat const& format,
                                                ImageWriteOptions const& options) {
   return find_driver(filename).create_fn(filename, format, options);
 }
 
 void read_resource(ImageBuffer const& dst, DiskImageResource const& resource, BBox2i const& bbox) {
-  ImageFormat f = resource.format();
-  if (!needs_temporary(dst.format, f)) return resource.read(dst, bbox);
-  f.cols = bbox.width();
-  f.rows = bbox.height();
-  std::vector<unsigned char> pixels = temporary(f);
-  ImageBuffer tmp = ImageBuffer::contiguous(pixels.data(), f);
-  tmp.rescale = false;  // the file's values as they are; convert() below rescales once
-  resource.read(tmp, bbox);
+  if (!needs_temporary(dst.format, resource.format())) return resource.read(dst, bbox);
+  FileFormatTemporary tmp(resource, bbox);
+  resource.read(tmp.buffer, bbox);
   ConvertOptions o{dst.rescale.value_or(resource.rescale()), {}, {}};
   if (resource.has_nodata_read()) o.src_nodata = resource.nodata_read();
   try {
-    convert(dst, tmp, o);
+    convert(dst, tmp.buffer, o);
   } catch (ArgumentErr const& e) {
-    vw_throw(ArgumentErr() << "\"" << resource.filename() << "\" (" << f.planes << " planes) cannot be read into "
+    vw_throw(ArgumentErr() << "\"" << resource.filename() << "\" (" << resource.planes() << " planes) cannot be read into "
                            << pixel_format_name(dst.format.pixel_format) << " pixels: " << e.what());
   }
 }
 
 void write_resource(DiskImageResource& resource, ImageBuffer const& src, BBox2i const& bbox) {
-  ImageFormat f = resource.format();
-  if (!needs_temporary(src.format, f)) return resource.write(src, bbox);
-  f.cols = bbox.width();
-  f.rows = bbox.height();
-  std::vector<unsigned char> pixels = temporary(f);
-  ImageBuffer tmp = ImageBuffer::contiguous(pixels.data(), f);
+  if (!needs_temporary(src.format, resource.format())) return resource.write(src, bbox);
+  FileFormatTemporary tmp(resource, bbox);
   ConvertOptions o{src.rescale.value_or(resource.rescale()), {}, {}};
   if (resource.has_nodata_write()) o.dst_nodata = resource.nodata_write();
-  convert(tmp, src, o);
-  tmp.rescale = false;
-  resource.write(tmp, bbox);
+  convert(tmp.buffer, src, o);
+  resource.write(tmp.buffer, bbox);
 }
 
 void DiskImageResource::register_file_type(std::string const& extension, OpenFn open_fn,

@@ -5,6 +5,7 @@
 #define VW_FILEIO_DISKIMAGERESOURCE_H
 
 #include <vw/FileIO/ImageBuffer.h>
+#include <vw/FileIO/MemorySource.h>
 #include <vw/FileIO/WriteOptions.h>
 #include <vw/Math/BBox.h>
 #include <vw/Math/Vector.h>
@@ -80,6 +81,11 @@ public:
   /// True when write() may be called from several threads at once for different blocks
   /// (the driver compresses outside its own lock); write_image then writes in parallel.
   virtual bool concurrent_writes() const { return false; }
+  /// True when write() takes the blocks of block_write_size() (then whole-width bands of
+  /// rows) only in order, top to bottom: the first write starts the file, the last completes
+  /// it (PNG, JPEG: their encoders stream rows). write_image then computes the bands in
+  /// parallel and hands them over in order (ordered_sink), holding only a few in memory.
+  virtual bool sequential_writes() const { return false; }
 
   /// nodata: the value marking invalid pixels. Read from the file where its format carries
   /// one (TIFF's GDAL_NODATA tag, GDAL's band nodata); none by default. Reading into a
@@ -113,6 +119,9 @@ public:
 
   /// The driver registered for filename's extension opens it / creates it.
   static DiskImageResourcePtr open(std::string const& filename);
+  /// The driver of source.name()'s extension opens the bytes in memory: PNG, JPEG and TIFF
+  /// read from memory (IOErr naming the source for any other type).
+  static DiskImageResourcePtr open(MemorySource const& source);
   static DiskImageResourcePtr create(std::string const& filename, ImageFormat const& format,
                                      ImageWriteOptions const& options = {});
   /// Registers (or replaces) the driver for extension (".png" or "png", any case).

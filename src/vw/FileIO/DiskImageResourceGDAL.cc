@@ -3,6 +3,7 @@
 // them; a failed call becomes an IOErr (ArgumentErr for what the caller asked wrongly)
 // naming the file and carrying GDAL's message.
 #include <vw/FileIO/DiskImageResourceGDAL.h>
+#include <vw/FileIO/detail/ScopeFail.h>
 #include <vw/FileIO/detail/AtomicFile.h>
 #include <vw/Core/Exception.h>
 
@@ -276,14 +277,12 @@ struct DiskImageResourceGDAL::Impl {
       if (open_handles < DiskImageResourceGDAL::max_handles) {
         ++open_handles;
         lock.unlock();
-        try {
-          return open_dataset(filename);
-        } catch (...) {
+        detail::ScopeFail undo([&] {
           lock.lock();
           --open_handles;
           available.notify_one();
-          throw;
-        }
+        });
+        return open_dataset(filename);
       }
       available.wait(lock);
     }
@@ -678,13 +677,11 @@ void DiskImageResourceGDAL::write(ImageBuffer const& src, BBox2i const& bbox) {
   GSpacing const pixel = interleaved ? GSpacing(size * im.bands) : GSpacing(size);
   GSpacing const line = pixel * w;
   GSpacing const band = interleaved ? GSpacing(size) : line * h;
-  try {
+  {
+    detail::ScopeFail mark([&] { im.failed = true; });
     ScopedConfigOption pam("GDAL_PAM_ENABLED", "NO");
     raster_io(im.wds, GF_Write, m_filename, bbox.min()(0), bbox.min()(1), w, h, buffer.data(),
               im.type, im.bands, pixel, line, band);
-  } catch (...) {
-    im.failed = true;
-    throw;
   }
   im.written += uint64(w) * uint64(h);
 }

@@ -4,12 +4,17 @@
 // owns. A premature end of file or data (libjpeg warnings: it would pad the image) and too many
 // scans are errors too. Errors become IOErr naming the file.
 //
+// Writing streams: write() takes bands of whole rows in order (sequential_writes()), the
+// encoder living in the resource from the first band to the last.
+//
 // Pixels move in bands of rows through a RowSink / RowSource the caller owns: when the
 // caller's buffer has the file's layout (8-bit gray or RGB, pixels packed), libjpeg decodes
 // straight into it and encodes straight from it; otherwise one band at a time goes through a
 // scratch buffer and convert(). There is never a whole-image temporary.
 #include <vw/FileIO/DiskImageResourceJPEG.h>
+#include <vw/FileIO/MemorySource.h>
 #include <vw/FileIO/detail/AtomicFile.h>
+#include <vw/FileIO/detail/ClaimedSize.h>
 #include <vw/FileIO/detail/RowBandSource.h>
 #include <vw/Core/Exception.h>
 
@@ -126,13 +131,9 @@ bool jpeg_read_c(JpegState* st, RowSink const* sink) {
   st->components = st->d.num_components;
   st->color = st->d.jpeg_color_space;
   st->adobe = st->d.saw_Adobe_marker;
-  if (st->width == 0 || st->height == 0 || st->width > 0x7fffffffu || st->height > 0x7fffffffu ||
-      uint64(st->width) * uint64(st->height) > DiskImageResourceJPEG::max_pixels) {
-    std::snprintf(st->err.message, sizeof(st->err.message),
-                  "header declares %lux%lu pixels (limit %llu)", (unsigned long)st->width,
-                  (unsigned long)st->height, (unsigned long long)DiskImageResourceJPEG::max_pixels);
+  if (!detail::claimed_size_ok(st->width, st->height, DiskImageResourceJPEG::max_pixels, st->err.message,
+                               sizeof(st->err.message)))
     return false;
-  }
   switch (st->color) {
     case JCS_GRAYSCALE: st->d.out_color_space = JCS_GRAYSCALE; break;
     case JCS_YCbCr: case JCS_RGB: st->d.out_color_space = JCS_RGB; break;
@@ -166,7 +167,9 @@ bool jpeg_read_c(JpegState* st, RowSink const* sink) {
   return true;
 }
 
-bool jpeg_write_c(JpegState* st, RowSource const* source, int components, int quality) {
+// Writing in three steps, each with its own setjmp: the header, bands of rows (any number
+// of calls, top to bottom), the end. Return false with st->err.message set on failure.
+bool jpeg_write_start_c(JpegState* st, int components, int quality) {
   install_error_handler(&st->err);
   st->c.err = &st->err.pub;
   if (setjmp(st->err.jump)) return false;
@@ -180,10 +183,15 @@ bool jpeg_write_c(JpegState* st, RowSource const* source, int components, int qu
   jpeg_set_defaults(&st->c);
   jpeg_set_quality(&st->c, quality, TRUE);
   jpeg_start_compress(&st->c, TRUE);
+  return true;
+}
+
+// Rows 0..count-1 of source.
+bool jpeg_write_rows_c(JpegState* st, RowSource const* source, JDIMENSION count) {
+  if (setjmp(st->err.jump)) return false;
   JSAMPROW band[kBandRows];
-  while (st->c.next_scanline < st->c.image_height) {
-    JDIMENSION const y = st->c.next_scanline;
-    JDIMENSION const n = st->height - y < kBandRows ? st->height - y : kBandRows;
+  for (JDIMENSION y = 0; y < count; y += kBandRows) {
+    JDIMENSION const n = count - y < kBandRows ? count - y : kBandRows;
     source->rows(source->ctx, y, n, band);
     JDIMENSION done = 0;
     while (done < n) {
@@ -192,24 +200,29 @@ bool jpeg_write_c(JpegState* st, RowSource const* source, int components, int qu
       done += k;
     }
   }
+  return true;
+}
+
+bool jpeg_write_end_c(JpegState* st) {
+  if (setjmp(st->err.jump)) return false;
   jpeg_finish_compress(&st->c);
   return true;
 }
 
 // Owns a JpegState's resources (outside the setjmp frames).
 struct JpegOwner {
+  FilePtr file;  // when reading; a writer's file is its AtomicFileWriter's
   JpegState st;
   ~JpegOwner() {
     if (st.d_created) jpeg_destroy_decompress(&st.d);
     if (st.c_created) jpeg_destroy_compress(&st.c);
-    if (st.fp) std::fclose(st.fp);
   }
 };
 
-void open_jpeg(JpegOwner& r, std::string const& filename, RowSink const* sink) {
-  r.st.fp = std::fopen(filename.c_str(), "rb");
-  if (!r.st.fp)
-    vw_throw(IOErr() << "Unable to open JPEG file \"" << filename << "\": " << std::strerror(errno));
+void open_jpeg(JpegOwner& r, InputSource const& in, RowSink const* sink) {
+  std::string const& filename = in.name;
+  r.file = in.open("JPEG");
+  r.st.fp = r.file.get();
   // Fewer, larger reads than stdio's default 4 KB.
   if (sink) std::setvbuf(r.st.fp, nullptr, _IOFBF, std::size_t(1) << 18);
   if (!jpeg_read_c(&r.st, sink))
@@ -220,8 +233,17 @@ void open_jpeg(JpegOwner& r, std::string const& filename, RowSink const* sink) {
 
 DiskImageResourceJPEG::DiskImageResourceJPEG(std::string const& filename)
     : DiskImageResource(filename) {
+  read_header();
+}
+
+DiskImageResourceJPEG::DiskImageResourceJPEG(MemorySource const& source)
+    : DiskImageResource(source.name()), m_memory(source) {
+  read_header();
+}
+
+void DiskImageResourceJPEG::read_header() {
   JpegOwner r;
-  open_jpeg(r, filename, nullptr);
+  open_jpeg(r, InputSource{m_filename, m_memory ? &*m_memory : nullptr}, nullptr);
   m_format.cols = int32(r.st.width);
   m_format.rows = int32(r.st.height);
   m_format.planes = 1;
@@ -357,44 +379,69 @@ void DiskImageResourceJPEG::read(ImageBuffer const& dst, BBox2i const& bbox) con
              dst.format.channel_type == VW_CHANNEL_UINT8 &&
              dst.cstride == std::ptrdiff_t(num_channels(pixel_format()));
   RowSink const sink{&s, ReadSink::rows, ReadSink::done, JDIMENSION(bbox.max()(1))};
-  open_jpeg(r, m_filename, &sink);
+  open_jpeg(r, InputSource{m_filename, m_memory ? &*m_memory : nullptr}, &sink);
   if (int32(r.st.width) != cols() || int32(r.st.height) != rows())
     vw_throw(IOErr() << "JPEG file \"" << m_filename << "\" changed while open");
 }
 
+// The file being written: its temporary and libjpeg's state, from the first band's write()
+// to the last's. Dropped unfinished (an error, an abandoned write), it leaves no file.
+struct DiskImageResourceJPEG::Encoder {
+  AtomicFileWriter out;
+  JpegOwner w;
+  int32 next_row = 0;
+  explicit Encoder(std::string const& filename) : out(filename, "JPEG") {
+    std::setvbuf(out.file(), nullptr, _IOFBF, std::size_t(1) << 18);  // before any output
+    w.st.fp = out.file();
+  }
+  [[noreturn]] static void fail(std::unique_ptr<Encoder>& e) {
+    std::unique_ptr<Encoder> const dying = std::move(e);
+    dying->out.fail(dying->w.st.err.message);
+  }
+};
+
+DiskImageResourceJPEG::~DiskImageResourceJPEG() = default;
+
+Vector2i DiskImageResourceJPEG::block_write_size() const { return Vector2i(cols(), std::min(rows(), stream_rows)); }
+
 void DiskImageResourceJPEG::write(ImageBuffer const& src, BBox2i const& bbox) {
-  if (bbox.min()(0) != 0 || bbox.min()(1) != 0 || bbox.width() != cols() || bbox.height() != rows())
-    vw_throw(ArgumentErr() << "JPEG file \"" << m_filename
-                           << "\": only whole-image writes are supported");
-  if (src.cols() != cols() || src.rows() != rows() || src.planes() != planes())
+  int32 const expected = m_encoder ? m_encoder->next_row : 0;
+  if (bbox.min()(0) != 0 || bbox.width() != cols() || bbox.height() <= 0 || bbox.max()(1) > rows() ||
+      (bbox.min()(1) != expected && bbox.min()(1) != 0))
+    vw_throw(ArgumentErr() << "JPEG file \"" << m_filename << "\": rows are written whole and in order, "
+                           << "top to bottom (next row " << expected << ", not " << bbox.min()(1) << ")");
+  if (src.cols() != bbox.width() || src.rows() != bbox.height() || src.planes() != planes())
     vw_throw(ArgumentErr() << "JPEG file \"" << m_filename << "\": source is " << src.cols() << "x"
-                           << src.rows() << "x" << src.planes() << " for a " << cols() << "x"
-                           << rows() << " image");
+                           << src.rows() << "x" << src.planes() << " for a " << bbox.width() << "x"
+                           << bbox.height() << " region");
   int const components = num_channels(pixel_format());
   bool const direct = src.format.pixel_format == pixel_format() && src.format.channel_type == VW_CHANNEL_UINT8 &&
                      src.cstride == std::ptrdiff_t(components);
   detail::RowBandSource source(src, m_format, direct, kBandRows, write_conversion(src));
-
-  AtomicFileWriter out(m_filename, "JPEG");
-  std::setvbuf(out.file(), nullptr, _IOFBF, std::size_t(1) << 18);  // before any output
-  JpegOwner w;
-  w.st.fp = out.file();
-  w.st.width = JDIMENSION(cols());
-  w.st.height = JDIMENSION(rows());
-  RowSource const rs{&source, band_rows};
-  bool const ok = jpeg_write_c(&w.st, &rs, components, m_quality);
-  w.st.fp = nullptr;  // the AtomicFileWriter owns and closes it
-  std::string const message = w.st.err.message;
-  if (w.st.c_created) {
-    jpeg_destroy_compress(&w.st.c);
-    w.st.c_created = false;
+  if (bbox.min()(1) == 0) {
+    m_encoder.reset();  // a write from the top starts the file again
+    m_encoder = std::make_unique<Encoder>(m_filename);
+    m_encoder->w.st.width = JDIMENSION(cols());
+    m_encoder->w.st.height = JDIMENSION(rows());
+    if (!jpeg_write_start_c(&m_encoder->w.st, components, m_quality)) Encoder::fail(m_encoder);
   }
-  if (!ok) out.fail(message);
-  out.commit();
+  RowSource const rs{&source, band_rows};
+  if (!jpeg_write_rows_c(&m_encoder->w.st, &rs, JDIMENSION(bbox.height()))) Encoder::fail(m_encoder);
+  m_encoder->next_row = bbox.max()(1);
+  if (bbox.max()(1) < rows()) return;
+  if (!jpeg_write_end_c(&m_encoder->w.st)) Encoder::fail(m_encoder);
+  std::unique_ptr<Encoder> const done = std::move(m_encoder);
+  jpeg_destroy_compress(&done->w.st.c);
+  done->w.st.c_created = false;
+  done->out.commit();
 }
 
 std::unique_ptr<DiskImageResource> DiskImageResourceJPEG::construct_open(std::string const& filename) {
   return std::make_unique<DiskImageResourceJPEG>(filename);
+}
+
+std::unique_ptr<DiskImageResource> DiskImageResourceJPEG::construct_open_memory(MemorySource const& source) {
+  return std::make_unique<DiskImageResourceJPEG>(source);
 }
 
 std::unique_ptr<DiskImageResource> DiskImageResourceJPEG::construct_create(std::string const& filename,

@@ -7,8 +7,10 @@
 #define VW_FILEIO_DISKIMAGERESOURCEJPEG_H
 
 #include <vw/FileIO/DiskImageResource.h>
+#include <vw/FileIO/MemorySource.h>
 
 #include <memory>
+#include <optional>
 #include <string>
 
 namespace vw {
@@ -22,6 +24,8 @@ public:
 
   /// Opens an existing JPEG file and reads its header (IOErr if it is not a readable JPEG).
   explicit DiskImageResourceJPEG(std::string const& filename);
+  /// The same from a JPEG file's bytes in memory (kept by the resource), named source.name().
+  explicit DiskImageResourceJPEG(MemorySource const& source);
   /// Prepares a new 8-bit JPEG file: gray for scalar, gray and gray+alpha; RGB for RGB and
   /// RGBA. Nothing is written until write().
   DiskImageResourceJPEG(std::string const& filename, ImageFormat const& format,
@@ -29,21 +33,34 @@ public:
 
   /// Decodes the file and converts the pixels of bbox into dst.
   void read(ImageBuffer const& dst, BBox2i const& bbox) const override;
-  /// Encodes src as the whole image (bbox must cover it). The file appears complete or not
-  /// at all.
+  ~DiskImageResourceJPEG() override;
+
+  /// Encodes src as rows bbox of the image: bbox spans whole rows, and the writes come top
+  /// to bottom (a write at row 0 starts the file anew). The file appears once the last row
+  /// is written, complete, or not at all.
   void write(ImageBuffer const& src, BBox2i const& bbox) override;
+  /// Bands of stream_rows whole rows, taken in order: write_image streams into JPEG.
+  Vector2i block_write_size() const override;
+  bool sequential_writes() const override { return true; }
+  /// The rows of the bands write_image hands over.
+  static constexpr int32 stream_rows = 64;
 
   /// Quality 1 (smallest) .. 100 (best); default 95. ArgumentErr outside 1..100.
   void set_quality(int quality);
   int quality() const { return m_quality; }
 
   static std::unique_ptr<DiskImageResource> construct_open(std::string const& filename);
+  static std::unique_ptr<DiskImageResource> construct_open_memory(MemorySource const& source);
   static std::unique_ptr<DiskImageResource> construct_create(std::string const& filename,
                                                              ImageFormat const& format,
                                                              ImageWriteOptions const& options = {});
 
 private:
+  void read_header();
+  struct Encoder;
+  std::optional<MemorySource> m_memory;  // the bytes read from, when not a file
   int m_quality = 95;
+  std::unique_ptr<Encoder> m_encoder;  // between the first band's write and the last's
 };
 
 } // namespace vw

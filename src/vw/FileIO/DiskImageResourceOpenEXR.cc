@@ -5,6 +5,9 @@
 // exceptions (Iex::BaseExc, a std::exception); every call into it is wrapped, and its
 // messages become IOErr naming the file.
 #include <vw/FileIO/DiskImageResourceOpenEXR.h>
+#include <vw/FileIO/MemorySource.h>
+#include <vw/FileIO/detail/ScopeFail.h>
+#include <vw/FileIO/detail/ClaimedSize.h>
 #include <vw/FileIO/detail/AtomicFile.h>
 #include <vw/Core/Exception.h>
 
@@ -298,10 +301,8 @@ void check_part(ExrPart const& p, bool tiled, bool deep, std::string const& file
   if (p.xmax < p.xmin || p.ymax < p.ymin)
     bad_file(filename, "empty or inverted data window");
   uint64 const w = uint64(p.xmax - p.xmin + 1), h = uint64(p.ymax - p.ymin + 1);
-  if (w > uint64(INT32_MAX) || h > uint64(INT32_MAX) || w * h > DiskImageResourceOpenEXR::max_pixels)
-    bad_file(filename, "data window of " + std::to_string(w) + "x" + std::to_string(h) +
-                           " pixels is over the limit of " +
-                           std::to_string(DiskImageResourceOpenEXR::max_pixels));
+  std::string const problem = detail::claimed_size_problem(w, h, DiskImageResourceOpenEXR::max_pixels);
+  if (!problem.empty()) bad_file(filename, "data window: " + problem);
   if (lines_per_chunk(p.compression) == 0)
     bad_file(filename, "unknown compression " + std::to_string(p.compression));
   if (tiled) {
@@ -323,13 +324,8 @@ void check_part(ExrPart const& p, bool tiled, bool deep, std::string const& file
 }
 
 ExrFileInfo check_exr_file(std::string const& filename) {
-  std::FILE* fp = std::fopen(filename.c_str(), "rb");
-  if (!fp)
-    vw_throw(IOErr() << "Unable to open OpenEXR file \"" << filename << "\": " << std::strerror(errno));
-  struct Closer {
-    std::FILE* f;
-    ~Closer() { std::fclose(f); }
-  } closer{fp};
+  FilePtr const file = InputSource{filename}.open("OpenEXR");
+  std::FILE* const fp = file.get();
   struct stat st;
   if (::fstat(::fileno(fp), &st) != 0 || !S_ISREG(st.st_mode))
     bad_file(filename, "not a regular file");
@@ -743,12 +739,12 @@ void DiskImageResourceOpenEXR::finish_writing() {
   Writer& w = *m_writer;
   w.close_library();  // writes the chunk offset table
   if (!w.stream.error().empty()) fail_writing(w.stream.error());
-  try {
+  {
+    detail::ScopeFail drop([&] {
+      m_writer.reset();
+      m_writer_failed = true;
+    });
     w.out.commit();
-  } catch (...) {
-    m_writer.reset();
-    m_writer_failed = true;
-    throw;
   }
   m_writer.reset();
   m_committed = true;

@@ -3,6 +3,7 @@
 // anything is allocated. Reads pread the needed lines into a packed native buffer, swap
 // bytes when the file's order is not the host's, and convert() into the caller's buffer.
 #include <vw/FileIO/DiskImageResourcePDS.h>
+#include <vw/FileIO/detail/UniqueFd.h>
 #include <vw/FileIO/detail/AtomicFile.h>
 #include <vw/Core/Exception.h>
 
@@ -36,10 +37,10 @@ std::string upper(std::string s) {
   vw_throw(IOErr() << "PDS file \"" << file << "\": " << why);
 }
 
-int open_readonly(std::string const& file) {
+detail::UniqueFd open_readonly(std::string const& file) {
   int const fd = ::open(file.c_str(), O_RDONLY | O_CLOEXEC);
   if (fd < 0) vw_throw(IOErr() << "Unable to open PDS file \"" << file << "\": " << std::strerror(errno));
-  return fd;
+  return detail::UniqueFd(fd);
 }
 
 int64 file_size(int fd, std::string const& file) {
@@ -167,41 +168,26 @@ constexpr std::size_t chunk_bytes = std::size_t(4) << 20;
 } // namespace
 
 DiskImageResourcePDS::DiskImageResourcePDS(std::string const& filename) : DiskImageResource(filename) {
-  try {
-    open_label(filename);
-    read_image_object();
-  } catch (...) {
-    if (m_fd >= 0) ::close(m_fd);
-    m_fd = -1;
-    throw;
-  }
+  open_label(filename);
+  read_image_object();
 }
 
-DiskImageResourcePDS::~DiskImageResourcePDS() {
-  if (m_fd >= 0) ::close(m_fd);
-}
+DiskImageResourcePDS::~DiskImageResourcePDS() = default;
 
 // Parses the label (in the file, or beside it) and opens the data file ^IMAGE names.
 void DiskImageResourcePDS::open_label(std::string const& filename) {
-  int fd = open_readonly(filename);
-  int64 size = 0;
-  std::string head;
-  try {
-    size = file_size(fd, filename);
-    head = read_head(fd, filename, size, 64);
-  } catch (...) {
-    ::close(fd);
-    throw;
-  }
+  detail::UniqueFd fd = open_readonly(filename);
+  int64 const size = file_size(fd.get(), filename);
+  std::string const head = read_head(fd.get(), filename, size, 64);
   fs::path const path(filename);
   bool const is_lbl = upper(path.extension().string()) == ".LBL";
   bool detached_sibling = false;
   if (is_lbl || starts_like_label(head)) {
     m_label_filename = filename;
-    m_fd = fd;
-    m_label = read_label(m_fd, m_label_filename, size);
+    m_fd = std::move(fd);
+    m_label = read_label(m_fd.get(), m_label_filename, size);
   } else {
-    ::close(fd);
+    fd.reset();
     std::optional<std::string> lbl;
     for (char const* ext : {".lbl", ".LBL"}) {
       std::error_code ec;
@@ -216,14 +202,8 @@ void DiskImageResourcePDS::open_label(std::string const& filename) {
       fail(filename, "no PDS label (the file does not start with PDS_VERSION_ID and has no .lbl beside it)");
     m_label_filename = *lbl;
     detached_sibling = true;
-    int const lfd = open_readonly(m_label_filename);
-    try {
-      m_label = read_label(lfd, m_label_filename, file_size(lfd, m_label_filename));
-    } catch (...) {
-      ::close(lfd);
-      throw;
-    }
-    ::close(lfd);
+    detail::UniqueFd const lfd = open_readonly(m_label_filename);
+    m_label = read_label(lfd.get(), m_label_filename, file_size(lfd.get(), m_label_filename));
   }
 
   // ^IMAGE: a record number, n <BYTES>, "file", or ("file", record / n <BYTES>).
@@ -280,12 +260,9 @@ void DiskImageResourcePDS::open_label(std::string const& filename) {
   } else {
     m_data_filename = detached_sibling ? filename : m_label_filename;
   }
-  if (m_fd >= 0 && m_data_filename != m_label_filename) {
-    ::close(m_fd);
-    m_fd = -1;
-  }
-  if (m_fd < 0) m_fd = open_readonly(m_data_filename);
-  int64 const data_size = file_size(m_fd, m_data_filename);
+  if (m_fd && m_data_filename != m_label_filename) m_fd.reset();
+  if (!m_fd) m_fd = open_readonly(m_data_filename);
+  int64 const data_size = file_size(m_fd.get(), m_data_filename);
 
   bool const attached = m_data_filename == m_label_filename;
   if (attached && m_label.has("LABEL_RECORDS") && m_label.has("RECORD_BYTES")) {
@@ -346,7 +323,7 @@ void DiskImageResourcePDS::read_image_object() {
   u128 const record = u128(uint64(m_prefix + m_suffix)) +
                       pixels * (m_storage == BandStorage::BandSequential ? 1 : u128(uint64(m_bands)));
   u128 const total = records * record;
-  int64 const data_size = file_size(m_fd, m_data_filename);
+  int64 const data_size = file_size(m_fd.get(), m_data_filename);
   if (u128(m_offset) + total > u128(uint64(data_size)))
     fail(m_data_filename, "the IMAGE object (LINES = " + std::to_string(lines) + ", LINE_SAMPLES = " +
                               std::to_string(samples) + ", BANDS = " + std::to_string(m_bands) +
@@ -395,13 +372,13 @@ void DiskImageResourcePDS::read_rows(unsigned char* out, BBox2i const& bbox) con
   auto fetch = [&](uint64 first, uint64 stride, std::size_t count, std::size_t len, unsigned char* dst) {
     uint64 const span = stride * (count - 1) + len;
     if (stride == len) {
-      pread_all(m_fd, m_data_filename, dst, std::size_t(span), first);
+      pread_all(m_fd.get(), m_data_filename, dst, std::size_t(span), first);
     } else if (span <= 2 * uint64(len) * count + 65536) {
       std::vector<unsigned char> tmp(static_cast<std::size_t>(span));
-      pread_all(m_fd, m_data_filename, tmp.data(), tmp.size(), first);
+      pread_all(m_fd.get(), m_data_filename, tmp.data(), tmp.size(), first);
       for (std::size_t r = 0; r < count; ++r) std::memcpy(dst + r * len, tmp.data() + r * stride, len);
     } else {
-      for (std::size_t r = 0; r < count; ++r) pread_all(m_fd, m_data_filename, dst + r * len, len, first + r * stride);
+      for (std::size_t r = 0; r < count; ++r) pread_all(m_fd.get(), m_data_filename, dst + r * len, len, first + r * stride);
     }
   };
   uint64 const x0 = uint64(bbox.min()(0)), y0 = uint64(bbox.min()(1));
@@ -425,7 +402,7 @@ void DiskImageResourcePDS::read_rows(unsigned char* out, BBox2i const& bbox) con
 }
 
 void DiskImageResourcePDS::read(ImageBuffer const& dst, BBox2i const& bbox) const {
-  if (m_fd < 0) vw_throw(ArgumentErr() << "PDS file \"" << m_filename << "\": not open for reading");
+  if (!m_fd) vw_throw(ArgumentErr() << "PDS file \"" << m_filename << "\": not open for reading");
   if (bbox.min()(0) < 0 || bbox.min()(1) < 0 || bbox.max()(0) > cols() || bbox.max()(1) > rows() ||
       bbox.width() < 0 || bbox.height() < 0)
     vw_throw(ArgumentErr() << "PDS file \"" << m_filename << "\": read region outside the "
@@ -592,14 +569,8 @@ bool DiskImageResourcePDS::has_label(std::string const& filename) {
     if (fs::is_regular_file(p.replace_extension(ext), ec)) return true;
   }
   try {
-    int const fd = open_readonly(filename);
-    bool found = false;
-    try {
-      found = starts_like_label(read_head(fd, filename, file_size(fd, filename), 64));
-    } catch (Exception const&) {
-    }
-    ::close(fd);
-    return found;
+    detail::UniqueFd const fd = open_readonly(filename);
+    return starts_like_label(read_head(fd.get(), filename, file_size(fd.get(), filename), 64));
   } catch (Exception const&) {
     return false;
   }

@@ -20,6 +20,7 @@
 
 #include <vw/FileIO/DiskImageResource.h>
 #include <vw/FileIO/PDSLabel.h>
+#include <vw/FileIO/detail/UniqueFd.h>
 
 #include <memory>
 #include <optional>
@@ -89,7 +90,7 @@ private:
 
   PDSLabel m_label;
   std::string m_label_filename, m_data_filename;
-  int m_fd = -1;
+  detail::UniqueFd m_fd;
   uint64 m_offset = 0;
   BandStorage m_storage = BandStorage::BandSequential;
   int32 m_bands = 1;

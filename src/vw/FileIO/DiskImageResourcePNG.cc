@@ -2,12 +2,17 @@
 // plain C-style code whose locals have no destructors, and all state that must survive the
 // jump lives in a PngState the caller owns. Errors become IOErr naming the file.
 //
+// Writing streams: write() takes bands of whole rows in order (sequential_writes()), the
+// encoder living in the resource from the first band to the last.
+//
 // Pixels move in bands of rows through a RowSink / RowSource the caller owns: when the
 // caller's buffer has the file's layout, libpng decodes straight into it (and encodes straight
 // from it); otherwise one band at a time goes through a scratch buffer and convert(). No
 // whole-image temporary except for interlaced reads, which libpng must do in one piece.
 #include <vw/FileIO/DiskImageResourcePNG.h>
+#include <vw/FileIO/MemorySource.h>
 #include <vw/FileIO/detail/AtomicFile.h>
+#include <vw/FileIO/detail/ClaimedSize.h>
 #include <vw/FileIO/detail/RowBandSource.h>
 #include <vw/Core/Exception.h>
 
@@ -91,14 +96,10 @@ bool png_read_c(PngState* st, RowSink const* sink, std::size_t rowbytes_expected
   png_read_info(st->png, st->info);
   png_uint_32 const w = png_get_image_width(st->png, st->info);
   png_uint_32 const h = png_get_image_height(st->png, st->info);
-  if (w == 0 || h == 0 || w > 0x7fffffffu || h > 0x7fffffffu ||
-      uint64(w) * uint64(h) > DiskImageResourcePNG::max_pixels) {
+  if (!detail::claimed_size_ok(w, h, DiskImageResourcePNG::max_pixels, st->message, sizeof(st->message))) {
     st->width = w;
     st->height = h;
     st->too_large = true;
-    std::snprintf(st->message, sizeof(st->message), "header declares %lux%lu pixels (limit %llu)",
-                  (unsigned long)w, (unsigned long)h,
-                  (unsigned long long)DiskImageResourcePNG::max_pixels);
     return false;
   }
   set_read_transforms(st->png, st->info);
@@ -130,7 +131,9 @@ bool png_read_c(PngState* st, RowSink const* sink, std::size_t rowbytes_expected
   return true;
 }
 
-bool png_write_c(PngState* st, RowSource const* source, int color_type, int level) {
+// Writing in three steps, each with its own setjmp: the header, bands of rows (any number
+// of calls, top to bottom), the end. Return false with st->message set on failure.
+bool png_write_start_c(PngState* st, int color_type, int level) {
   st->png = png_create_write_struct(PNG_LIBPNG_VER_STRING, st, vw_png_error, vw_png_warning);
   if (!st->png) { std::snprintf(st->message, sizeof(st->message), "out of memory"); return false; }
   st->info = png_create_info_struct(st->png);
@@ -144,22 +147,33 @@ bool png_write_c(PngState* st, RowSource const* source, int color_type, int leve
 #if __BYTE_ORDER__ == __ORDER_LITTLE_ENDIAN__
   if (st->bit_depth == 16) png_set_swap(st->png);
 #endif
+  return true;
+}
+
+// Rows 0..count-1 of source.
+bool png_write_rows_c(PngState* st, RowSource const* source, png_uint_32 count) {
+  if (setjmp(png_jmpbuf(st->png))) return false;
   png_bytep band[kBandRows];
-  for (png_uint_32 y = 0; y < st->height; y += kBandRows) {
-    png_uint_32 const n = st->height - y < kBandRows ? st->height - y : kBandRows;
+  for (png_uint_32 y = 0; y < count; y += kBandRows) {
+    png_uint_32 const n = count - y < kBandRows ? count - y : kBandRows;
     source->rows(source->ctx, y, n, band);
     png_write_rows(st->png, band, n);
   }
+  return true;
+}
+
+bool png_write_end_c(PngState* st) {
+  if (setjmp(png_jmpbuf(st->png))) return false;
   png_write_end(st->png, nullptr);
   return true;
 }
 
 // Owns a PngState's resources (outside the setjmp frames).
 struct PngReader {
+  FilePtr file;
   PngState st;
   ~PngReader() {
     if (st.png) png_destroy_read_struct(&st.png, st.info ? &st.info : nullptr, nullptr);
-    if (st.fp) std::fclose(st.fp);
   }
 };
 
@@ -173,11 +187,12 @@ PixelFormatEnum format_of_channels(int channels) {
   }
 }
 
-// Opens filename, checks the signature and reads the header (and the pixels into sink).
-void open_png(PngReader& r, std::string const& filename, RowSink const* sink, std::size_t rowbytes) {
-  r.st.fp = std::fopen(filename.c_str(), "rb");
-  if (!r.st.fp)
-    vw_throw(IOErr() << "Unable to open PNG file \"" << filename << "\": " << std::strerror(errno));
+// Opens the file (or memory), checks the signature and reads the header (and the pixels
+// into sink).
+void open_png(PngReader& r, InputSource const& in, RowSink const* sink, std::size_t rowbytes) {
+  std::string const& filename = in.name;
+  r.file = in.open("PNG");
+  r.st.fp = r.file.get();
   // Fewer, larger reads than stdio's default 4 KB.
   if (sink) std::setvbuf(r.st.fp, nullptr, _IOFBF, std::size_t(1) << 18);
   unsigned char sig[8];
@@ -190,8 +205,18 @@ void open_png(PngReader& r, std::string const& filename, RowSink const* sink, st
 } // namespace
 
 DiskImageResourcePNG::DiskImageResourcePNG(std::string const& filename) : DiskImageResource(filename) {
+  read_header();
+}
+
+DiskImageResourcePNG::DiskImageResourcePNG(MemorySource const& source)
+    : DiskImageResource(source.name()), m_memory(source) {
+  read_header();
+}
+
+void DiskImageResourcePNG::read_header() {
+  std::string const& filename = m_filename;
   PngReader r;
-  open_png(r, filename, nullptr, 0);
+  open_png(r, InputSource{m_filename, m_memory ? &*m_memory : nullptr}, nullptr, 0);
   m_format.cols = int32(r.st.width);
   m_format.rows = int32(r.st.height);
   m_format.planes = 1;
@@ -321,45 +346,78 @@ void DiskImageResourcePNG::read(ImageBuffer const& dst, BBox2i const& bbox) cons
   s.scratch.reset(new unsigned char[s.rowbytes * kBandRows]);
   RowSink const sink{&s, ReadSink::rows, ReadSink::done, ReadSink::all_rows, png_uint_32(bbox.max()(1))};
   PngReader r;
-  open_png(r, m_filename, &sink, s.rowbytes);
+  open_png(r, InputSource{m_filename, m_memory ? &*m_memory : nullptr}, &sink, s.rowbytes);
   if (int32(r.st.width) != cols() || int32(r.st.height) != rows())
     vw_throw(IOErr() << "PNG file \"" << m_filename << "\" changed while open");
 }
 
+// The file being written: its temporary and libpng's state, from the first band's write()
+// to the last's. Dropped unfinished (an error, an abandoned write), it leaves no file.
+struct DiskImageResourcePNG::Encoder {
+  AtomicFileWriter out;
+  PngState st;
+  int32 next_row = 0;
+  explicit Encoder(std::string const& filename) : out(filename, "PNG") {
+    std::setvbuf(out.file(), nullptr, _IOFBF, std::size_t(1) << 18);  // before any output
+    st.fp = out.file();
+  }
+  ~Encoder() {
+    if (st.png) png_destroy_write_struct(&st.png, st.info ? &st.info : nullptr);
+  }
+  [[noreturn]] static void fail(std::unique_ptr<Encoder>& e) {
+    std::unique_ptr<Encoder> const dying = std::move(e);
+    dying->out.fail(dying->st.message);
+  }
+};
+
+DiskImageResourcePNG::~DiskImageResourcePNG() = default;
+
+Vector2i DiskImageResourcePNG::block_write_size() const { return Vector2i(cols(), std::min(rows(), stream_rows)); }
+
 void DiskImageResourcePNG::write(ImageBuffer const& src, BBox2i const& bbox) {
-  if (bbox.min()(0) != 0 || bbox.min()(1) != 0 || bbox.width() != cols() || bbox.height() != rows())
-    vw_throw(ArgumentErr() << "PNG file \"" << m_filename
-                           << "\": only whole-image writes are supported");
-  if (src.cols() != cols() || src.rows() != rows() || src.planes() != planes())
+  int32 const expected = m_encoder ? m_encoder->next_row : 0;
+  if (bbox.min()(0) != 0 || bbox.width() != cols() || bbox.height() <= 0 || bbox.max()(1) > rows() ||
+      (bbox.min()(1) != expected && bbox.min()(1) != 0))
+    vw_throw(ArgumentErr() << "PNG file \"" << m_filename << "\": rows are written whole and in order, "
+                           << "top to bottom (next row " << expected << ", not " << bbox.min()(1) << ")");
+  if (src.cols() != bbox.width() || src.rows() != bbox.height() || src.planes() != planes())
     vw_throw(ArgumentErr() << "PNG file \"" << m_filename << "\": source is " << src.cols() << "x"
-                           << src.rows() << "x" << src.planes() << " for a " << cols() << "x"
-                           << rows() << " image");
+                           << src.rows() << "x" << src.planes() << " for a " << bbox.width() << "x"
+                           << bbox.height() << " region");
   std::size_t const px = channel_size(channel_type()) * std::size_t(num_channels(pixel_format()));
   detail::RowBandSource source(src, m_format, packed_as(src, m_format, px), kBandRows, write_conversion(src));
-
-  AtomicFileWriter out(m_filename, "PNG");
-  std::setvbuf(out.file(), nullptr, _IOFBF, std::size_t(1) << 18);  // before any output
-  PngState st;
-  st.fp = out.file();
-  st.width = png_uint_32(cols());
-  st.height = png_uint_32(rows());
-  st.bit_depth = channel_type() == VW_CHANNEL_UINT8 ? 8 : 16;
-  int color = PNG_COLOR_TYPE_GRAY;
-  switch (pixel_format()) {
-    case VW_PIXEL_GRAYA: color = PNG_COLOR_TYPE_GRAY_ALPHA; break;
-    case VW_PIXEL_RGB: color = PNG_COLOR_TYPE_RGB; break;
-    case VW_PIXEL_RGBA: color = PNG_COLOR_TYPE_RGBA; break;
-    default: break;
+  if (bbox.min()(1) == 0) {
+    m_encoder.reset();  // a write from the top starts the file again
+    m_encoder = std::make_unique<Encoder>(m_filename);
+    PngState& st = m_encoder->st;
+    st.width = png_uint_32(cols());
+    st.height = png_uint_32(rows());
+    st.bit_depth = channel_type() == VW_CHANNEL_UINT8 ? 8 : 16;
+    int color = PNG_COLOR_TYPE_GRAY;
+    switch (pixel_format()) {
+      case VW_PIXEL_GRAYA: color = PNG_COLOR_TYPE_GRAY_ALPHA; break;
+      case VW_PIXEL_RGB: color = PNG_COLOR_TYPE_RGB; break;
+      case VW_PIXEL_RGBA: color = PNG_COLOR_TYPE_RGBA; break;
+      default: break;
+    }
+    if (!png_write_start_c(&st, color, m_compression_level)) Encoder::fail(m_encoder);
   }
   RowSource const rs{&source, band_rows};
-  bool const ok = png_write_c(&st, &rs, color, m_compression_level);
-  if (st.png) png_destroy_write_struct(&st.png, st.info ? &st.info : nullptr);
-  if (!ok) out.fail(st.message);
-  out.commit();
+  if (!png_write_rows_c(&m_encoder->st, &rs, png_uint_32(bbox.height()))) Encoder::fail(m_encoder);
+  m_encoder->next_row = bbox.max()(1);
+  if (bbox.max()(1) < rows()) return;
+  if (!png_write_end_c(&m_encoder->st)) Encoder::fail(m_encoder);
+  std::unique_ptr<Encoder> const done = std::move(m_encoder);
+  png_destroy_write_struct(&done->st.png, done->st.info ? &done->st.info : nullptr);
+  done->out.commit();
 }
 
 std::unique_ptr<DiskImageResource> DiskImageResourcePNG::construct_open(std::string const& filename) {
   return std::make_unique<DiskImageResourcePNG>(filename);
+}
+
+std::unique_ptr<DiskImageResource> DiskImageResourcePNG::construct_open_memory(MemorySource const& source) {
+  return std::make_unique<DiskImageResourcePNG>(source);
 }
 
 std::unique_ptr<DiskImageResource> DiskImageResourcePNG::construct_create(std::string const& filename,

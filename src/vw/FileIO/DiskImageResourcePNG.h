@@ -6,8 +6,10 @@
 #define VW_FILEIO_DISKIMAGERESOURCEPNG_H
 
 #include <vw/FileIO/DiskImageResource.h>
+#include <vw/FileIO/MemorySource.h>
 
 #include <memory>
+#include <optional>
 #include <string>
 
 namespace vw {
@@ -19,6 +21,8 @@ public:
 
   /// Opens an existing PNG file and reads its header (IOErr if it is not a readable PNG).
   explicit DiskImageResourcePNG(std::string const& filename);
+  /// The same from a PNG file's bytes in memory (kept by the resource), named source.name().
+  explicit DiskImageResourcePNG(MemorySource const& source);
   /// Prepares a new PNG file of the closest format PNG has to `format`: gray (for scalar
   /// and gray), gray+alpha, RGB (for RGB and other three-channel formats) or RGBA; 8 bits for
   /// 8-bit channels, 16 bits otherwise. Nothing is written until write().
@@ -27,21 +31,34 @@ public:
 
   /// Decodes the file and converts the pixels of bbox into dst.
   void read(ImageBuffer const& dst, BBox2i const& bbox) const override;
-  /// Encodes src as the whole image: bbox must cover the whole image (PNG has no partial
-  /// writes). The file appears complete or not at all.
+  ~DiskImageResourcePNG() override;
+
+  /// Encodes src as rows bbox of the image: bbox spans whole rows, and the writes come top
+  /// to bottom (a write at row 0 starts the file anew). The file appears once the last row
+  /// is written, complete, or not at all.
   void write(ImageBuffer const& src, BBox2i const& bbox) override;
+  /// Bands of stream_rows whole rows, taken in order: write_image streams into PNG.
+  Vector2i block_write_size() const override;
+  bool sequential_writes() const override { return true; }
+  /// The rows of the bands write_image hands over.
+  static constexpr int32 stream_rows = 64;
 
   /// zlib level 0 (none) .. 9 (smallest); default 6.
   void set_compression_level(int level);
   int compression_level() const { return m_compression_level; }
 
   static std::unique_ptr<DiskImageResource> construct_open(std::string const& filename);
+  static std::unique_ptr<DiskImageResource> construct_open_memory(MemorySource const& source);
   static std::unique_ptr<DiskImageResource> construct_create(std::string const& filename,
                                                              ImageFormat const& format,
                                                              ImageWriteOptions const& options = {});
 
 private:
+  void read_header();
+  struct Encoder;
+  std::optional<MemorySource> m_memory;  // the bytes read from, when not a file
   int m_compression_level = 6;
+  std::unique_ptr<Encoder> m_encoder;  // between the first band's write and the last's
 };
 
 } // namespace vw

@@ -9,6 +9,7 @@
 
 #include <cstdarg>
 #include <cstdio>
+#include <algorithm>
 #include <cstring>
 #include <mutex>
 
@@ -79,6 +80,59 @@ std::string geotiff_problem(GeoTIFFTags const& t) {
   return "";
 }
 
+namespace {
+// libtiff's client I/O over a MemorySource: one cursor per handle, the bytes mapped as they are.
+struct MemoryCursor {
+  MemorySource const* source;
+  uint64 pos = 0;
+};
+tmsize_t memory_read(thandle_t h, void* out, tmsize_t n) {
+  auto* c = static_cast<MemoryCursor*>(h);
+  uint64 const size = c->source->size();
+  uint64 const k = c->pos >= size ? 0 : std::min<uint64>(uint64(n), size - c->pos);
+  if (k) std::memcpy(out, c->source->data() + c->pos, std::size_t(k));
+  c->pos += k;
+  return tmsize_t(k);
+}
+tmsize_t memory_write(thandle_t, void*, tmsize_t) { return -1; }
+toff_t memory_seek(thandle_t h, toff_t off, int whence) {
+  auto* c = static_cast<MemoryCursor*>(h);
+  uint64 const base = whence == SEEK_CUR ? c->pos : whence == SEEK_END ? c->source->size() : 0;
+  c->pos = base + off;  // past the end is allowed, as for a file; reads there get nothing
+  return toff_t(c->pos);
+}
+int memory_close(thandle_t h) {
+  delete static_cast<MemoryCursor*>(h);
+  return 0;
+}
+toff_t memory_size(thandle_t h) { return toff_t(static_cast<MemoryCursor*>(h)->source->size()); }
+int memory_map(thandle_t h, void** base, toff_t* size) {
+  auto* c = static_cast<MemoryCursor*>(h);
+  *base = const_cast<unsigned char*>(c->source->data());
+  *size = toff_t(c->source->size());
+  return 1;
+}
+void memory_unmap(thandle_t, void*, toff_t) {}
+} // namespace
+
+TIFF* open_tiff_memory(MemorySource const& source, char const* mode, MessageSink* sink) {
+  TIFFOpenOptions* opts = TIFFOpenOptionsAlloc();
+  if (!opts) {
+    sink->first_error = "out of memory";
+    return nullptr;
+  }
+  TIFFOpenOptionsSetMaxSingleMemAlloc(opts, tmsize_t(DiskImageResourceTIFF::max_block_bytes));
+  TIFFOpenOptionsSetErrorHandlerExtR(opts, &on_error, sink);
+  TIFFOpenOptionsSetWarningHandlerExtR(opts, &on_warning, sink);
+  auto* cursor = new MemoryCursor{&source};
+  // TIFFClose calls the close procedure (freeing the cursor); a failed open does not.
+  TIFF* tif = TIFFClientOpenExt(source.name().c_str(), mode, cursor, memory_read, memory_write, memory_seek,
+                                memory_close, memory_size, memory_map, memory_unmap, opts);
+  TIFFOpenOptionsFree(opts);
+  if (!tif) delete cursor;
+  return tif;
+}
+
 TIFF* open_tiff(std::string const& name, char const* mode, int fd, MessageSink* sink) {
   TIFFOpenOptions* opts = TIFFOpenOptionsAlloc();
   if (!opts) {
@@ -123,6 +177,12 @@ void copy_pixels(ImageBuffer const& dst, ImageBuffer const& src, ConvertOptions 
 
 DiskImageResourceTIFF::DiskImageResourceTIFF(std::string const& filename)
     : DiskImageResource(filename), m_reader(std::make_unique<tiff::Reader>(filename)) {
+  m_format = m_reader->format();
+  m_nodata_read = m_reader->nodata();
+}
+
+DiskImageResourceTIFF::DiskImageResourceTIFF(MemorySource const& source)
+    : DiskImageResource(source.name()), m_reader(std::make_unique<tiff::Reader>(source)) {
   m_format = m_reader->format();
   m_nodata_read = m_reader->nodata();
 }
@@ -186,6 +246,10 @@ void DiskImageResourceTIFF::set_geotiff_tags(GeoTIFFTags const& tags) {
   if (!m_writer)
     vw_throw(ArgumentErr() << "TIFF file \"" << m_filename << "\": set_geotiff_tags on a file opened for reading");
   m_writer->set_geotiff_tags(tags);
+}
+
+std::unique_ptr<DiskImageResource> DiskImageResourceTIFF::construct_open_memory(MemorySource const& source) {
+  return std::make_unique<DiskImageResourceTIFF>(source);
 }
 
 std::unique_ptr<DiskImageResource> DiskImageResourceTIFF::construct_open(std::string const& filename) {

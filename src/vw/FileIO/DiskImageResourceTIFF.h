@@ -29,6 +29,7 @@
 #define VW_FILEIO_DISKIMAGERESOURCETIFF_H
 
 #include <vw/FileIO/DiskImageResource.h>
+#include <vw/FileIO/MemorySource.h>
 
 #include <memory>
 #include <string>
@@ -70,6 +71,8 @@ public:
   /// Opens an existing TIFF file and reads its first directory (IOErr if it is not a TIFF
   /// this driver reads).
   explicit DiskImageResourceTIFF(std::string const& filename);
+  /// The same from a TIFF file's bytes in memory (kept by the resource), named source.name().
+  explicit DiskImageResourceTIFF(MemorySource const& source);
   /// Prepares a new TIFF file of `format` laid out and compressed as `options` say
   /// (ArgumentErr for what TIFF or this driver cannot do). Nothing is written until write().
   DiskImageResourceTIFF(std::string const& filename, ImageFormat const& format,
@@ -109,6 +112,7 @@ public:
   void set_geotiff_tags(GeoTIFFTags const& tags);
 
   static std::unique_ptr<DiskImageResource> construct_open(std::string const& filename);
+  static std::unique_ptr<DiskImageResource> construct_open_memory(MemorySource const& source);
   static std::unique_ptr<DiskImageResource> construct_create(std::string const& filename,
                                                              ImageFormat const& format,
                                                              ImageWriteOptions const& options = {});

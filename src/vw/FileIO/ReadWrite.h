@@ -8,13 +8,16 @@
 #include <vw/Core/Exception.h>
 #include <vw/Core/Progress.h>
 #include <vw/FileIO/DiskImageResource.h>
+#include <vw/FileIO/OrderedSink.h>
 #include <vw/FileIO/WriteOptions.h>
 #include <vw/Image/BlockRasterize.h>
 #include <vw/Image/ImageView.h>
 #include <vw/Image/ImageViewBase.h>
 #include <vw/Image/Rasterize.h>
 
+#include <algorithm>
 #include <mutex>
+#include <vector>
 #include <string>
 
 namespace vw {
@@ -53,11 +56,43 @@ void read_image(ImageView<PixelT>& image, std::string const& filename, ImageRead
   read_image(image, *resource, read_options);
 }
 
+namespace detail {
+/// The view into a resource that takes whole-width bands of band_rows rows in order: bands
+/// are computed in parallel into a few reused buffers and written strictly in order, so
+/// memory holds ordered_sink_slots() bands, never the image.
+template <class ViewT>
+void write_bands_in_order(DiskImageResource& resource, ViewT const& v, int32 band_rows, RasterizeOptions const& options) {
+  using P = typename ViewT::pixel_type;
+  std::size_t const bands = std::size_t((int64(v.rows()) + band_rows - 1) / band_rows);
+  std::size_t const slots = std::min(bands, ordered_sink_slots(options.num_threads));
+  std::vector<ImageView<P>> buffers(slots);
+  auto band = [&](std::size_t k) {
+    int32 const y = int32(k) * band_rows;
+    return BBox2i(0, y, v.cols(), std::min(band_rows, v.rows() - y));
+  };
+  // Slot s's buffer sized for band k (only the short last band reallocates one).
+  auto buffer = [&](std::size_t k, std::size_t s) -> ImageView<P>& {
+    BBox2i const b = band(k);
+    if (buffers[s].cols() != b.width() || buffers[s].rows() != b.height())
+      buffers[s].set_size(b.width(), b.height(), v.planes());
+    return buffers[s];
+  };
+  OrderedSinkOptions o;
+  o.num_threads = options.num_threads;
+  o.progress = options.progress;
+  ordered_sink(
+      bands, slots, [&](std::size_t k, std::size_t s) { v.rasterize(buffer(k, s), band(k)); },
+      [&](std::size_t k, std::size_t s) { write_resource(resource, image_buffer_of(buffer(k, s)), band(k)); }, o);
+}
+} // namespace detail
+
 /// Writes the view into the resource, which must be its size, then flushes it. The view is
 /// computed in parallel (options.num_threads) and handed to the resource in the blocks it
 /// takes (block_write_size()), so a resource that writes in tiles or strips never needs the
 /// whole image in memory: DiskImageView -> lazy operations -> write_image runs in bounded
-/// memory. options.progress hears the fraction of blocks written.
+/// memory. A resource with sequential_writes() (PNG, JPEG) gets its bands in order through
+/// ordered_sink, still computed in parallel. options.progress hears the fraction of blocks
+/// written.
 template <class ViewT>
 void write_image(DiskImageResource& resource, ImageViewBase<ViewT> const& view,
                  RasterizeOptions const& options = {}) {
@@ -72,7 +107,9 @@ void write_image(DiskImageResource& resource, ImageViewBase<ViewT> const& view,
                            << resource.cols() << "x" << resource.rows() << "x" << resource.planes() << ")");
   BBox2i const whole(0, 0, v.cols(), v.rows());
   Vector2i const block = resource.block_write_size();
-  if (block.x() >= v.cols() && block.y() >= v.rows()) {
+  if (resource.sequential_writes() && !IsMemoryView<ViewT>::value && block.y() < v.rows()) {
+    detail::write_bands_in_order(resource, v, block.y(), options);
+  } else if ((block.x() >= v.cols() && block.y() >= v.rows()) || resource.sequential_writes()) {
     if constexpr (IsMemoryView<ViewT>::value) {
       write_resource(resource, image_buffer_of(v), whole);
     } else {

@@ -4,6 +4,8 @@
 // strips/tiles meeting the region, straight into the caller's buffer when it already has
 // the file's layout, otherwise into the handle's reusable buffers and then converted.
 #include <vw/FileIO/detail/TIFFDriver.h>
+#include <vw/FileIO/detail/ClaimedSize.h>
+#include <vw/FileIO/detail/ScopeFail.h>
 #include <vw/FileIO/DiskImageResourceTIFF.h>
 #include <vw/Core/Exception.h>
 
@@ -45,14 +47,12 @@ public:
     }
     ++r.m_open;
     lock.unlock();
-    try {
-      m_handle = r.open_handle();
-    } catch (...) {
+    detail::ScopeFail undo([&] {
       lock.lock();
       --r.m_open;
       r.m_idle_cv.notify_one();
-      throw;
-    }
+    });
+    m_handle = r.open_handle();
   }
   ~Lease() {
     std::lock_guard lock(m_reader.m_mutex);
@@ -194,9 +194,24 @@ Reader::Reader(std::string filename) : m_filename(std::move(filename)) {
     vw_throw(IOErr() << "Unable to open TIFF file \"" << m_filename << "\": " << std::strerror(errno));
   if (!S_ISREG(st.st_mode)) vw_throw(IOErr() << "TIFF file \"" << m_filename << "\" is not a regular file");
   m_file_size = uint64(st.st_size);
+  open_first();
+}
+
+Reader::Reader(MemorySource const& source) : m_filename(source.name()), m_memory(source) {
+  unsigned const hw = std::thread::hardware_concurrency();
+  m_max_handles = int(std::clamp(hw, 2u, 8u));
+  m_file_size = source.size();
+  open_first();
+}
+
+TIFF* Reader::open(MessageSink* sink) const {
+  return m_memory ? open_tiff_memory(*m_memory, "rm", sink) : open_tiff(m_filename, "rm", -1, sink);
+}
+
+void Reader::open_first() {
   register_geotiff_tags();
   auto first = std::make_unique<Handle>();
-  first->tif = open_tiff(m_filename, "rm", -1, &first->sink);
+  first->tif = open(&first->sink);
   if (!first->tif) fail(first->sink.text("not a TIFF file"));
   inspect(first->tif);
   m_idle.push_back(std::move(first));  // kept for the first read
@@ -211,7 +226,7 @@ void Reader::fail(std::string const& reason) const {
 
 std::unique_ptr<Reader::Handle> Reader::open_handle() const {
   auto h = std::make_unique<Handle>();
-  h->tif = open_tiff(m_filename, "rm", -1, &h->sink);
+  h->tif = open(&h->sink);
   if (!h->tif) fail(h->sink.text("cannot open"));
   uint32 w = 0, l = 0;
   TIFFGetField(h->tif, TIFFTAG_IMAGEWIDTH, &w);
@@ -225,10 +240,6 @@ std::unique_ptr<Reader::Handle> Reader::open_handle() const {
 void Reader::inspect(TIFF* tif) {
   if (!TIFFGetField(tif, TIFFTAG_IMAGEWIDTH, &m_width) || !TIFFGetField(tif, TIFFTAG_IMAGELENGTH, &m_height))
     fail("missing image width or length");
-  if (m_width == 0 || m_height == 0 || m_width > 0x7fffffffu || m_height > 0x7fffffffu ||
-      uint64(m_width) * m_height > DiskImageResourceTIFF::max_pixels)
-    fail("header declares " + std::to_string(m_width) + "x" + std::to_string(m_height) +
-         " pixels (limit " + std::to_string(DiskImageResourceTIFF::max_pixels) + ")");
   uint16 sample_format = SAMPLEFORMAT_UINT, planar = PLANARCONFIG_CONTIG, photometric = 0;
   TIFFGetFieldDefaulted(tif, TIFFTAG_SAMPLESPERPIXEL, &m_samples);
   TIFFGetFieldDefaulted(tif, TIFFTAG_BITSPERSAMPLE, &m_bits);
@@ -245,6 +256,11 @@ void Reader::inspect(TIFF* tif) {
          std::to_string(DiskImageResourceTIFF::max_samples) + ")");
   if (!TIFFIsCODECConfigured(m_compression))
     fail("compression " + std::to_string(m_compression) + " is not supported by libtiff here");
+  // Not against the file's size: compressed blocks may hold any number of pixels, and even
+  // uncompressed files may be sparse (GDAL's blocks never written); each block's offset and
+  // size are checked against the file when it is read.
+  std::string const problem = detail::claimed_size_problem(m_width, m_height, DiskImageResourceTIFF::max_pixels);
+  if (!problem.empty()) fail(problem);
   m_separate = planar == PLANARCONFIG_SEPARATE && m_samples > 1;
 
   if (photometric == PHOTOMETRIC_YCBCR) {

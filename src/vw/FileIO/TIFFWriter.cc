@@ -4,6 +4,7 @@
 // index as soon as it arrives, straight from the caller's memory when it already has the
 // file's layout; flush() writes the directory and commits once every block is in.
 #include <vw/FileIO/detail/TIFFDriver.h>
+#include <vw/FileIO/detail/ScopeFail.h>
 #include <vw/FileIO/DiskImageResourceTIFF.h>
 #include <vw/Core/Exception.h>
 
@@ -409,12 +410,8 @@ void Writer::flush() {
   if (!TIFFFlush(m_tif)) fail(m_sink->text("cannot write the directory"));
   TIFFClose(m_tif);
   m_tif = nullptr;
-  try {
-    m_out->commit();
-  } catch (...) {
-    m_failed = true;
-    throw;
-  }
+  detail::ScopeFail mark([&] { m_failed = true; });
+  m_out->commit();
   m_committed = true;
 }
 

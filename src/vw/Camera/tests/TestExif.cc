@@ -453,3 +453,45 @@ TEST(Exif, ParseFromMemory) {
     EXPECT_TRUE(d.empty());
   }
 }
+
+// The bytes of a file in memory read exactly as the file: same tags, same answers, and for
+// every prefix of the file (truncations) the same result or the same error, naming the name.
+TEST(Exif, BytesInMemoryReadAsTheFile) {
+  for (bool big : {false, true})
+    for (bool jpeg : {true, false}) {
+      std::vector<uint8_t> const whole = jpeg ? jpeg_with_exif(camera_block(big)) : camera_block(big);
+      for (std::size_t n = 0; n <= whole.size(); n += (n < 64 ? 1 : 7)) {
+        std::vector<uint8_t> const bytes(whole.begin(), whole.begin() + std::ptrdiff_t(n));
+        TempFile f(jpeg ? "mem.jpg" : "mem.tif", bytes);
+        ExifView from_file, from_memory;
+        std::string file_error, memory_error;
+        bool file_has = false, memory_has = false;
+        try {
+          file_has = from_file.load_exif(f.name);
+        } catch (IOErr const& e) {
+          file_error = e.what();
+        }
+        try {
+          memory_has = from_memory.load_exif(bytes.data(), bytes.size(), "in memory");
+        } catch (IOErr const& e) {
+          memory_error = e.what();
+        }
+        SCOPED_TRACE(std::to_string(n) + " bytes");
+        EXPECT_EQ(memory_has, file_has);
+        EXPECT_EQ(file_error.empty(), memory_error.empty()) << file_error << " | " << memory_error;
+        if (!file_error.empty()) {
+          // The same reason, with the name in place of the file's.
+          std::string expected = file_error;
+          expected.replace(expected.find(f.name), f.name.size(), "in memory");
+          EXPECT_EQ(memory_error, expected);
+        }
+        EXPECT_EQ(from_memory.data().entries().size(), from_file.data().entries().size());
+        if (n == whole.size()) {
+          ASSERT_TRUE(memory_has);
+          EXPECT_DOUBLE_EQ(from_memory.get_f_number(), 2.8);
+          EXPECT_DOUBLE_EQ(from_memory.get_iso(), 400);
+          EXPECT_EQ(from_memory.filename(), "in memory");
+        }
+      }
+    }
+}

@@ -7,6 +7,7 @@
 #include <vw/FileIO/detail/AtomicFile.h>
 #include <vw/FileIO/DiskImageResourceTIFF.h>
 #include <vw/FileIO/ImageBuffer.h>
+#include <vw/FileIO/MemorySource.h>
 #include <vw/FileIO/WriteOptions.h>
 #include <vw/Math/BBox.h>
 
@@ -33,6 +34,8 @@ struct MessageSink {
 /// Opens a TIFF by name (fd < 0) or on fd, with libtiff's allocations capped and its messages
 /// sent to *sink (which must outlive the handle). nullptr on failure, the reason in *sink.
 TIFF* open_tiff(std::string const& name, char const* mode, int fd, MessageSink* sink);
+/// The same over bytes in memory, read-only (mode "r" or "rm"), mapped with no copy.
+TIFF* open_tiff_memory(MemorySource const& source, char const* mode, MessageSink* sink);
 
 /// dst = src (same size): row copies when the formats match and pixels are packed, else
 /// convert() with rescaling.
@@ -51,6 +54,8 @@ ImageBuffer crop(ImageBuffer const& b, int32 x, int32 y, int32 w, int32 h);
 class Reader {
 public:
   explicit Reader(std::string filename);
+  /// A reader over a TIFF file's bytes in memory (kept here), named source.name().
+  explicit Reader(MemorySource const& source);
   ~Reader();
 
   ImageFormat const& format() const { return m_format; }
@@ -84,6 +89,9 @@ private:
   std::vector<uint16> m_colormap;          // palette: r, g, b runs of 2^bits entries
   bool m_colormap_8bit = false;
   uint64 m_file_size = 0;
+  std::optional<MemorySource> m_memory;  // the bytes read from, when not a file
+  TIFF* open(MessageSink* sink) const;
+  void open_first();
   std::optional<double> m_nodata;
   GeoTIFFTags m_geo;
 

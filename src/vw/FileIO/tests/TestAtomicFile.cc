@@ -17,6 +17,7 @@
 #include <string>
 #include <thread>
 
+#include <poll.h>
 #include <sys/stat.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -66,6 +67,26 @@ bool has_file_open_in(pid_t pid, fs::path const& dir) {
     if (!ec && target.rfind(dir.string() + "/", 0) == 0) return true;
   }
   return false;
+}
+
+// The kill tests' one setup: runs work() in a forked child (work never returns), waits
+// until ready(child) holds (at most 60 s), kills the child with SIGKILL and reaps it.
+// Returns the child's wait status.
+template <class Work, class Ready> int run_and_kill(Work&& work, Ready&& ready) {
+  std::fflush(nullptr);
+  pid_t const child = ::fork();
+  if (child < 0) return -1;
+  if (child == 0) {
+    work();
+    ::_exit(0);  // not reached
+  }
+  auto const deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+  while (!ready(child) && std::chrono::steady_clock::now() < deadline)
+    std::this_thread::sleep_for(std::chrono::microseconds(200));
+  ::kill(child, SIGKILL);
+  int status = 0;
+  ::waitpid(child, &status, 0);
+  return status;
 }
 
 } // namespace
@@ -159,22 +180,20 @@ TEST_F(AtomicFileTest, WriterKilledMidWriteLeavesNoFileAndTheOldTargetIntact) {
   spit(path("out.bin"), "old");
   int ready[2];
   ASSERT_EQ(::pipe(ready), 0);
-  pid_t const child = ::fork();
-  ASSERT_GE(child, 0);
-  if (child == 0) {
-    AtomicFileWriter w(path("out.bin"), "test");
-    std::string const block(1 << 20, 'x');
-    std::fwrite(block.data(), 1, block.size(), w.file());
-    std::fflush(w.file());
-    char c = 1;
-    (void)!::write(ready[1], &c, 1);
-    for (;;) ::pause();
-  }
-  char c = 0;
-  ASSERT_EQ(::read(ready[0], &c, 1), 1);
-  ::kill(child, SIGKILL);
-  int status = 0;
-  ::waitpid(child, &status, 0);
+  int const status = run_and_kill(
+      [&] {
+        AtomicFileWriter w(path("out.bin"), "test");
+        std::string const block(1 << 20, 'x');
+        std::fwrite(block.data(), 1, block.size(), w.file());
+        std::fflush(w.file());
+        char c = 1;
+        (void)!::write(ready[1], &c, 1);
+        for (;;) ::pause();
+      },
+      [&](pid_t) {
+        pollfd p{ready[0], POLLIN, 0};
+        return ::poll(&p, 1, 0) == 1;  // the child wrote its megabyte
+      });
   ::close(ready[0]);
   ::close(ready[1]);
   EXPECT_TRUE(WIFSIGNALED(status));
@@ -192,17 +211,9 @@ TEST_F(AtomicFileTest, DriverWriteKilledMidWriteLeavesNoFile) {
     for (int x = 0; x < noise.cols(); ++x) noise(x, y) = PixelRGB<uint8>(uint8(rng()), uint8(rng()), uint8(rng()));
   for (std::string const name : {"out.png", "out.tif", "out.exr", "out.jpg"}) {
     spit(path(name), "old");
-    pid_t const child = ::fork();
-    ASSERT_GE(child, 0);
-    if (child == 0) {
-      for (;;) write_image(path(name), noise);  // killed before long; never exits by itself
-    }
-    auto const deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
-    while (!has_file_open_in(child, dir) && std::chrono::steady_clock::now() < deadline)
-      std::this_thread::sleep_for(std::chrono::microseconds(200));
-    ::kill(child, SIGKILL);
-    int status = 0;
-    ::waitpid(child, &status, 0);
+    int const status = run_and_kill([&] { for (;;) write_image(path(name), noise); },  // killed before long
+                                    [&](pid_t child) { return has_file_open_in(child, dir); });
+    EXPECT_TRUE(WIFSIGNALED(status)) << name;
     EXPECT_EQ(entries(), 1) << name;
     for (auto const& e : fs::directory_iterator(dir))
       EXPECT_EQ(e.path().filename(), name) << "stray file after killing a " << name << " write";

@@ -1209,6 +1209,46 @@ std::string georeferencing(std::string const& file) {
          info.substr(size, info.find('\n', size) - size);
 }
 
+// The GeoTIFF and nodata tests' hand-made file: a 2x1 8-bit gray TIFF written with libtiff
+// itself, with the extra tags `tags(tif)` sets (the vw tags are registered with libtiff first,
+// as a write_image does).
+template <class SetTags> void tiny_tiff_with(TIFFTest& t, std::string const& file, SetTags&& tags) {
+  write_image(t.path("registers_the_tags.tif"), ImageView<uint8>(1, 1));
+  TIFF* tif = TIFFOpen(file.c_str(), "w");
+  ASSERT_TRUE(tif);
+  TIFFSetField(tif, TIFFTAG_IMAGEWIDTH, 2u);
+  TIFFSetField(tif, TIFFTAG_IMAGELENGTH, 1u);
+  TIFFSetField(tif, TIFFTAG_SAMPLESPERPIXEL, uint16(1));
+  TIFFSetField(tif, TIFFTAG_BITSPERSAMPLE, uint16(8));
+  TIFFSetField(tif, TIFFTAG_PHOTOMETRIC, PHOTOMETRIC_MINISBLACK);
+  TIFFSetField(tif, TIFFTAG_ROWSPERSTRIP, 1u);
+  tags(tif);
+  unsigned char row[2] = {1, 2};
+  TIFFWriteScanline(tif, row, 0, 0);
+  TIFFClose(tif);
+}
+
+// Opening file is an IOErr naming it and saying `reason`.
+void expect_open_ioerr(std::string const& file, std::string const& reason) {
+  try {
+    DiskImageResource::open(file);
+    ADD_FAILURE() << "no error opening " << file << " (expected: " << reason << ")";
+  } catch (IOErr const& e) {
+    EXPECT_NE(std::string(e.what()).find(file), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find(reason), std::string::npos) << e.what();
+  }
+}
+
+// The GeoTIFF tests' georeferencing: UTM zone 11N, 30 m pixels.
+GeoTIFFTags utm_tags() {
+  GeoTIFFTags tags;
+  tags.model_tiepoint = {0, 0, 0, 500000, 4000000, 0};
+  tags.model_pixel_scale = {30, 30, 0};
+  tags.geo_key_directory = {1, 1, 0, 3, 1024, 0, 1, 1, 1025, 0, 1, 1, 3072, 0, 1, 32611};
+  tags.geo_ascii_params = "WGS 84 / UTM zone 11N|";
+  return tags;
+}
+
 ImageView<int16> small_dem() {
   ImageView<int16> dem(10, 8);
   for (int y = 0; y < 8; ++y)
@@ -1345,40 +1385,18 @@ TEST_F(TIFFTest, NodataIsGDALsTag) {
 }
 
 TEST_F(TIFFTest, BadNodataTagIsAnIOErr) {
-  write_image(path("ok.tif"), small_dem());  // registers the tags with libtiff
   for (char const* text : {"abc", "12 m", ""}) {
-    TIFF* tif = TIFFOpen(path("bad.tif").c_str(), "w");
-    ASSERT_TRUE(tif);
-    TIFFSetField(tif, TIFFTAG_IMAGEWIDTH, 2u);
-    TIFFSetField(tif, TIFFTAG_IMAGELENGTH, 1u);
-    TIFFSetField(tif, TIFFTAG_SAMPLESPERPIXEL, uint16(1));
-    TIFFSetField(tif, TIFFTAG_BITSPERSAMPLE, uint16(8));
-    TIFFSetField(tif, TIFFTAG_PHOTOMETRIC, PHOTOMETRIC_MINISBLACK);
-    TIFFSetField(tif, TIFFTAG_ROWSPERSTRIP, 1u);
-    TIFFSetField(tif, TIFFTAG_GDAL_NODATA, text);
-    unsigned char row[2] = {1, 2};
-    TIFFWriteScanline(tif, row, 0, 0);
-    TIFFClose(tif);
+    tiny_tiff_with(*this, path("bad.tif"), [&](TIFF* tif) { TIFFSetField(tif, TIFFTAG_GDAL_NODATA, text); });
     if (!*text) {  // an empty tag is no tag
       EXPECT_FALSE(DiskImageResource::open(path("bad.tif"))->has_nodata_read());
       continue;
     }
-    try {
-      DiskImageResource::open(path("bad.tif"));
-      ADD_FAILURE() << "no error for GDAL_NODATA \"" << text << "\"";
-    } catch (IOErr const& e) {
-      EXPECT_NE(std::string(e.what()).find(path("bad.tif")), std::string::npos) << e.what();
-      EXPECT_NE(std::string(e.what()).find("GDAL_NODATA"), std::string::npos) << e.what();
-    }
+    expect_open_ioerr(path("bad.tif"), "GDAL_NODATA");
   }
 }
 
 TEST_F(TIFFTest, GeoTIFFTagsRoundTrip) {
-  GeoTIFFTags tags;
-  tags.model_tiepoint = {0, 0, 0, 500000, 4000000, 0};
-  tags.model_pixel_scale = {30, 30, 0};
-  tags.geo_key_directory = {1, 1, 0, 3, 1024, 0, 1, 1, 1025, 0, 1, 1, 3072, 0, 1, 32611};
-  tags.geo_ascii_params = "WGS 84 / UTM zone 11N|";
+  GeoTIFFTags const tags = utm_tags();
   ImageFormat f;
   f.cols = 10;
   f.rows = 8;
@@ -1402,25 +1420,18 @@ TEST_F(TIFFTest, GeoTIFFTagsRoundTrip) {
 }
 
 TEST_F(TIFFTest, TruncatedGeoKeyDirectoryIsAnIOErr) {
-  write_image(path("ok.tif"), small_dem());  // registers the tags with libtiff
-  TIFF* tif = TIFFOpen(path("bad.tif").c_str(), "w");
-  ASSERT_TRUE(tif);
-  TIFFSetField(tif, TIFFTAG_IMAGEWIDTH, 2u);
-  TIFFSetField(tif, TIFFTAG_IMAGELENGTH, 1u);
-  TIFFSetField(tif, TIFFTAG_BITSPERSAMPLE, uint16(8));
-  TIFFSetField(tif, TIFFTAG_PHOTOMETRIC, PHOTOMETRIC_MINISBLACK);
-  uint16 keys[] = {1, 1, 0, 5, 1024, 0, 1, 1};  // claims 5 keys, holds 1
-  TIFFSetField(tif, 34735, uint16(8), keys);
-  unsigned char row[2] = {1, 2};
-  TIFFWriteScanline(tif, row, 0, 0);
-  TIFFClose(tif);
-  try {
-    DiskImageResource::open(path("bad.tif"));
-    ADD_FAILURE() << "no error for a truncated GeoKey directory";
-  } catch (IOErr const& e) {
-    EXPECT_NE(std::string(e.what()).find(path("bad.tif")), std::string::npos) << e.what();
-    EXPECT_NE(std::string(e.what()).find("GeoKey directory is truncated"), std::string::npos) << e.what();
-  }
+  tiny_tiff_with(*this, path("bad.tif"), [](TIFF* tif) {
+    uint16 keys[] = {1, 1, 0, 5, 1024, 0, 1, 1};  // claims 5 keys, holds 1
+    TIFFSetField(tif, 34735, uint16(8), keys);
+  });
+  expect_open_ioerr(path("bad.tif"), "GeoKey directory is truncated");
+  // The same tags, whole, read back.
+  GeoTIFFTags const tags = utm_tags();
+  tiny_tiff_with(*this, path("good.tif"), [&](TIFF* tif) {
+    TIFFSetField(tif, 34735, uint16(tags.geo_key_directory.size()), tags.geo_key_directory.data());
+  });
+  auto r = DiskImageResource::open(path("good.tif"));
+  EXPECT_EQ(dynamic_cast<DiskImageResourceTIFF&>(*r).geotiff_tags().geo_key_directory, tags.geo_key_directory);
 }
 
 TEST_F(TIFFTest, GdalTranslateGeoTIFFSurvivesARewrite) {

@@ -1,0 +1,162 @@
+// MemorySource: the PNG, JPEG and TIFF drivers read a file's bytes from memory as they read
+// the file: the same format and pixels, and for bad bytes the same exception type and message
+// (with the source's name where the file's would be). Inputs: files written here, their
+// truncations and corruptions, and the fuzz corpus seeds.
+#include <vw/FileIO.h>
+#include <vw/FileIO/MemorySource.h>
+#include <vw/Core/Exception.h>
+
+#include <gtest/gtest.h>
+
+#include "ScratchDirTest.h"
+
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <random>
+#include <string>
+#include <typeinfo>
+#include <vector>
+
+using namespace vw;
+namespace fs = std::filesystem;
+
+namespace {
+
+class MemorySourceTest : public ScratchDirTest {
+protected:
+  MemorySourceTest() : ScratchDirTest("memsrc") {}
+};
+
+std::vector<unsigned char> file_bytes(std::string const& file) {
+  std::ifstream in(file, std::ios::binary);
+  return std::vector<unsigned char>((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+}
+void put_bytes(std::string const& file, std::vector<unsigned char> const& bytes) {
+  std::ofstream out(file, std::ios::binary);
+  out.write(reinterpret_cast<char const*>(bytes.data()), std::streamsize(bytes.size()));
+}
+
+// What opening and reading all of a resource gave: its format and pixels, or the exception.
+struct Outcome {
+  ImageFormat format;
+  std::vector<unsigned char> pixels;
+  std::string error_type, error;
+};
+
+template <class Open> Outcome outcome(Open&& open) {
+  Outcome o;
+  try {
+    auto res = open();
+    o.format = res->format();
+    std::size_t const bytes = std::size_t(o.format.cols) * std::size_t(o.format.rows) * std::size_t(o.format.planes) *
+                              channel_size(o.format.channel_type) * std::size_t(num_channels(o.format.pixel_format));
+    if (bytes > (std::size_t(64) << 20)) return o;  // a lying header: opening is the test
+    o.pixels.resize(bytes);
+    res->read(ImageBuffer::contiguous(o.pixels.data(), o.format), BBox2i(0, 0, o.format.cols, o.format.rows));
+  } catch (Exception const& e) {
+    o.error_type = typeid(e).name();
+    o.error = e.what();
+  }
+  return o;
+}
+
+// The bytes read from the file `file` and from memory named `name` agree.
+void expect_same(std::string const& file, std::string const& name) {
+  std::vector<unsigned char> const bytes = file_bytes(file);
+  Outcome const a = outcome([&] { return DiskImageResource::open(file); });
+  Outcome const b = outcome([&] { return DiskImageResource::open(MemorySource(bytes, name)); });
+  SCOPED_TRACE(file);
+  EXPECT_EQ(b.error_type, a.error_type) << a.error << " | " << b.error;
+  std::string expected = a.error;
+  for (std::size_t at; (at = expected.find(file)) != std::string::npos;) expected.replace(at, file.size(), name);
+  EXPECT_EQ(b.error, expected);
+  EXPECT_EQ(b.format.cols, a.format.cols);
+  EXPECT_EQ(b.format.rows, a.format.rows);
+  EXPECT_EQ(b.format.planes, a.format.planes);
+  EXPECT_EQ(b.format.pixel_format, a.format.pixel_format);
+  EXPECT_EQ(b.format.channel_type, a.format.channel_type);
+  EXPECT_TRUE(b.pixels == a.pixels);
+}
+
+} // namespace
+
+TEST_F(MemorySourceTest, WrittenFilesTheirTruncationsAndCorruptionsReadAsFromDisk) {
+  ImageView<PixelRGBA<uint16>> img(37, 29);
+  std::mt19937 rng(5);
+  for (int32 y = 0; y < img.rows(); ++y)
+    for (int32 x = 0; x < img.cols(); ++x)
+      img(x, y) = PixelRGBA<uint16>(uint16(rng()), uint16(x * 1000), uint16(y * 2000), uint16(rng()));
+  ImageView<PixelRGB<uint8>> rgb(37, 29);
+  for (int32 y = 0; y < rgb.rows(); ++y)
+    for (int32 x = 0; x < rgb.cols(); ++x) rgb(x, y) = PixelRGB<uint8>(uint8(x * 7), uint8(y * 5), uint8(rng()));
+  write_image(path("a.png"), img);
+  write_image(path("a.tif"), img);
+  write_image(path("a.jpg"), rgb);
+  for (std::string ext : {".png", ".tif", ".jpg"}) {
+    std::string const file = path("a" + ext);
+    std::vector<unsigned char> const whole = file_bytes(file);
+    expect_same(file, "bytes" + ext);
+    {  // the pixels are the image's
+      auto res = DiskImageResource::open(MemorySource(whole, "bytes" + ext));
+      EXPECT_EQ(res->filename(), "bytes" + ext);
+      EXPECT_EQ(res->cols(), 37);
+    }
+    for (std::size_t n : {std::size_t(0), std::size_t(4), std::size_t(20), whole.size() / 3, whole.size() / 2,
+                          whole.size() - 5}) {
+      put_bytes(path("cut" + ext), std::vector<unsigned char>(whole.begin(), whole.begin() + std::ptrdiff_t(n)));
+      expect_same(path("cut" + ext), "cut bytes" + ext);
+    }
+    for (unsigned seed = 0; seed < 6; ++seed) {
+      std::vector<unsigned char> bad = whole;
+      std::mt19937 r(seed);
+      for (int i = 0; i < 8; ++i) bad[std::size_t(r() % bad.size())] = uint8(r());
+      put_bytes(path("bad" + ext), bad);
+      expect_same(path("bad" + ext), "bad bytes" + ext);
+    }
+  }
+  ImageView<PixelRGBA<uint16>> back;
+  read_image(back, *DiskImageResource::open(MemorySource(file_bytes(path("a.png")), "m.png")));
+  EXPECT_EQ(back(36, 28), img(36, 28));
+}
+
+TEST_F(MemorySourceTest, FuzzCorpusSeedsReadAsFromDisk) {
+  fs::path const corpus = fs::path(VW_TEST_SOURCE_DIR) / ".." / ".." / ".." / ".." / "fuzz" / "corpus";
+  if (!fs::is_directory(corpus)) GTEST_SKIP() << "no " << corpus;
+  int files = 0;
+  for (auto [sub, ext] : {std::pair{"png", ".png"}, std::pair{"jpeg", ".jpg"}, std::pair{"tiff", ".tif"}})
+    for (auto const& e : fs::directory_iterator(corpus / sub)) {
+      std::string const copy = path(e.path().stem().string() + ext);
+      fs::copy_file(e.path(), copy, fs::copy_options::overwrite_existing);
+      expect_same(copy, "seed" + std::string(ext));
+      ++files;
+    }
+  EXPECT_GT(files, 10);
+}
+
+TEST_F(MemorySourceTest, BorrowedBytesAndUnsupportedTypes) {
+  ImageView<uint8> g(5, 4);
+  for (int32 y = 0; y < 4; ++y)
+    for (int32 x = 0; x < 5; ++x) g(x, y) = uint8(x + 10 * y);
+  write_image(path("g.png"), g);
+  std::vector<unsigned char> const bytes = file_bytes(path("g.png"));
+  ImageView<uint8> back;
+  read_image(back, *DiskImageResource::open(MemorySource(bytes.data(), bytes.size(), "borrowed.png")));
+  EXPECT_EQ(back(4, 3), 34);
+  try {
+    DiskImageResource::open(MemorySource(bytes, "x.exr"));
+    ADD_FAILURE() << "no error";
+  } catch (IOErr const& e) {
+    EXPECT_NE(std::string(e.what()).find("x.exr"), std::string::npos) << e.what();
+  }
+  // Garbage and emptiness are IOErr naming the source, as for files.
+  for (std::string name : {"e.png", "e.jpg", "e.tif"}) {
+    EXPECT_THROW(DiskImageResource::open(MemorySource(std::vector<unsigned char>{}, name)), IOErr) << name;
+    try {
+      DiskImageResource::open(MemorySource(std::vector<unsigned char>(100, 0x42), name));
+      ADD_FAILURE() << name;
+    } catch (IOErr const& e) {
+      EXPECT_NE(std::string(e.what()).find(name), std::string::npos) << e.what();
+    }
+  }
+}
