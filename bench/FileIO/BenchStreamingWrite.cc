@@ -34,6 +34,7 @@ struct Pattern : vw::ImageViewBase<Pattern> {
   using result_type = pixel_type;
   using prerasterize_type = Pattern;
   int32_t w, h;
+  Pattern(int32_t w_, int32_t h_) : w(w_), h(h_) {}
   int32_t cols() const { return w; }
   int32_t rows() const { return h; }
   int32_t planes() const { return 1; }
@@ -64,7 +65,7 @@ void write_case(benchmark::State& s, char const* ext) {
   o.compression_level = 1;  // zlib's fastest: the encoder, one thread, is the bottleneck
   o.jpeg_quality = 90;
   std::string const out = (g_dir / (std::string("stream") + ext)).string();
-  Pattern const p{{}, g_size, g_size};
+  Pattern const p(g_size, g_size);
   for (auto _ : s) {
     auto const t0 = std::chrono::steady_clock::now();
     vw::write_image(out, 0.5f * p + vw::PixelRGB<float>(0.25f, 0.25f, 0.25f), o);
