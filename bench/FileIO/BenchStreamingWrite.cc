@@ -5,6 +5,8 @@
 // peak is its own, e.g.
 //   /usr/bin/time -v bench_fileio_streaming --benchmark_filter=PNG
 //   bench_fileio_streaming [--size=N] [--dir=PATH] [benchmark flags]
+// WholeImage/* is the path before streaming (rasterize all, then encode), for the time ratio
+// at a size that fits in memory: --size=6000 --benchmark_repetitions=5.
 #include <vw/Core/Settings.h>
 #include <vw/FileIO/ReadWrite.h>
 #include <vw/Image/ImageMath.h>
@@ -18,6 +20,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <sys/resource.h>
@@ -77,6 +80,25 @@ void write_case(benchmark::State& s, char const* ext) {
   fs::remove(out);
 }
 
+// What write_image did before it streamed into PNG and JPEG: the whole expression
+// rasterized into memory (in parallel), then encoded in one write. The baseline of the ratio.
+void whole_image_case(benchmark::State& s, char const* ext) {
+  vw::ImageWriteOptions o;
+  o.compression_level = 1;
+  o.jpeg_quality = 90;
+  std::string const out = (g_dir / (std::string("whole") + ext)).string();
+  Pattern const p(g_size, g_size);
+  for (auto _ : s) {
+    auto const t0 = std::chrono::steady_clock::now();
+    vw::ImageView<vw::PixelRGB<float>> image(g_size, g_size);
+    vw::rasterize_parallel(0.5f * p + vw::PixelRGB<float>(0.25f, 0.25f, 0.25f), image);
+    vw::write_image(out, image, o);
+    s.SetIterationTime(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+  }
+  s.counters["peak_rss_MB"] = peak_rss_mb();
+  fs::remove(out);
+}
+
 } // namespace
 
 int main(int argc, char** argv) {
@@ -96,6 +118,8 @@ int main(int argc, char** argv) {
       ->Iterations(1)->UseManualTime()->Unit(benchmark::kSecond);
   benchmark::RegisterBenchmark("StreamingWrite/JPEG", write_case, ".jpg")
       ->Iterations(1)->UseManualTime()->Unit(benchmark::kSecond);
+  for (auto [name, ext] : {std::pair{"WholeImage/PNG", ".png"}, std::pair{"WholeImage/JPEG", ".jpg"}})
+    benchmark::RegisterBenchmark(name, whole_image_case, ext)->UseManualTime()->Unit(benchmark::kSecond);
   benchmark::RunSpecifiedBenchmarks();
   benchmark::Shutdown();
   return 0;

@@ -1,7 +1,8 @@
 // read_image(image, filename) and write_image(filename, view): whole images to and from
 // files, the file type chosen by the extension (case-insensitive), pixels converted with
 // rescaling between the file's format and the view's pixel type. write_image streams any
-// view, lazy ones included, block by block into formats stored in tiles or strips.
+// view, lazy ones included, block by block into formats stored in tiles or strips, and band
+// by band, in order, into PNG and JPEG (ordered_sink).
 #ifndef VW_FILEIO_READWRITE_H
 #define VW_FILEIO_READWRITE_H
 
