@@ -1,7 +1,7 @@
 // Fuzz target of the EXIF reader (src/vw/Camera/ExifData.h, Exif.h). Any bytes, parsed
-// (1) as a TIFF-structured EXIF block in memory, (2) as a whole file's bytes in memory (a JPEG or TIFF
-// when they start like one) through ExifView::load_exif, and (3) wrapped in a JPEG APP1 "Exif" segment
-// and loaded likewise, either load or give vw::IOErr; every value of every entry decodes,
+// (1) as a TIFF-structured EXIF block in memory, (2) as a whole file's bytes in memory (a
+// JPEG or TIFF when they start like one) through ExifView::load_exif, and (3) wrapped in a
+// JPEG APP1 "Exif" segment and loaded likewise, either load or give vw::IOErr; every value of every entry decodes,
 // within the documented limits; the getters return a value or vw::NotFoundErr. Anything else
 // (a crash, another exception, a sanitizer report, a hang) is a finding.
 #include <vw/Camera/Exif.h>
