@@ -32,7 +32,7 @@ option(VW_BUILD_EXAMPLES    "Build the programs in examples/" ON)
 option(VW_BUILD_TOOLS       "Build the command-line tools in src/vw/tools/" ON)
 option(VW_BUILD_FUZZERS     "Build libFuzzer targets (needs clang); otherwise the fuzz targets run as corpus tests" OFF)
 option(VW_ENABLE_EXCEPTIONS "vw_throw throws C++ exceptions (otherwise it prints and aborts)" ON)
-option(VW_NATIVE_ARCH       "Compile with -march=native" OFF)
+option(VW_NATIVE_ARCH       "Compile the programs (not the libraries) with -march=native" OFF)
 set(VW_SANITIZE "" CACHE STRING "Sanitizers: empty, 'address,undefined' or 'thread'")
 # Images from Debian packages for the tests that read real files made by other software
 # (scripts/setup.sh fetches them); those tests skip, saying so, when the folder is missing.

@@ -6,8 +6,12 @@ add_compile_options(-Wall -Wextra -Wpedantic -Wno-unused-parameter)
 # promise of the rasterizer (docs/how-it-works.md); the -O3 test run checks it.
 add_compile_options(-ffp-contract=off)
 
+# -march=native reaches the project's programs only (tests, tools, examples, benchmarks),
+# never the libraries: their SIMD kernels are compiled for every instruction set and picked at
+# run time (src/vw/Image/kernels/, docs/how-it-works.md "Where SIMD lives"), so a library
+# built here runs on any CPU of its architecture, at the same speed as a native build.
 if(VW_NATIVE_ARCH)
-  add_compile_options(-march=native)
+  add_compile_options("$<$<STREQUAL:$<TARGET_PROPERTY:TYPE>,EXECUTABLE>:-march=native>")
 endif()
 
 if(VW_SANITIZE)

@@ -23,6 +23,7 @@
 #include <vw/Image/ImageViewBase.h>
 #include <vw/Image/PixelTypeInfo.h>
 #include <vw/Image/Rasterize.h>
+#include <vw/Image/RowKernels.h>
 
 #include <algorithm>
 #include <cstddef>
@@ -107,7 +108,7 @@ template <class F> struct Kernel2D {
   }
   int32 size() const { return int32(weights->size()); }
 
-  struct Pair { int32 r, dx; F w0, w1; };  // w0 for the first output row, w1 for the second
+  using Pair = FilterPair<F>;  // w0 for the first output row, w1 for the second
   std::shared_ptr<std::vector<Pair> const> pairs;
 };
 
@@ -130,142 +131,8 @@ template <class EdgeT> std::pair<int32, int32> filter_source_range(int32 a, int3
   }
 }
 
-/// Native SIMD vectors of F (GCC/Clang vector extensions): the row loops are written with
-/// them so the sums stay in registers across the taps (auto-vectorization of the tap loop
-/// tends to vectorize the wrong loop, with gathers).
-#if defined(__AVX512F__)
-inline constexpr std::size_t filter_simd_bytes = 64;
-#elif defined(__AVX__)
-inline constexpr std::size_t filter_simd_bytes = 32;
-#else
-inline constexpr std::size_t filter_simd_bytes = 16;
-#endif
-template <class F> struct FilterSimd {
-  using V [[gnu::vector_size(filter_simd_bytes)]] = F;
-  static constexpr std::ptrdiff_t W = std::ptrdiff_t(filter_simd_bytes / sizeof(F));
-  static V load(F const* p) {
-    V v;
-    __builtin_memcpy(&v, p, sizeof(V));
-    return v;
-  }
-  static void store(F* p, V v) { __builtin_memcpy(p, &v, sizeof(V)); }
-};
-
-/// out[i] = sum_k w[k] src[k][i] for i in [i0, i0 + U * W): U vectors of sums kept in
-/// registers across the taps; a symmetric (antisymmetric) kernel adds (subtracts) the
-/// paired taps before multiplying.
-template <class F, int U>
-inline void weighted_block(F* out, F const* const* src, F const* w, int32 n, int sym, std::ptrdiff_t i0) {
-  using S = FilterSimd<F>;
-  using V = typename S::V;
-  V acc[U];
-  int32 k0 = 0, k1 = n;  // taps still to add, pairwise when symmetric
-  if (sym == 0) {
-    for (int u = 0; u < U; ++u) acc[u] = w[0] * S::load(src[0] + i0 + u * S::W);
-    k0 = 1;
-  } else {
-    int32 const h = n / 2;
-    if (n % 2)
-      for (int u = 0; u < U; ++u) acc[u] = w[h] * S::load(src[h] + i0 + u * S::W);
-    else
-      for (int u = 0; u < U; ++u) acc[u] = V{} ;
-    for (int32 k = 0; k < h; ++k) {
-      F const* a = src[k] + i0;
-      F const* b = src[n - 1 - k] + i0;
-      if (sym > 0)
-        for (int u = 0; u < U; ++u) acc[u] += w[k] * (S::load(a + u * S::W) + S::load(b + u * S::W));
-      else
-        for (int u = 0; u < U; ++u) acc[u] += w[k] * (S::load(a + u * S::W) - S::load(b + u * S::W));
-    }
-    k1 = k0;  // all taps done
-  }
-  for (int32 k = k0; k < k1; ++k) {
-    F const* a = src[k] + i0;
-    for (int u = 0; u < U; ++u) acc[u] += w[k] * S::load(a + u * S::W);
-  }
-  for (int u = 0; u < U; ++u) S::store(out + i0 + u * S::W, acc[u]);
-}
-
-/// One value of weighted_block, with the same operations in the same order (a pixel must not
-/// depend on where its row's blocks start: crops and tiles give identical results).
-template <class F> inline F weighted_value(F const* const* src, F const* w, int32 n, int sym, std::ptrdiff_t i) {
-  F acc;
-  if (sym == 0) {
-    acc = w[0] * src[0][i];
-    for (int32 k = 1; k < n; ++k) acc += w[k] * src[k][i];
-    return acc;
-  }
-  int32 const h = n / 2;
-  acc = n % 2 ? w[h] * src[h][i] : F(0);
-  for (int32 k = 0; k < h; ++k)
-    acc += w[k] * (sym > 0 ? src[k][i] + src[n - 1 - k][i] : src[k][i] - src[n - 1 - k][i]);
-  return acc;
-}
-
-/// out[i] = sum_k w[k] src[k][i] for i < len: the one loop of every filter.
-template <class F>
-inline void weighted_sum(F* out, F const* const* src, F const* w, int32 n, int sym, std::ptrdiff_t len) {
-  constexpr std::ptrdiff_t W = FilterSimd<F>::W;
-  std::ptrdiff_t i = 0;
-  for (; i + 8 * W <= len; i += 8 * W) weighted_block<F, 8>(out, src, w, n, sym, i);
-  for (; i + 2 * W <= len; i += 2 * W) weighted_block<F, 2>(out, src, w, n, sym, i);
-  for (; i + W <= len; i += W) weighted_block<F, 1>(out, src, w, n, sym, i);
-  for (; i < len; ++i) out[i] = weighted_value(src, w, n, sym, i);
-}
-
-/// Two output rows at once for a dense kw x kh kernel (kh >= 2): every input vector loaded
-/// serves both rows. src[e] and pairs[e] (r-major, kw per input row r = 0 .. kh) are the
-/// input rows and weights; row 0 feeds only the first output row, row kh only the second.
-/// Each output row adds its taps in the one-row loop's order, so the sums are identical.
-template <class F, class PairT, int U>
-inline void weighted_block2(F* out0, F* out1, F const* const* src, PairT const* pairs, int32 kw, int32 kh,
-                            std::ptrdiff_t i0) {
-  using S = FilterSimd<F>;
-  using V = typename S::V;
-  V a0[U], a1[U];
-  auto load = [&](int32 e, V* v) {
-    for (int u = 0; u < U; ++u) v[u] = S::load(src[e] + i0 + u * S::W);
-  };
-  V v[U];
-  load(0, v);
-  for (int u = 0; u < U; ++u) a0[u] = pairs[0].w0 * v[u];
-  for (int32 e = 1; e < kw; ++e) {
-    load(e, v);
-    for (int u = 0; u < U; ++u) a0[u] += pairs[e].w0 * v[u];
-  }
-  load(kw, v);
-  for (int u = 0; u < U; ++u) a0[u] += pairs[kw].w0 * v[u], a1[u] = pairs[kw].w1 * v[u];
-  int32 const mid_end = kw * kh;
-  for (int32 e = kw + 1; e < mid_end; ++e) {
-    load(e, v);
-    F const w0 = pairs[e].w0, w1 = pairs[e].w1;
-    for (int u = 0; u < U; ++u) a0[u] += w0 * v[u], a1[u] += w1 * v[u];
-  }
-  for (int32 e = mid_end; e < mid_end + kw; ++e) {
-    load(e, v);
-    for (int u = 0; u < U; ++u) a1[u] += pairs[e].w1 * v[u];
-  }
-  for (int u = 0; u < U; ++u) S::store(out0 + i0 + u * S::W, a0[u]);
-  for (int u = 0; u < U; ++u) S::store(out1 + i0 + u * S::W, a1[u]);
-}
-
-template <class F, class PairT>
-inline void weighted_sum2(F* out0, F* out1, F const* const* src, PairT const* pairs, int32 kw, int32 kh,
-                          std::ptrdiff_t len) {
-  constexpr std::ptrdiff_t W = FilterSimd<F>::W;
-  std::ptrdiff_t i = 0;
-  for (; i + 4 * W <= len; i += 4 * W) weighted_block2<F, PairT, 4>(out0, out1, src, pairs, kw, kh, i);
-  for (; i + W <= len; i += W) weighted_block2<F, PairT, 1>(out0, out1, src, pairs, kw, kh, i);
-  int32 const n = kw * (kh + 1);
-  for (; i < len; ++i) {  // the one-row order for each row
-    F s0 = pairs[0].w0 * src[0][i];
-    for (int32 e = 1; e < kw * kh; ++e) s0 += pairs[e].w0 * src[e][i];
-    F s1 = pairs[kw].w1 * src[kw][i];
-    for (int32 e = kw + 1; e < n; ++e) s1 += pairs[e].w1 * src[e][i];
-    out0[i] = s0;
-    out1[i] = s1;
-  }
-}
+// The row loops themselves (weighted_sum, weighted_sum2) are the library's dispatched kernels
+// of RowKernels.h, for float and double: no SIMD code here, nothing depends on -m flags.
 
 /// Per-thread scratch the row loops reuse (they never call a child while holding it).
 template <class T> std::vector<T>& filter_scratch(int which) {

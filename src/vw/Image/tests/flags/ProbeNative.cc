@@ -1,0 +1,2 @@
+#define VW_PROBE_NAME run_native
+#include "KernelProbe.inc"
