@@ -21,6 +21,7 @@
 #include <vw/Image/ImageView.h>
 #include <vw/Image/ImageViewBase.h>
 #include <vw/Image/Interpolation.h>
+#include <vw/Image/RowKernels.h>
 #include <vw/Image/TransformFunctors.h>
 
 #include <algorithm>
@@ -213,8 +214,38 @@ private:
     return combine(F(x - fx), F(y - fy), tap);
   }
 
+  /// Bilinear and bicubic rows of pixels made of channels of a kernel type (RowKernels.h) run
+  /// in the library's dispatched kernels; the others, and nearest, in the loops below.
+  using Ch = PixelChannelType_t<P>;
+  static constexpr bool kRowKernel = !kNearest && detail::IsInterpolationKernelChannel_v<Ch> &&
+                                     (std::is_same_v<P, Ch> || detail::IsColorPixel_v<P>);
+
+  /// The kernel computes the pixels whose taps are all in win, then the edge path the rest.
+  void kernel_row(double const* sx, double const* sy, int32 n, P* out, int32 p, Window const& win) const {
+    constexpr int32 N = int32(PixelNumChannels_v<P>);
+    static_assert(sizeof(P) == N * sizeof(Ch), "kernel pixels are their channels only");
+    detail::SampleWindow<Ch> const kw{reinterpret_cast<Ch const*>(win.ptr + p * win.ps), win.cs * N, win.rs * N,
+                                      win.x0, win.y0, win.w, win.h, N};
+    constexpr int32 kChunk = 256;
+    unsigned char inside[kChunk];
+    for (int32 i0 = 0; i0 < n; i0 += kChunk) {
+      int32 const m = std::min(kChunk, n - i0);
+      Ch* const o = reinterpret_cast<Ch*>(out + i0);
+      if constexpr (kBicubic) detail::bicubic_row(kw, sx + i0, sy + i0, m, o, inside);
+      else detail::bilinear_row(kw, sx + i0, sy + i0, m, o, inside);
+      for (int32 k = 0; k < m; ++k)
+        if (!inside[k]) out[i0 + k] = sample_edge(sx[i0 + k], sy[i0 + k], p, win);
+    }
+  }
+
   /// One output row: n pixels at source positions sx, sy, into out.
   template <bool kUnit> void row_loop(double const* sx, double const* sy, int32 n, P* out, int32 p, Window const& win) const {
+    if constexpr (kRowKernel) {
+      if (win.ptr) {
+        kernel_row(sx, sy, n, out, p, win);
+        return;
+      }
+    }
     if constexpr (kBicubic) {
       bicubic_row_loop<kUnit>(sx, sy, n, out, p, win);
       return;

@@ -2,9 +2,11 @@
 // set this CPU runs, against a scalar reference computing the documented order exactly
 // (bit for bit), at lengths below, at and around the vector widths, from unaligned starts,
 // never writing outside [0, len); and a filter through the public API gives the same pixels
-// on every instruction set.
+// on every instruction set; the interpolation kernels equal interpolate_at, channel for
+// channel, for every channel type they are compiled for, gray and RGB, unit and wider strides.
 #include <vw/Core/Exception.h>
 #include <vw/Image/Filter.h>
+#include <vw/Image/Interpolation.h>
 #include <vw/Image/ImageView.h>
 #include <vw/Image/PixelTypes.h>
 #include <vw/Image/RowKernels.h>
@@ -12,7 +14,9 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstring>
+#include <limits>
 #include <random>
 #include <string>
 #include <vector>
@@ -189,6 +193,93 @@ TEST(RowKernels, FiltersGiveTheSamePixelsOnEveryTarget) {
     }
     EXPECT_EQ(std::memcmp(g.data(), want_g.data(), sizeof(PixelRGB<float>) * 123 * 77), 0) << t;
     EXPECT_EQ(std::memcmp(c.data(), want_c.data(), sizeof(double) * 97 * 61), 0) << t;
+  });
+}
+
+// ---- Interpolation kernels ----------------------------------------------------------------
+
+/// Positions over and around a window [x0, x0 + w) x [y0, y0 + h): inside, on and past its
+/// edges, and not finite.
+std::vector<double> positions(int32 lo, int32 size, int32 n, unsigned seed) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> u(lo - 3.0, lo + size + 3.0);
+  std::vector<double> v(static_cast<std::size_t>(n));
+  for (double& x : v) x = u(rng);
+  if (n > 4) v[0] = lo, v[1] = lo + size - 1.0, v[2] = std::numeric_limits<double>::quiet_NaN(), v[3] = lo + 1.0;
+  if (n > 5) v[4] = std::numeric_limits<double>::infinity(), v[5] = lo + size - 2.0;
+  return v;
+}
+
+/// Checks kernel (bilinear or bicubic, per `Interp`) on a window of image `im` (pixels P of
+/// channels T), sampling channel `first` of nch channels, against interpolate_at on `ref` (the
+/// sampled channels as an image), at n positions.
+template <class Interp, class T, class P, class RefP>
+void check_interpolation(std::string const& target, ImageView<P> const& im, ImageView<RefP> const& ref, int32 first,
+                         int32 nch, int32 n) {
+  constexpr int32 N = int32(PixelNumChannels_v<P>);
+  constexpr int32 before = std::is_same_v<Interp, BicubicInterpolation> ? 1 : 0;
+  constexpr int32 after = std::is_same_v<Interp, BicubicInterpolation> ? 2 : 1;
+  int32 const x0 = 3, y0 = 2, w = im.cols() - 5, h = im.rows() - 4;
+  detail::SampleWindow<T> const win{reinterpret_cast<T const*>(&im(x0, y0)) + first, N, im.rstride() * N,
+                                    x0, y0, w, h, nch};
+  std::vector<double> const sx = positions(x0, w, n, unsigned(n)), sy = positions(y0, h, n, unsigned(n + 1));
+  T const guard = T(77);
+  std::vector<T> out(std::size_t(n) * nch, guard);
+  std::vector<unsigned char> inside(std::size_t(n), 2);
+  if constexpr (std::is_same_v<Interp, BicubicInterpolation>) detail::bicubic_row(win, sx.data(), sy.data(), n, out.data(), inside.data());
+  else detail::bilinear_row(win, sx.data(), sy.data(), n, out.data(), inside.data());
+  int32 count = 0;
+  for (int32 i = 0; i < n; ++i) {
+    double const x = sx[std::size_t(i)], y = sy[std::size_t(i)];
+    bool const want_in = x >= x0 + before && x < x0 + w - after && y >= y0 + before && y < y0 + h - after;
+    ASSERT_EQ(inside[std::size_t(i)], want_in ? 1 : 0) << target << " at " << x << ", " << y;
+    if (!want_in) {
+      for (int32 c = 0; c < nch; ++c) ASSERT_EQ(out[std::size_t(i) * nch + c], guard) << target << " wrote outside";
+      continue;
+    }
+    ++count;
+    RefP const v = interpolate_at(ref, x, y, 0, Interp());
+    for (int32 c = 0; c < nch; ++c) {
+      T const want = reinterpret_cast<T const*>(&v)[c];
+      ASSERT_TRUE(same_bits(out[std::size_t(i) * nch + c], want))
+          << target << " n " << n << " at " << x << ", " << y << " channel " << c << ": "
+          << double(out[std::size_t(i) * nch + c]) << " != " << double(want);
+    }
+  }
+  if (n > 20) EXPECT_GT(count, n / 4);  // most positions are inside
+}
+
+template <class T> void check_interpolation_type(std::string const& target) {
+  std::mt19937 rng(5);
+  ImageView<PixelRGB<T>> rgb(41, 29);
+  ImageView<T> green(41, 29), gray(37, 23);
+  auto value = [&rng]() {
+    if constexpr (std::is_floating_point_v<T>) return T(std::uniform_real_distribution<double>(-2.0, 300.0)(rng));
+    else return T(std::uniform_int_distribution<int64>(std::numeric_limits<T>::lowest(), std::numeric_limits<T>::max())(rng));
+  };
+  for (int32 y = 0; y < rgb.rows(); ++y)
+    for (int32 x = 0; x < rgb.cols(); ++x) {
+      rgb(x, y) = PixelRGB<T>(value(), value(), value());
+      green(x, y) = rgb(x, y).g();
+    }
+  for (T& v : gray) v = value();
+  for (int32 n : {0, 1, 3, 7, 8, 17, 64, 129, 300}) {
+    check_interpolation<BilinearInterpolation, T>(target, gray, gray, 0, 1, n);
+    check_interpolation<BicubicInterpolation, T>(target, gray, gray, 0, 1, n);
+    check_interpolation<BilinearInterpolation, T>(target, rgb, rgb, 0, 3, n);
+    check_interpolation<BicubicInterpolation, T>(target, rgb, rgb, 0, 3, n);
+    check_interpolation<BilinearInterpolation, T>(target, rgb, green, 1, 1, n);  // a column stride of 3
+    check_interpolation<BicubicInterpolation, T>(target, rgb, green, 1, 1, n);
+  }
+}
+
+TEST(RowKernels, InterpolationIsInterpolateAtOnEveryTarget) {
+  for_each_target([](std::string const& t) {
+    check_interpolation_type<uint8>(t);
+    check_interpolation_type<uint16>(t);
+    check_interpolation_type<int16>(t);
+    check_interpolation_type<float>(t);
+    check_interpolation_type<double>(t);
   });
 }
 
