@@ -14,6 +14,7 @@
 // computes the same integers (the results are identical; TestBayerFilter checks it).
 //
 // This file is compiled once per SIMD target: foreach_target.h includes it again for each.
+#include <vw/Image/kernels/HwyTargets.h>  // the instruction sets every kernel file compiles for
 #undef HWY_TARGET_INCLUDE
 #define HWY_TARGET_INCLUDE "vw/Camera/BayerFilter.cc"
 #include <hwy/foreach_target.h>  // must come before highway.h
