@@ -61,7 +61,7 @@ public:
     return prerasterize_type(buffer, bbox.min().x(), bbox.min().y(), cols(), rows());
   }
   template <class DestT> void rasterize(DestT const& dest, BBox2i const& bbox) const {
-    if constexpr (IsMemoryView<DestT>::value) {
+    if constexpr (HasStrides_v<DestT>) {  // read_into addresses its strides
       check_rasterize_sizes(planes(), bbox, dest.cols(), dest.rows(), dest.planes());
       read_into(dest, bbox);
     } else {

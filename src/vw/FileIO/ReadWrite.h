@@ -73,7 +73,7 @@ void write_image(DiskImageResource& resource, ImageViewBase<ViewT> const& view,
   BBox2i const whole(0, 0, v.cols(), v.rows());
   Vector2i const block = resource.block_write_size();
   if (block.x() >= v.cols() && block.y() >= v.rows()) {
-    if constexpr (IsMemoryView<ViewT>::value) {
+    if constexpr (HasStrides_v<ViewT>) {  // written from its own memory
       write_resource(resource, image_buffer_of(v), whole);
     } else {
       ImageView<P> image(v.cols(), v.rows(), v.planes());

@@ -14,6 +14,7 @@
 #include <vw/Image/ImageView.h>
 #include <vw/Image/ImageViewBase.h>
 #include <vw/Image/Rasterize.h>
+#include <vw/Image/ViewTraits.h>
 
 #include <atomic>
 #include <cstddef>
@@ -64,21 +65,14 @@ public:
   }
 
   prerasterize_type const& prerasterize(BBox2i const&) const { return *this; }
-  template <class DestT> void rasterize(DestT const& dest, BBox2i const& bbox) const {
-    vw::rasterize(*this, dest, bbox);
-  }
 
 private:
   ImageView<PixelT> m_buffer;
   int32 m_x0 = 0, m_y0 = 0, m_cols = 0, m_rows = 0;
 };
 
-template <class P> struct IsMemoryView<BufferView<P>> : std::true_type {};
-
-/// Views whose rasterize(dest, bbox) into a memory destination beats prerasterize(bbox)
-/// followed by the row loops (it saves a copy: ImageViewRef, BlockRasterizeView). The block
-/// rasterizer hands such views a window of the destination.
-template <class V> struct PrefersDirectRasterize : std::false_type {};
+// A BufferView has raw rows but no strides (ViewTraits.h): it is only one region of its
+// image, so crops, flips and transposes of it are lazy views.
 
 namespace detail {
 

@@ -144,9 +144,6 @@ public:
     fill(buffer, bbox);
     return prerasterize_type(std::move(buffer), bbox.min().x(), bbox.min().y(), cols(), rows());
   }
-  template <class DestT> void rasterize(DestT const& dest, BBox2i const& bbox) const {
-    vw::rasterize(prerasterize(bbox), dest, bbox);
-  }
 
   /// Reads its child at other positions than the pixel it computes (Aliasing.h).
   MemoryReads reads_memory(MemoryLayout const& dest) const { return reads_elsewhere(view_reads_memory(m_child, dest)); }

@@ -270,18 +270,21 @@ public:
 
   /// The input over bbox padded by the kernel (edge-extended), convolved block by block.
   prerasterize_type prerasterize(BBox2i const& bbox) const {
-    int32 const w = bbox.width(), h = bbox.height(), kc = m_kernel.cols(), kr = m_kernel.rows();
+    int32 const w = bbox.width(), h = bbox.height();
     ImageView<pixel_type> out = detail::scratch_image<pixel_type>(w, h, planes());
     if (w > 0 && h > 0) {
-      BBox2i const padded(bbox.min().x() - (kc - 1 - m_ox), bbox.min().y() - (kr - 1 - m_oy), w + kc - 1, h + kr - 1);
-      auto const src = m_extended.prerasterize(padded);
+      auto const src = m_extended.prerasterize(padded(bbox));
       ImageView<child_pixel> const& in = src.buffer();
       for (int32 p = 0; p < planes(); ++p) convolve_plane(in, out, p);
     }
     return prerasterize_type(std::move(out), bbox.min().x(), bbox.min().y(), cols(), rows());
   }
-  template <class DestT> void rasterize(DestT const& dest, BBox2i const& bbox) const {
-    vw::rasterize(prerasterize(bbox), dest, bbox);
+
+  /// The child region output region `out` reads (ViewTraits.h): out padded by the kernel,
+  /// mapped by the edge extension.
+  BBox2i source_bbox(BBox2i const& out) const {
+    if (out.empty()) return BBox2i();
+    return m_extended.source_bbox(padded(out));
   }
 
   /// Reads its child at other positions than the pixel it computes (Aliasing.h).
@@ -291,6 +294,13 @@ public:
   int32 origin_y() const { return m_oy; }
 
 private:
+  /// The edge-extended input region that the output region bbox (not empty) convolves.
+  BBox2i padded(BBox2i const& bbox) const {
+    int32 const kc = m_kernel.cols(), kr = m_kernel.rows();
+    return BBox2i(bbox.min().x() - (kc - 1 - m_ox), bbox.min().y() - (kr - 1 - m_oy), bbox.width() + kc - 1,
+                  bbox.height() + kr - 1);
+  }
+
   void convolve_plane(ImageView<child_pixel> const& in, ImageView<pixel_type> const& out, int32 p) const {
     using T = compute_type;
     int32 const w = out.cols(), h = out.rows();

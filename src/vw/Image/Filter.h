@@ -190,11 +190,10 @@ public:
   prerasterize_type prerasterize(BBox2i const& bbox) const {
     return m_fft ? m_fft->prerasterize(bbox) : m_spatial.prerasterize(bbox);
   }
-  template <class DestT> void rasterize(DestT const& dest, BBox2i const& bbox) const {
-    vw::rasterize(prerasterize(bbox), dest, bbox);
-  }
   /// Reads its child at other positions than the pixel it computes (Aliasing.h).
   MemoryReads reads_memory(MemoryLayout const& dest) const { return reads_elsewhere(view_reads_memory(m_spatial, dest)); }
+  /// The child region output region `out` reads: that of the path it takes (ViewTraits.h).
+  BBox2i source_bbox(BBox2i const& out) const { return m_fft ? m_fft->source_bbox(out) : m_spatial.source_bbox(out); }
   /// True when this view convolves through the FFT.
   bool uses_fft() const { return m_fft.has_value(); }
 

@@ -40,9 +40,6 @@ template <class Ch> using FilterFloat_t = std::conditional_t<std::is_same_v<Ch, 
 /// The pixel type of a filter of pixels P: P with floating channels.
 template <class P> using FilterPixel_t = PixelChannelCast_t<P, FilterFloat_t<PixelChannelType_t<P>>>;
 
-template <class V>
-using filter_prerasterized_t = std::remove_cvref_t<decltype(std::declval<V const&>().prerasterize(BBox2i()))>;
-
 /// A 1-D kernel in correlation form: out(x) = sum_k w[k] in(x + k - origin).
 template <class F> struct Kernel1D {
   std::shared_ptr<std::vector<F> const> weights;
@@ -274,23 +271,21 @@ template <class T> std::vector<T>& filter_scratch(int which) {
 }
 
 /// The child pixels over a source box, as raw channel rows of FP: the child's own memory
-/// when its prerasterized form is an image of FP with unit column stride, else a copy.
+/// when its prerasterized form has raw rows of FP (HasRawRows, ViewTraits.h) or is a strided
+/// view of FP with unit column stride, else a copy.
 template <class ViewT, class FP> class FilterSource {
+  using PT = prerasterize_t<ViewT>;
+  static constexpr bool kRawRows =
+      HasRawRows_v<PT> && std::is_same_v<std::remove_cvref_t<decltype(std::declval<PT const&>()(0, 0, 0))>, FP>;
+
 public:
   using F = PixelChannelType_t<FP>;
   static constexpr std::ptrdiff_t N = PixelNumChannels_v<FP>;
 
   FilterSource(ViewT const& view, BBox2i const& box) : m_pre(view.prerasterize(box)), m_box(box) {
-    using PT = filter_prerasterized_t<ViewT>;
     int32 const x = box.min().x(), y = box.min().y();
-    if constexpr (std::is_same_v<PT, ImageView<FP>> || std::is_same_v<PT, BufferView<FP>>) {
-      m_base = reinterpret_cast<F const*>(&m_pre(x, y, 0));
-      ImageView<FP> const* mem;
-      if constexpr (std::is_same_v<PT, ImageView<FP>>) mem = &m_pre;
-      else mem = &m_pre.buffer();
-      m_rstride = mem->rstride() * N;
-      m_pstride = mem->pstride() * N;
-      return;
+    if constexpr (kRawRows) {
+      return;  // row() addresses m_pre's rows
     } else if constexpr (std::is_same_v<PT, StridedView<FP>> || std::is_same_v<PT, StridedView<FP const>>) {
       if (m_pre.cstride() == 1) {
         m_base = reinterpret_cast<F const*>(&m_pre(x, y, 0));
@@ -303,7 +298,10 @@ public:
   }
 
   /// Channel row y (source coordinates) of plane p, starting at column box.min().x().
-  F const* row(int32 y, int32 p) const { return m_base + p * m_pstride + (y - m_box.min().y()) * m_rstride; }
+  F const* row(int32 y, int32 p) const {
+    if constexpr (kRawRows) return reinterpret_cast<F const*>(&m_pre(m_box.min().x(), y, p));
+    else return m_base + p * m_pstride + (y - m_box.min().y()) * m_rstride;
+  }
 
 private:
   void copy_child() {
@@ -316,7 +314,7 @@ private:
     m_pstride = m_copy.pstride() * N;
   }
 
-  filter_prerasterized_t<ViewT> m_pre;
+  prerasterize_t<ViewT> m_pre;
   BBox2i m_box;
   ImageView<FP> m_copy;
   F const* m_base = nullptr;
@@ -341,6 +339,18 @@ public:
   ViewT const& child() const { return m_child; }
 
 protected:
+  /// The child pixels that output region `out` reads through a kernel reaching `left`,
+  /// `right`, `top` and `bottom` pixels from its origin, edge extension folded in (empty
+  /// when they all read zero, or the child has no pixels).
+  BBox2i kernel_source_bbox(BBox2i const& out, int32 left, int32 right, int32 top, int32 bottom) const {
+    int32 const W = m_child.cols(), H = m_child.rows();
+    if (out.empty() || W == 0 || H == 0) return BBox2i();
+    auto const [sx0, sx1] = filter_source_range<EdgeT>(out.min().x() - left, out.max().x() + right, W);
+    auto const [sy0, sy1] = filter_source_range<EdgeT>(out.min().y() - top, out.max().y() + bottom, H);
+    if (sx0 >= sx1 || sy0 >= sy1) return BBox2i();
+    return BBox2i(sx0, sy0, sx1 - sx0, sy1 - sy0);
+  }
+
   /// The child pixel (x, y) extended by EdgeT, as channels; false when it reads zero.
   bool extended_pixel(int32 x, int32 y, int32 p, pixel_type& out) const {
     int32 const W = m_child.cols(), H = m_child.rows();
@@ -419,8 +429,11 @@ public:
     if (this->start(bbox, out)) compute(out, bbox);
     return prerasterize_type(std::move(out), bbox.min().x(), bbox.min().y(), cols(), rows());
   }
-  template <class DestT> void rasterize(DestT const& dest, BBox2i const& bbox) const {
-    vw::rasterize(prerasterize(bbox), dest, bbox);
+
+  /// The child region output region `out` reads (ViewTraits.h): the kernels' reach around
+  /// it, mapped by the edge extension; empty when it reads only zeros.
+  BBox2i source_bbox(BBox2i const& out) const {
+    return this->kernel_source_bbox(out, m_kx.origin, m_kx.after(), m_ky.origin, m_ky.after());
   }
 
   detail::Kernel1D<F> const& x_kernel() const { return m_kx; }
@@ -428,17 +441,16 @@ public:
 
 private:
   void compute(ImageView<pixel_type> const& out, BBox2i const& bbox) const {
-    int32 const W = this->m_child.cols(), H = this->m_child.rows();
+    int32 const W = this->m_child.cols();
     int32 const x0 = bbox.min().x(), x1 = bbox.max().x(), y0 = bbox.min().y();
     int32 const nx = m_kx.size(), ny = m_ky.size(), ox = m_kx.origin;
-    auto const [sx0, sx1] = detail::filter_source_range<EdgeT>(x0 - ox, x1 + m_kx.after(), W);
-    auto const [sy0, sy1] = detail::filter_source_range<EdgeT>(bbox.min().y() - m_ky.origin,
-                                                               bbox.max().y() + m_ky.after(), H);
-    if (sx0 >= sx1 || sy0 >= sy1) {  // everything reads zero
+    BBox2i const need = source_bbox(bbox);
+    if (need.empty()) {  // everything reads zero
       std::fill(out.begin(), out.end(), pixel_type{});
       return;
     }
-    detail::FilterSource<ViewT, pixel_type> const src(this->m_child, BBox2i(sx0, sy0, sx1 - sx0, sy1 - sy0));
+    int32 const sx0 = need.min().x(), sx1 = need.max().x();
+    detail::FilterSource<ViewT, pixel_type> const src(this->m_child, need);
     std::ptrdiff_t const sw = std::ptrdiff_t(sx1 - sx0) * N;
     std::vector<F>& line = detail::filter_scratch<F>(0);  // the vertical pass's result
     std::vector<F>& zero = detail::filter_scratch<F>(1);
@@ -511,22 +523,25 @@ public:
     if (this->start(bbox, out)) compute(out, bbox);
     return prerasterize_type(std::move(out), bbox.min().x(), bbox.min().y(), cols(), rows());
   }
-  template <class DestT> void rasterize(DestT const& dest, BBox2i const& bbox) const {
-    vw::rasterize(prerasterize(bbox), dest, bbox);
+
+  /// The child region output region `out` reads (ViewTraits.h): the kernel's reach around
+  /// it (its full extent, zero taps included), mapped by the edge extension.
+  BBox2i source_bbox(BBox2i const& out) const {
+    return this->kernel_source_bbox(out, m_k.left, m_k.right, m_k.top, m_k.bottom);
   }
 
 private:
   void compute(ImageView<pixel_type> const& out, BBox2i const& bbox) const {
-    int32 const W = this->m_child.cols(), H = this->m_child.rows();
+    int32 const W = this->m_child.cols();
     int32 const x0 = bbox.min().x(), x1 = bbox.max().x(), y0 = bbox.min().y();
-    auto const [sx0, sx1] = detail::filter_source_range<EdgeT>(x0 - m_k.left, x1 + m_k.right, W);
-    auto const [sy0, sy1] = detail::filter_source_range<EdgeT>(y0 - m_k.top, bbox.max().y() + m_k.bottom, H);
+    BBox2i const need = source_bbox(bbox);
     int32 const n = m_k.size();
-    if (sx0 >= sx1 || sy0 >= sy1 || n == 0) {
+    if (need.empty() || n == 0) {
       std::fill(out.begin(), out.end(), pixel_type{});
       return;
     }
-    detail::FilterSource<ViewT, pixel_type> const src(this->m_child, BBox2i(sx0, sy0, sx1 - sx0, sy1 - sy0));
+    int32 const sx0 = need.min().x(), sx1 = need.max().x();
+    detail::FilterSource<ViewT, pixel_type> const src(this->m_child, need);
     std::vector<F>& zero = detail::filter_scratch<F>(1);
     zero.assign(std::size_t(sx1 - sx0) * N, F(0));
     int32 const kh = m_k.top + m_k.bottom + 1;

@@ -17,6 +17,7 @@
 #include <vw/Image/ImageBuffer.h>
 #include <vw/Image/ImageViewBase.h>
 #include <vw/Image/Rasterize.h>
+#include <vw/Image/ViewTraits.h>
 
 #include <cstddef>
 #include <memory>
@@ -171,9 +172,6 @@ public:
   MemoryReads reads_memory(MemoryLayout const& dest) const { return memory_reads(memory_layout(), dest); }
 
   prerasterize_type const& prerasterize(BBox2i const&) const { return *this; }
-  template <class DestT> void rasterize(DestT const& dest, BBox2i const& bbox) const {
-    vw::rasterize(*this, dest, bbox);
-  }
 
   /// This image as a strided window (the form crop, transpose and friends return).
   operator StridedView<PixelT>() const;
@@ -234,9 +232,6 @@ public:
   MemoryReads reads_memory(MemoryLayout const& dest) const { return memory_reads(memory_layout(), dest); }
 
   prerasterize_type const& prerasterize(BBox2i const&) const { return *this; }
-  template <class DestT> void rasterize(DestT const& dest, BBox2i const& bbox) const {
-    vw::rasterize(*this, dest, bbox);
-  }
 
 private:
   std::shared_ptr<void> m_owner;
@@ -249,10 +244,7 @@ template <class PixelT> ImageView<PixelT>::operator StridedView<PixelT>() const 
   return StridedView<PixelT>(m_buffer, m_data, m_cols, m_rows, m_planes, 1, rstride(), pstride());
 }
 
-/// Memory views, which the rasterizer writes through raw rows.
-template <class V> struct IsMemoryView : std::false_type {};
-template <class P> struct IsMemoryView<ImageView<P>> : std::true_type {};
-template <class P> struct IsMemoryView<StridedView<P>> : std::true_type {};
+// Their traits (HasRawRows, HasStrides) are declared in ViewTraits.h.
 
 } // namespace vw
 

@@ -19,6 +19,7 @@
 
 #include <vw/FundamentalTypes.h>
 #include <vw/Image/Aliasing.h>
+#include <vw/Image/ViewTraits.h>
 #include <vw/Math/BBox.h>
 
 #include <compare>

@@ -28,6 +28,7 @@
 #include <vw/Image/ImageView.h>
 #include <vw/Image/ImageViewBase.h>
 #include <vw/Image/Rasterize.h>
+#include <vw/Image/ViewTraits.h>
 
 #include <algorithm>
 #include <cmath>
@@ -42,9 +43,6 @@ template <class PixelT> class ImageViewRef;
 
 namespace detail {
 template <class T> struct IsImageViewRef : std::false_type {};
-/// Views read at real positions: they say so with `static constexpr bool real_coordinates`.
-template <class V>
-concept HasRealCoordinates = requires { requires V::real_coordinates; };
 template <class P> struct IsImageViewRef<ImageViewRef<P>> : std::true_type {};
 } // namespace detail
 
@@ -151,9 +149,8 @@ public:
   void rasterize(StridedView<PixelT> const& dest, BBox2i const& bbox) const {
     m_impl->rasterize(dest, bbox);
   }
-  template <class DestT> void rasterize(DestT const& dest, BBox2i const& bbox) const {
-    vw::rasterize(prerasterize(bbox), dest, bbox);
-  }
+  /// Any other destination: the default, through prerasterize (ImageViewBase).
+  using ImageViewBase<ImageViewRef<PixelT>>::rasterize;
 
   /// The wrapped view, when it has type V (else nullptr).
   template <class V> V const* target() const {
@@ -173,7 +170,7 @@ private:
       return detail::convert_pixel_for_assignment<PixelT>(view(x, y, p));
     }
     PixelT pixel_at(double x, double y, int32 p) const override {
-      if constexpr (detail::HasRealCoordinates<V>) {
+      if constexpr (HasRealCoordinates<V>) {
         return detail::convert_pixel_for_assignment<PixelT>(view(x, y, p));
       } else {
         if (!(x == std::floor(x) && y == std::floor(y) && std::abs(x) < 2147483648.0 && std::abs(y) < 2147483648.0))

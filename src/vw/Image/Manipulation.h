@@ -4,7 +4,7 @@
 //   rotate_180 rotate_90_cw rotate_90_ccw flip_vertical flip_horizontal transpose
 //   crop(im, x, y, cols, rows) crop(im, bbox) subsample(im, f) subsample(im, xf, yf)
 //   select_col select_row select_plane select_channel channels_to_planes
-// Over memory (ImageView, StridedView) each returns a StridedView sharing the pixels' owner:
+// Over memory with strides (ImageView, StridedView) each returns a StridedView sharing the pixels' owner:
 // only strides and an origin change, no pixel is touched (select_channel and
 // channels_to_planes give a StridedView of the channel type, as PixelRGB<float> is three
 // contiguous floats). Over any other view they return the lazy views of
@@ -48,12 +48,13 @@
 
 namespace vw {
 
-/// A view over memory: ImageView or StridedView.
+/// A view over memory with strides (HasStrides, ViewTraits.h): ImageView or StridedView. The
+/// functions below turn it into a StridedView of the same pixels.
 template <class V>
-concept MemoryView = ImageViewConcept<V> && IsMemoryView<std::remove_cvref_t<V>>::value;
-/// Any other view.
+concept MemoryView = ImageViewConcept<V> && HasStrides_v<V>;
+/// Any other view (a BufferView, which has rows but no strides, included): they return lazy views.
 template <class V>
-concept LazyViewArg = ImageViewConcept<V> && !IsMemoryView<std::remove_cvref_t<V>>::value;
+concept LazyViewArg = ImageViewConcept<V> && !HasStrides_v<V>;
 
 namespace detail {
 

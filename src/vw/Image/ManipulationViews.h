@@ -37,10 +37,6 @@ namespace vw {
 
 namespace detail {
 
-/// The type a view's prerasterize() returns.
-template <class V>
-using prerasterized_t = std::remove_cvref_t<decltype(std::declval<V const&>().prerasterize(BBox2i()))>;
-
 /// What V::operator()(x, y, p) returns, exactly.
 template <class V> using view_result_t = decltype(std::declval<V const&>()(0, 0, 0));
 
@@ -92,7 +88,7 @@ class DihedralView : public ImageViewBase<DihedralView<ViewT, Swap, FlipX, FlipY
 public:
   using result_type = detail::view_result_t<ViewT>;
   using pixel_type = typename ViewT::pixel_type;
-  using prerasterize_type = DihedralView<detail::prerasterized_t<ViewT>, Swap, FlipX, FlipY>;
+  using prerasterize_type = DihedralView<prerasterize_t<ViewT>, Swap, FlipX, FlipY>;
   static constexpr bool kWritable = detail::IsWritableResult_v<ViewT>;
 
   explicit DihedralView(ViewT child)
@@ -149,9 +145,6 @@ public:
   prerasterize_type prerasterize(BBox2i const& bbox) const {
     return prerasterize_type(m_child.prerasterize(source_bbox(bbox)), m_src_cols, m_src_rows);
   }
-  template <class DestT> void rasterize(DestT const& dest, BBox2i const& bbox) const {
-    vw::rasterize(prerasterize(bbox), dest, bbox);
-  }
 
   /// Reads its child at other positions than the pixel it computes (Aliasing.h).
   MemoryReads reads_memory(MemoryLayout const& dest) const { return reads_elsewhere(view_reads_memory(m_child, dest)); }
@@ -178,7 +171,7 @@ template <class ViewT> class CropView : public ImageViewBase<CropView<ViewT>> {
 public:
   using result_type = detail::view_result_t<ViewT>;
   using pixel_type = typename ViewT::pixel_type;
-  using prerasterize_type = CropView<detail::prerasterized_t<ViewT>>;
+  using prerasterize_type = CropView<prerasterize_t<ViewT>>;
   static constexpr bool kWritable = detail::IsWritableResult_v<ViewT>;
 
   CropView(ViewT child, int32 x0, int32 y0, int32 cols, int32 rows)
@@ -217,9 +210,6 @@ public:
   prerasterize_type prerasterize(BBox2i const& bbox) const {
     return prerasterize_type(m_child.prerasterize(source_bbox(bbox)), m_x0, m_y0, m_cols, m_rows);
   }
-  template <class DestT> void rasterize(DestT const& dest, BBox2i const& bbox) const {
-    vw::rasterize(prerasterize(bbox), dest, bbox);
-  }
 
   /// Reads its child at other positions than the pixel it computes (Aliasing.h).
   MemoryReads reads_memory(MemoryLayout const& dest) const { return reads_elsewhere(view_reads_memory(m_child, dest)); }
@@ -238,7 +228,7 @@ template <class ViewT> class SubsampleView : public ImageViewBase<SubsampleView<
 public:
   using result_type = detail::view_result_t<ViewT>;
   using pixel_type = typename ViewT::pixel_type;
-  using prerasterize_type = SubsampleView<detail::prerasterized_t<ViewT>>;
+  using prerasterize_type = SubsampleView<prerasterize_t<ViewT>>;
   static constexpr bool kWritable = detail::IsWritableResult_v<ViewT>;
 
   SubsampleView(ViewT child, int32 xfac, int32 yfac)
@@ -281,9 +271,6 @@ public:
     return prerasterize_type(m_child.prerasterize(source_bbox(bbox)), m_xfac, m_yfac, m_cols,
                              m_rows);
   }
-  template <class DestT> void rasterize(DestT const& dest, BBox2i const& bbox) const {
-    vw::rasterize(prerasterize(bbox), dest, bbox);
-  }
 
   /// Reads its child at other positions than the pixel it computes (Aliasing.h).
   MemoryReads reads_memory(MemoryLayout const& dest) const { return reads_elsewhere(view_reads_memory(m_child, dest)); }
@@ -301,7 +288,7 @@ template <class ViewT> class SelectPlaneView : public ImageViewBase<SelectPlaneV
 public:
   using result_type = detail::view_result_t<ViewT>;
   using pixel_type = typename ViewT::pixel_type;
-  using prerasterize_type = SelectPlaneView<detail::prerasterized_t<ViewT>>;
+  using prerasterize_type = SelectPlaneView<prerasterize_t<ViewT>>;
   static constexpr bool kWritable = detail::IsWritableResult_v<ViewT>;
 
   SelectPlaneView(ViewT child, int32 plane) : m_child(std::move(child)), m_plane(plane) {}
@@ -316,9 +303,6 @@ public:
   BBox2i source_bbox(BBox2i const& out) const { return out; }
   prerasterize_type prerasterize(BBox2i const& bbox) const {
     return prerasterize_type(m_child.prerasterize(source_bbox(bbox)), m_plane);
-  }
-  template <class DestT> void rasterize(DestT const& dest, BBox2i const& bbox) const {
-    vw::rasterize(prerasterize(bbox), dest, bbox);
   }
 
   /// Reads its child at other positions than the pixel it computes (Aliasing.h).
@@ -344,7 +328,7 @@ template <class ViewT> class SelectChannelView : public ImageViewBase<SelectChan
 public:
   using pixel_type = typename detail::ChannelAccess<ViewT>::channel_type;
   using result_type = typename detail::ChannelAccess<ViewT>::result_type;
-  using prerasterize_type = SelectChannelView<detail::prerasterized_t<ViewT>>;
+  using prerasterize_type = SelectChannelView<prerasterize_t<ViewT>>;
   static constexpr bool kWritable = detail::IsWritableResult_v<ViewT>;
 
   SelectChannelView(ViewT child, int32 channel) : m_child(std::move(child)), m_channel(channel) {}
@@ -373,9 +357,6 @@ public:
   prerasterize_type prerasterize(BBox2i const& bbox) const {
     return prerasterize_type(m_child.prerasterize(source_bbox(bbox)), m_channel);
   }
-  template <class DestT> void rasterize(DestT const& dest, BBox2i const& bbox) const {
-    vw::rasterize(prerasterize(bbox), dest, bbox);
-  }
 
   /// Reads its child at other positions than the pixel it computes (Aliasing.h).
   MemoryReads reads_memory(MemoryLayout const& dest) const { return reads_elsewhere(view_reads_memory(m_child, dest)); }
@@ -393,7 +374,7 @@ template <class ViewT> class ChannelsToPlanesView : public ImageViewBase<Channel
 public:
   using pixel_type = typename detail::ChannelAccess<ViewT>::channel_type;
   using result_type = typename detail::ChannelAccess<ViewT>::result_type;
-  using prerasterize_type = ChannelsToPlanesView<detail::prerasterized_t<ViewT>>;
+  using prerasterize_type = ChannelsToPlanesView<prerasterize_t<ViewT>>;
   static constexpr bool kWritable = detail::IsWritableResult_v<ViewT>;
 
   explicit ChannelsToPlanesView(ViewT child) : m_child(std::move(child)) {}
@@ -413,9 +394,6 @@ public:
   BBox2i source_bbox(BBox2i const& out) const { return out; }
   prerasterize_type prerasterize(BBox2i const& bbox) const {
     return prerasterize_type(m_child.prerasterize(source_bbox(bbox)));
-  }
-  template <class DestT> void rasterize(DestT const& dest, BBox2i const& bbox) const {
-    vw::rasterize(prerasterize(bbox), dest, bbox);
   }
 
   /// Reads its child at other positions than the pixel it computes (Aliasing.h).
@@ -438,7 +416,7 @@ class PlanesToChannelsView : public ImageViewBase<PlanesToChannelsView<ViewT, Pi
 public:
   using pixel_type = PixelT;
   using result_type = PixelT;
-  using prerasterize_type = PlanesToChannelsView<detail::prerasterized_t<ViewT>, PixelT>;
+  using prerasterize_type = PlanesToChannelsView<prerasterize_t<ViewT>, PixelT>;
 
   explicit PlanesToChannelsView(ViewT child) : m_child(std::move(child)) {
     if (m_child.planes() != int32(N))
@@ -478,9 +456,6 @@ public:
   BBox2i source_bbox(BBox2i const& out) const { return out; }
   prerasterize_type prerasterize(BBox2i const& bbox) const {
     return prerasterize_type(m_child.prerasterize(source_bbox(bbox)));
-  }
-  template <class DestT> void rasterize(DestT const& dest, BBox2i const& bbox) const {
-    vw::rasterize(prerasterize(bbox), dest, bbox);
   }
 
   /// Reads its child at other positions than the pixel it computes (Aliasing.h).

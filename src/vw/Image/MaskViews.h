@@ -387,12 +387,11 @@ private:
 /// cache, it does not see later changes to the child's pixels: make a new edge_mask then.
 template <class ViewT> class EdgeMaskView : public ImageViewBase<EdgeMaskView<ViewT>> {
   using U = detail::view_unmasked_t<ViewT>;
-  using child_pre_t = std::remove_cvref_t<decltype(std::declval<ViewT const&>().prerasterize(BBox2i()))>;
 
 public:
   using pixel_type = PixelMask<U>;
   using result_type = pixel_type;
-  using prerasterize_type = EdgeMaskTileView<child_pre_t, U>;
+  using prerasterize_type = EdgeMaskTileView<prerasterize_t<ViewT>, U>;
 
   EdgeMaskView(ViewT view, U value)
       : m_view(std::move(view)), m_value(value), m_state(std::make_shared<detail::EdgeMaskState>()) {}
@@ -409,8 +408,14 @@ public:
     extents();
     return prerasterize_type(m_view.prerasterize(bbox), m_state, planes());
   }
-  template <class DestT> void rasterize(DestT const& dest, BBox2i const& bbox) const {
-    vw::rasterize(prerasterize(bbox), dest, bbox);
+
+  /// The child region output region `out` reads (ViewTraits.h): all of the child. Pixel
+  /// (x, y) depends on the scans of row y and of column x, which reach the image's four
+  /// borders. (Once the scans' ends are known, on first use, a tile reads only the child's
+  /// pixels under it.)
+  BBox2i source_bbox(BBox2i const& out) const {
+    if (out.empty()) return BBox2i();
+    return BBox2i(0, 0, m_view.cols(), m_view.rows());
   }
 
   /// Reads its child at other positions than the pixel it computes (Aliasing.h).

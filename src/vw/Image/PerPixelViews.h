@@ -24,8 +24,7 @@ class UnaryPerPixelView : public ImageViewBase<UnaryPerPixelView<ViewT, FuncT>> 
 public:
   using result_type = std::remove_cvref_t<std::invoke_result_t<FuncT const&, child_result>>;
   using pixel_type = result_type;
-  using prerasterize_type =
-      UnaryPerPixelView<std::remove_cvref_t<decltype(std::declval<ViewT const&>().prerasterize(BBox2i()))>, FuncT>;
+  using prerasterize_type = UnaryPerPixelView<prerasterize_t<ViewT>, FuncT>;
 
   UnaryPerPixelView(ViewT view, FuncT func = FuncT())
       : m_view(std::move(view)), m_func(std::move(func)) {}
@@ -49,9 +48,6 @@ public:
   prerasterize_type prerasterize(BBox2i const& bbox) const {
     return prerasterize_type(m_view.prerasterize(bbox), m_func);
   }
-  template <class DestT> void rasterize(DestT const& dest, BBox2i const& bbox) const {
-    vw::rasterize(prerasterize(bbox), dest, bbox);
-  }
 
   /// Pixel (x, y, p) reads only the child's pixel (x, y, p): the child's answer (Aliasing.h).
   MemoryReads reads_memory(MemoryLayout const& dest) const { return view_reads_memory(m_view, dest); }
@@ -69,13 +65,11 @@ template <class View1T, class View2T, class FuncT>
 class BinaryPerPixelView : public ImageViewBase<BinaryPerPixelView<View1T, View2T, FuncT>> {
   using result1 = decltype(std::declval<View1T const&>()(0, 0, 0));
   using result2 = decltype(std::declval<View2T const&>()(0, 0, 0));
-  template <class V>
-  using pre_t = std::remove_cvref_t<decltype(std::declval<V const&>().prerasterize(BBox2i()))>;
 
 public:
   using result_type = std::remove_cvref_t<std::invoke_result_t<FuncT const&, result1, result2>>;
   using pixel_type = result_type;
-  using prerasterize_type = BinaryPerPixelView<pre_t<View1T>, pre_t<View2T>, FuncT>;
+  using prerasterize_type = BinaryPerPixelView<prerasterize_t<View1T>, prerasterize_t<View2T>, FuncT>;
 
   BinaryPerPixelView(View1T a, View2T b, FuncT func = FuncT())
       : m_a(std::move(a)), m_b(std::move(b)), m_func(std::move(func)) {
@@ -105,9 +99,6 @@ public:
 
   prerasterize_type prerasterize(BBox2i const& bbox) const {
     return prerasterize_type(m_a.prerasterize(bbox), m_b.prerasterize(bbox), m_func);
-  }
-  template <class DestT> void rasterize(DestT const& dest, BBox2i const& bbox) const {
-    vw::rasterize(prerasterize(bbox), dest, bbox);
   }
 
   MemoryReads reads_memory(MemoryLayout const& dest) const {

@@ -23,6 +23,7 @@
 #include <vw/Core/Thread.h>
 #include <vw/Core/ThreadPool.h>
 #include <vw/Image/ImageViewBase.h>
+#include <vw/Image/ViewTraits.h>
 
 #include <algorithm>
 #include <cstddef>
@@ -53,7 +54,7 @@ void rasterize_rows(SrcT const& src, DestT const& dest, BBox2i const& bbox, int3
   // Memory rows of the same trivially copyable pixel type are copied whole: an element loop
   // over 3-byte pixels (RGB8) does not vectorize and stalls on every store.
   constexpr bool copy_whole_rows =
-      requires { InRow::unit_stride; OutRow::unit_stride; } &&
+      IsUnitStrideRow_v<InRow> && IsUnitStrideRow_v<OutRow> &&
       std::is_lvalue_reference_v<decltype(std::declval<InRow>()[0])> &&
       std::is_same_v<std::remove_cvref_t<decltype(std::declval<InRow>()[0])>, DestPixel> &&
       std::is_trivially_copyable_v<DestPixel>;

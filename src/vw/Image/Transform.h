@@ -82,14 +82,20 @@ public:
   /// Reads its child at other positions than the pixel it computes (Aliasing.h).
   MemoryReads reads_memory(MemoryLayout const& dest) const { return reads_elsewhere(view_reads_memory(m_child, dest)); }
 
+  /// The child region output region `out` reads (ViewTraits.h): out widened by the tent
+  /// kernels' radii, mapped by the edge extension.
+  BBox2i source_bbox(BBox2i const& out) const {
+    if (out.empty()) return BBox2i();
+    return EdgeExtensionView<ViewT, EdgeT>(m_child).source_bbox(widened(out));
+  }
+
   prerasterize_type prerasterize(BBox2i const& bbox) const {
     using P = pixel_type;
     using F = InterpolationFloat_t<PixelChannelType_t<P>>;
     using FP = PixelChannelCast_t<P, F>;
     int32 const rx = int32(m_kx.size() / 2), ry = int32(m_ky.size() / 2);
     int32 const w = bbox.width(), h = bbox.height();
-    BBox2i const wide(bbox.min().x() - rx, bbox.min().y() - ry, w + 2 * rx, h + 2 * ry);
-    BufferView<P> src = EdgeExtensionView<ViewT, EdgeT>(m_child).prerasterize(wide);
+    BufferView<P> src = EdgeExtensionView<ViewT, EdgeT>(m_child).prerasterize(widened(bbox));
     if (rx == 0 && ry == 0) return src;
     ImageView<FP> tmp(w, h + 2 * ry, planes());
     ImageView<P> out = scratch_image<P>(w, h, planes());
@@ -114,11 +120,13 @@ public:
     }
     return prerasterize_type(std::move(out), bbox.min().x(), bbox.min().y(), cols(), rows());
   }
-  template <class DestT> void rasterize(DestT const& dest, BBox2i const& bbox) const {
-    vw::rasterize(prerasterize(bbox), dest, bbox);
-  }
 
 private:
+  BBox2i widened(BBox2i const& bbox) const {
+    int32 const rx = int32(m_kx.size() / 2), ry = int32(m_ky.size() / 2);
+    return BBox2i(bbox.min().x() - rx, bbox.min().y() - ry, bbox.width() + 2 * rx, bbox.height() + 2 * ry);
+  }
+
   ViewT m_child;
   std::vector<float> m_kx, m_ky;
 };

@@ -40,7 +40,8 @@ concept TransformFunctor = requires(T const& f, int32 i, double* d, BBox2i const
 
 namespace detail {
 
-/// Pixels of a region (x0, y0, w, h) of an image, in memory with strides.
+/// Pixels of a region (x0, y0, w, h) of an image, in memory with strides (source_window
+/// makes one from a view that HasStrides).
 template <class P> struct SourceWindow {
   P const* ptr = nullptr;  // pixel (x0, y0) of plane 0
   std::ptrdiff_t cs = 1, rs = 0, ps = 0;
@@ -49,7 +50,7 @@ template <class P> struct SourceWindow {
   P const& at(int32 x, int32 y, int32 p) const { return ptr[(x - x0) * cs + (y - y0) * rs + p * ps]; }
 };
 
-template <class M> SourceWindow<typename M::pixel_type> memory_window(M const& m, int32 x0, int32 y0) {
+template <class M> SourceWindow<typename M::pixel_type> source_window(M const& m, int32 x0, int32 y0) {
   return {m.data(), m.cstride(), m.rstride(), m.pstride(), x0, y0, m.cols(), m.rows()};
 }
 
@@ -87,9 +88,6 @@ public:
     ImageView<pixel_type> buffer = detail::scratch_image<pixel_type>(bbox.width(), bbox.height(), planes());
     render(bbox, buffer, bbox.min().x(), bbox.min().y());
     return prerasterize_type(std::move(buffer), bbox.min().x(), bbox.min().y(), m_cols, m_rows);
-  }
-  template <class DestT> void rasterize(DestT const& dest, BBox2i const& bbox) const {
-    vw::rasterize(prerasterize(bbox), dest, bbox);
   }
 
   /// The input pixels (child coordinates, after edge extension) the pixels of `out` read;
@@ -261,8 +259,8 @@ private:
           std::fill_n(&dest(bbox.min().x() - ox, y - oy, p), bbox.width(), P{});
       return;
     }
-    if constexpr (IsMemoryView<ViewT>::value) {
-      run(bbox, dest, ox, oy, detail::memory_window(m_child, 0, 0));
+    if constexpr (HasStrides_v<ViewT>) {
+      run(bbox, dest, ox, oy, detail::source_window(m_child, 0, 0));
     } else {
       BBox2i const need = source_bbox(bbox);
       auto area_of = [](BBox2i const& b) { return b.empty() ? 0.0 : double(b.width()) * double(b.height()); };
@@ -288,7 +286,7 @@ private:
         return;
       }
       BufferView<P> const src = make_buffer_view(m_child, need);
-      run(bbox, dest, ox, oy, detail::memory_window(src.buffer(), need.min().x(), need.min().y()));
+      run(bbox, dest, ox, oy, detail::source_window(src.buffer(), need.min().x(), need.min().y()));
     }
   }
 

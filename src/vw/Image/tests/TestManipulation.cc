@@ -81,9 +81,6 @@ public:
     m_probe->asked.push_back(bbox);
     return *this;
   }
-  template <class DestT> void rasterize(DestT const& dest, BBox2i const& bbox) const {
-    vw::rasterize(prerasterize(bbox), dest, bbox);
-  }
 
 private:
   int32 m_cols, m_rows;
@@ -103,9 +100,6 @@ public:
   int32 planes() const { return m_im.planes(); }
   P& operator()(int32 x, int32 y, int32 p = 0) const { return m_im(x, y, p); }
   WritableProcedural const& prerasterize(BBox2i const&) const { return *this; }
-  template <class DestT> void rasterize(DestT const& dest, BBox2i const& bbox) const {
-    vw::rasterize(*this, dest, bbox);
-  }
 
 private:
   ImageView<P> m_im;
@@ -122,7 +116,7 @@ TEST(Manipulation, RotationsFlipsTransposeKnownAnswers) {
     EXPECT_EQ(m.rows(), rows);
     EXPECT_EQ(pixels(m), want);
     auto l = make(lazy(im));
-    static_assert(!IsMemoryView<decltype(l)>::value);
+    static_assert(!HasStrides_v<decltype(l)>);
     EXPECT_EQ(l.cols(), cols);
     EXPECT_EQ(l.rows(), rows);
     EXPECT_EQ(pixels(l), want);
