@@ -124,7 +124,28 @@ inline void check_derivative_orders(char const* what, int32 xderiv, int32 yderiv
   if (xderiv < 0 || yderiv < 0)
     vw_throw(ArgumentErr() << what << ": negative derivative order (" << xderiv << ", " << yderiv << ")");
 }
+
+/// The default kernel size of derivative_filter and sobel_filter, after checking the orders.
+inline int32 default_derivative_size(char const* what, int32 xderiv, int32 yderiv) {
+  check_derivative_orders(what, xderiv, yderiv);
+  return derivative_kernel_size(xderiv, yderiv);
+}
+
+/// The one body of derivative_filter and sobel_filter, which differ only in their kernel
+/// function (kernel(order, size), which checks the sizes): the orders are checked first.
+template <class V, class EdgeT>
+SeparableFilterView<V, EdgeT> derivative_family_filter(char const* what, std::vector<double> (*kernel)(int32, int32),
+                                                       V const& im, int32 xderiv, int32 yderiv, int32 xsize,
+                                                       int32 ysize) {
+  check_derivative_orders(what, xderiv, yderiv);
+  return separable_from_kernels<V, EdgeT>(im, kernel(xderiv, xsize), kernel(yderiv, ysize));
+}
 } // namespace detail
+
+// derivative_filter and sobel_filter have the same two forms, (im, xderiv, yderiv[, edge])
+// and (im, xderiv, yderiv, xsize, ysize[, edge]), and the same checks (a negative order is
+// an ArgumentErr naming the function, in both forms); the default size, for both axes, is
+// derivative_kernel_size(xderiv, yderiv).
 
 /// The partial derivative d^(xderiv + yderiv) / dx^xderiv dy^yderiv, true to scale: the
 /// separable kernels of derivative_kernel, exact on polynomials of degree below the kernel
@@ -132,12 +153,12 @@ inline void check_derivative_orders(char const* what, int32 xderiv, int32 yderiv
 template <ImageViewConcept V, EdgeExtensionMode EdgeT = ConstantEdgeExtension>
 SeparableFilterView<V, EdgeT> derivative_filter(V const& im, int32 xderiv, int32 yderiv, int32 xsize,
                                                 int32 ysize, EdgeT = EdgeT()) {
-  return detail::separable_from_kernels<V, EdgeT>(im, derivative_kernel(xderiv, xsize), derivative_kernel(yderiv, ysize));
+  return detail::derivative_family_filter<V, EdgeT>("derivative_filter", &derivative_kernel, im, xderiv, yderiv,
+                                                    xsize, ysize);
 }
 template <ImageViewConcept V, EdgeExtensionMode EdgeT = ConstantEdgeExtension>
 SeparableFilterView<V, EdgeT> derivative_filter(V const& im, int32 xderiv, int32 yderiv, EdgeT edge = EdgeT()) {
-  detail::check_derivative_orders("derivative filter", xderiv, yderiv);
-  int32 const size = derivative_kernel_size(xderiv, yderiv);
+  int32 const size = detail::default_derivative_size("derivative_filter", xderiv, yderiv);
   return derivative_filter(im, xderiv, yderiv, size, size, edge);
 }
 
@@ -146,12 +167,11 @@ SeparableFilterView<V, EdgeT> derivative_filter(V const& im, int32 xderiv, int32
 template <ImageViewConcept V, EdgeExtensionMode EdgeT = ConstantEdgeExtension>
 SeparableFilterView<V, EdgeT> sobel_filter(V const& im, int32 xderiv, int32 yderiv, int32 xsize, int32 ysize,
                                            EdgeT = EdgeT()) {
-  return detail::separable_from_kernels<V, EdgeT>(im, sobel_kernel(xderiv, xsize), sobel_kernel(yderiv, ysize));
+  return detail::derivative_family_filter<V, EdgeT>("sobel_filter", &sobel_kernel, im, xderiv, yderiv, xsize, ysize);
 }
 template <ImageViewConcept V, EdgeExtensionMode EdgeT = ConstantEdgeExtension>
 SeparableFilterView<V, EdgeT> sobel_filter(V const& im, int32 xderiv, int32 yderiv, EdgeT edge = EdgeT()) {
-  detail::check_derivative_orders("sobel filter", xderiv, yderiv);
-  int32 const size = derivative_kernel_size(xderiv, yderiv);
+  int32 const size = detail::default_derivative_size("sobel_filter", xderiv, yderiv);
   return sobel_filter(im, xderiv, yderiv, size, size, edge);
 }
 

@@ -18,6 +18,8 @@
 
 #include <gtest/gtest.h>
 
+#include "ViewTestSupport.h"
+
 #include <cstddef>
 #include <random>
 
@@ -25,13 +27,8 @@ using namespace vw;
 
 namespace {
 
-ImageView<float> noise(int32 cols, int32 rows, unsigned seed = 7) {
-  std::mt19937 rng(seed);
-  std::uniform_real_distribution<float> u(0.f, 1.f);
-  ImageView<float> im(cols, rows);
-  for (float& v : im) v = u(rng);
-  return im;
-}
+/// The random images of these tests (seed 7 unless given).
+ImageView<float> noise(int32 cols, int32 rows, unsigned seed = 7) { return test::random_image(cols, rows, seed); }
 
 /// The number of pixels of a and b (same size) that differ.
 template <class P> std::size_t differing(ImageView<P> const& a, ImageView<P> const& b) {

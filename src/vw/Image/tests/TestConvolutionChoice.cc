@@ -8,19 +8,15 @@
 
 #include <gtest/gtest.h>
 
+#include "ViewTestSupport.h"
+
 #include <cmath>
 #include <random>
 
 namespace {
 using namespace vw;
 
-ImageView<float> noise(int32 cols, int32 rows, unsigned seed) {
-  ImageView<float> im(cols, rows);
-  std::mt19937 rng(seed);
-  std::uniform_real_distribution<float> d(0.0f, 1.0f);
-  for (float& v : im) v = d(rng);
-  return im;
-}
+ImageView<float> noise(int32 cols, int32 rows, unsigned seed) { return test::random_image(cols, rows, seed); }
 
 TEST(ConvolutionChoice, SmallKernelsStaySpatialLargeOnesUseTheFFT) {
   ImageView<float> const im = noise(300, 200, 1);

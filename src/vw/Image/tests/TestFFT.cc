@@ -14,6 +14,8 @@
 
 #include <gtest/gtest.h>
 
+#include "ViewTestSupport.h"
+
 #include <cmath>
 #include <complex>
 #include <numbers>
@@ -26,13 +28,7 @@ using namespace vw;
 using cf = std::complex<float>;
 using cd = std::complex<double>;
 
-ImageView<float> random_image(int32 cols, int32 rows, unsigned seed, int32 planes = 1) {
-  std::mt19937 gen(seed);
-  std::uniform_real_distribution<float> dist(0.f, 1.f);
-  ImageView<float> im(cols, rows, planes);
-  for (float& v : im) v = dist(gen);
-  return im;
-}
+using test::random_image;
 
 /// A random kernel of total absolute weight 1 (as smoothing and derivative kernels are).
 ImageView<float> random_kernel(int32 cols, int32 rows, unsigned seed) {
@@ -447,5 +443,29 @@ TEST(FFTConcurrency, OneConvolutionViewRasterizedByThreeThreads) {
   rasterize_parallel(view, tiled, RasterizeOptions{3, 4});
   EXPECT_LT(max_abs_difference(tiled, naive_convolution<ReflectEdgeExtension>(im, k, 6, 5)), 1e-4);
 }
+
+// ---- What FFT convolution reads (source_bbox) ------------------------------------------------
+
+TEST(FFTConvolution, SourceBBoxKnownAnswers) {
+  ImageView<float> const im = random_image(30, 20, 3);
+  ImageView<float> const k = random_image(5, 4, 4);
+  // Origin (1, 2): out(x, y) reads in(x + 1 - u, y + 2 - v), u < 5, v < 4: x - 3 .. x + 1.
+  auto const f = fft_convolution_filter(im, k, 1, 2);
+  EXPECT_EQ(f.source_bbox(BBox2i(10, 10, 4, 3)), BBox2i(7, 9, 8, 6));
+  EXPECT_EQ(f.source_bbox(BBox2i(0, 0, 2, 2)), BBox2i(0, 0, 3, 4));  // clamped at the corner
+  EXPECT_TRUE(fft_convolution_filter(im, k, 1, 2, ZeroEdgeExtension()).source_bbox(BBox2i(40, 0, 2, 2)).empty());
+  EXPECT_TRUE(f.source_bbox(BBox2i()).empty());
+}
+
+template <class EdgeT> void expect_fft_reads_its_source_bbox() {
+  ImageView<float> const im = random_image(26, 19, 5);
+  ImageView<float> const k = random_image(6, 5, 6);
+  for (BBox2i const& out : test::source_bbox_regions(im.cols(), im.rows()))
+    test::expect_source_bbox_right(im, [&](auto const& c) { return fft_convolution_filter(c, k, 4, 1, EdgeT()); }, out);
+}
+TEST(FFTConvolution, SourceBBoxIsWhatItReadsConstant) { expect_fft_reads_its_source_bbox<ConstantEdgeExtension>(); }
+TEST(FFTConvolution, SourceBBoxIsWhatItReadsZero) { expect_fft_reads_its_source_bbox<ZeroEdgeExtension>(); }
+TEST(FFTConvolution, SourceBBoxIsWhatItReadsReflect) { expect_fft_reads_its_source_bbox<ReflectEdgeExtension>(); }
+TEST(FFTConvolution, SourceBBoxIsWhatItReadsPeriodic) { expect_fft_reads_its_source_bbox<PeriodicEdgeExtension>(); }
 
 } // namespace

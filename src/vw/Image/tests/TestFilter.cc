@@ -11,6 +11,8 @@
 
 #include <gtest/gtest.h>
 
+#include "ViewTestSupport.h"
+
 #include <array>
 #include <deque>
 #include <list>
@@ -24,13 +26,7 @@
 namespace {
 using namespace vw;
 
-ImageView<float> random_image(int32 cols, int32 rows, unsigned seed = 1) {
-  std::mt19937 rng(seed);
-  std::uniform_real_distribution<float> u(0.0f, 1.0f);
-  ImageView<float> im(cols, rows);
-  for (float& v : im) v = u(rng);
-  return im;
-}
+using test::random_image;
 
 template <class A, class B> double max_abs_diff(A const& a, B const& b) {
   ImageView<float> x = a, y = b;
@@ -466,5 +462,82 @@ TEST(Filter, ArgumentErrors) {
   auto z = gaussian_filter(empty, 2.0, ZeroEdgeExtension()).prerasterize(BBox2i(0, 0, 2, 2));
   EXPECT_EQ(z(1, 1), 0.0f);
 }
+
+TEST(Filter, DerivativeAndSobelOverloadsHaveOneShape) {
+  ImageView<float> const im = random_image(14, 11, 21);
+  // The same two forms, the default size (derivative_kernel_size) for both axes.
+  EXPECT_EQ(max_abs_diff(derivative_filter(im, 1, 0), derivative_filter(im, 1, 0, 3, 3)), 0.0);
+  EXPECT_EQ(max_abs_diff(derivative_filter(im, 3, 1, ReflectEdgeExtension()),
+                         derivative_filter(im, 3, 1, 5, 5, ReflectEdgeExtension())), 0.0);
+  EXPECT_EQ(max_abs_diff(sobel_filter(im, 0, 1), sobel_filter(im, 0, 1, 3, 3)), 0.0);
+  EXPECT_EQ(max_abs_diff(sobel_filter(im, 3, 1, ZeroEdgeExtension()), sobel_filter(im, 3, 1, 5, 5, ZeroEdgeExtension())),
+            0.0);
+  // The same checks: a negative order names the function, whichever form is called.
+  auto message = [](auto call) -> std::string {
+    try {
+      call();
+    } catch (ArgumentErr const& e) {
+      return e.what();
+    }
+    return "no exception";
+  };
+  for (std::string const name : {"derivative_filter", "sobel_filter"}) {
+    bool const d = name == "derivative_filter";
+    std::string const want = name + ": negative derivative order (-1, 0)";
+    EXPECT_NE(message([&] { d ? (void)derivative_filter(im, -1, 0) : (void)sobel_filter(im, -1, 0); }).find(want),
+              std::string::npos);
+    EXPECT_NE(message([&] { d ? (void)derivative_filter(im, -1, 0, 3, 3) : (void)sobel_filter(im, -1, 0, 3, 3); }).find(want),
+              std::string::npos);
+    EXPECT_NE(message([&] {
+                d ? (void)derivative_filter(im, -1, 0, 3, 3, ZeroEdgeExtension())
+                  : (void)sobel_filter(im, -1, 0, 3, 3, ZeroEdgeExtension());
+              }).find(want),
+              std::string::npos);
+  }
+}
+
+// ---- What a filter reads (source_bbox) -------------------------------------------------------
+
+TEST(Filter, SourceBBoxKnownAnswers) {
+  ImageView<float> const im = random_image(20, 15);
+  // sigma 1: 9 taps, 4 each side; constant extension clamps to the image.
+  auto const g = gaussian_filter(im, 1.0);
+  EXPECT_EQ(g.source_bbox(BBox2i(5, 5, 3, 2)), BBox2i(1, 1, 11, 10));
+  EXPECT_EQ(g.source_bbox(BBox2i(0, 0, 3, 2)), BBox2i(0, 0, 7, 6));
+  EXPECT_EQ(g.source_bbox(BBox2i(-10, -10, 3, 3)), BBox2i(0, 0, 1, 1));  // the corner pixel, repeated
+  EXPECT_TRUE(g.source_bbox(BBox2i()).empty());
+  // Zero extension past the edge reads nothing; periodic wraps to the far side.
+  EXPECT_TRUE(gaussian_filter(im, 1.0, ZeroEdgeExtension()).source_bbox(BBox2i(-10, -10, 3, 3)).empty());
+  EXPECT_EQ(gaussian_filter(im, 1.0, PeriodicEdgeExtension()).source_bbox(BBox2i(0, 7, 1, 1)), BBox2i(0, 3, 20, 9));
+  // A separable kernel with its origin off centre reaches further on one side.
+  std::vector<float> const k{1, 2, 3, 4};  // convolution origin 1: correlation origin 2
+  auto const s = separable_convolution_filter(im, k, std::vector<float>{1.0f}, 1, 0);
+  EXPECT_EQ(s.source_bbox(BBox2i(8, 4, 2, 2)), BBox2i(6, 4, 5, 2));
+  EXPECT_EQ(laplacian_filter(im).source_bbox(BBox2i(19, 14, 1, 1)), BBox2i(18, 13, 2, 2));
+  // convolution_filter reports the reach of the path it takes: origin (0, 0) convolves
+  // in(x - u, y - v), so 4 columns and 2 rows before the region.
+  ImageView<float> const k5 = random_image(5, 3, 4);
+  EXPECT_EQ(convolution_filter(im, k5, 0, 0).source_bbox(BBox2i(6, 6, 2, 2)), BBox2i(2, 4, 6, 4));
+}
+
+template <class EdgeT> void expect_filters_read_their_source_bbox() {
+  ImageView<float> const im = random_image(23, 17, 9);
+  ImageView<float> const k = random_image(4, 3, 10);  // dense: every tap is read
+  std::vector<float> const kx{0.5f, -1.0f, 2.0f, 0.25f, 1.5f}, ky{1.0f, 0.3f};
+  for (BBox2i const& out : test::source_bbox_regions(im.cols(), im.rows())) {
+    test::expect_source_bbox_right(im, [](auto const& c) { return gaussian_filter(c, 1.2, 0.6, EdgeT()); }, out);
+    test::expect_source_bbox_right(
+        im, [&](auto const& c) { return separable_convolution_filter(c, kx, ky, 3, 1, EdgeT()); }, out);
+    test::expect_source_bbox_right(im, [](auto const& c) { return laplacian_filter(c, EdgeT()); }, out);
+    test::expect_source_bbox_right(im, [&](auto const& c) { return convolution_filter(c, k, 1, 2, EdgeT()); }, out);
+    test::expect_source_bbox_right(im, [](auto const& c) { return derivative_filter(c, 1, 2, 5, 3, EdgeT()); }, out);
+  }
+}
+
+TEST(Filter, SourceBBoxIsWhatTheFiltersReadConstant) { expect_filters_read_their_source_bbox<ConstantEdgeExtension>(); }
+TEST(Filter, SourceBBoxIsWhatTheFiltersReadZero) { expect_filters_read_their_source_bbox<ZeroEdgeExtension>(); }
+TEST(Filter, SourceBBoxIsWhatTheFiltersReadReflect) { expect_filters_read_their_source_bbox<ReflectEdgeExtension>(); }
+TEST(Filter, SourceBBoxIsWhatTheFiltersReadSymmetric) { expect_filters_read_their_source_bbox<SymmetricEdgeExtension>(); }
+TEST(Filter, SourceBBoxIsWhatTheFiltersReadPeriodic) { expect_filters_read_their_source_bbox<PeriodicEdgeExtension>(); }
 
 } // namespace

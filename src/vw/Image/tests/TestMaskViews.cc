@@ -8,6 +8,8 @@
 
 #include <gtest/gtest.h>
 
+#include "ViewTestSupport.h"
+
 #include <string>
 #include <type_traits>
 #include <vector>
@@ -256,6 +258,21 @@ TEST(MaskViews, BlobIndexAndGrassfireOfCreatedMasks) {
   ImageView<int32> g = grassfire(create_mask(pattern));
   EXPECT_EQ(g(2, 2), 1);
   EXPECT_EQ(g(1, 1), 0);
+}
+
+// ---- What edge_mask reads (source_bbox) -------------------------------------------------------
+
+TEST(MaskViews, EdgeMaskSourceBBoxIsTheWholeImage) {
+  // A pixel depends on the scans of its row and of its column, which reach all four borders.
+  ImageView<float> im = test::random_image(12, 9, 3);
+  for (int32 x = 0; x < 12; ++x) im(x, 0) = im(x, 8) = 0.0f;  // blank rows to scan through
+  for (int32 y = 0; y < 9; ++y) im(0, y) = 0.0f;
+  auto const m = edge_mask(im);
+  EXPECT_EQ(m.source_bbox(BBox2i(5, 4, 1, 1)), BBox2i(0, 0, 12, 9));
+  EXPECT_TRUE(m.source_bbox(BBox2i()).empty());
+  for (BBox2i const& out : test::source_bbox_regions(im.cols(), im.rows()))
+    if (bounding_box(im).contains(out))
+      test::expect_source_bbox_right(im, [](auto const& c) { return edge_mask(c); }, out);
 }
 
 } // namespace

@@ -13,6 +13,8 @@
 
 #include <gtest/gtest.h>
 
+#include "ViewTestSupport.h"
+
 #include <cmath>
 #include <random>
 
@@ -383,5 +385,50 @@ TEST(Transform, MultiPlaneAndIntegerPixels) {
   EXPECT_EQ(tp(3, 2, 0), 2.0f);
   EXPECT_EQ(tp(3, 2, 1), 102.0f);
 }
+
+// ---- What a transform reads (source_bbox) -----------------------------------------------------
+
+TEST(Transform, SourceBBoxKnownAnswers) {
+  ImageView<float> const im = test::random_image(20, 16, 2);
+  // Bilinear at (x - 2.5, y - 1): x 5.5 .. 8.5 reads columns 5 .. 9, and the box is padded
+  // by the mode's reach (one pixel) on the low side too.
+  auto const t = translate(im, 2.5, 1.0);
+  EXPECT_EQ(t.source_bbox(BBox2i(8, 8, 4, 2)), BBox2i(4, 6, 6, 4));
+  EXPECT_TRUE(t.source_bbox(BBox2i(-20, 0, 3, 3)).empty());  // zero extension off the image
+  EXPECT_EQ(translate(im, 2.5, 1.0, ConstantEdgeExtension()).source_bbox(BBox2i(-20, 0, 3, 3)), BBox2i(0, 0, 1, 3));
+  EXPECT_TRUE(t.source_bbox(BBox2i()).empty());
+  // The anti-aliasing of resample(im, 0.5): tent of radius 1 around the region.
+  detail::AntiAliasView<ImageView<float>, ConstantEdgeExtension> const aa(im, 0.5, 0.5);
+  EXPECT_EQ(aa.source_bbox(BBox2i(5, 5, 2, 2)), BBox2i(4, 4, 4, 4));
+  EXPECT_EQ(aa.source_bbox(BBox2i(0, 0, 2, 2)), BBox2i(0, 0, 3, 3));
+}
+
+template <class EdgeT> void expect_transforms_read_their_source_bbox() {
+  ImageView<float> const im = test::random_image(21, 17, 8);
+  Matrix3x3 H;
+  H.set_identity();
+  H(0, 1) = 0.05;
+  H(2, 0) = 0.002;
+  H(0, 2) = 1.5;
+  for (BBox2i const& out : test::source_bbox_regions(im.cols(), im.rows())) {
+    // The transforms' boxes are padded by the interpolation's reach on both sides: not tight.
+    test::expect_source_bbox_right(im, [](auto const& c) { return translate(c, 2.25, -1.5, EdgeT()); }, out, false);
+    test::expect_source_bbox_right(
+        im, [](auto const& c) { return rotate(c, 0.4, EdgeT(), BicubicInterpolation()); }, out, false);
+    test::expect_source_bbox_right(
+        im, [](auto const& c) { return transform(c, ResampleTransform(1.7, 0.8), EdgeT(), NearestPixelInterpolation()); },
+        out, false);
+    test::expect_source_bbox_right(im, [&](auto const& c) { return transform(c, HomographyTransform(H), EdgeT()); },
+                                   out, false);
+    // The low-pass before shrinking reads exactly its tent's reach.
+    test::expect_source_bbox_right(
+        im, [](auto const& c) { return detail::AntiAliasView<std::remove_cvref_t<decltype(c)>, EdgeT>(c, 0.3, 0.6); },
+        out);
+  }
+}
+TEST(Transform, SourceBBoxIsWhatItReadsZero) { expect_transforms_read_their_source_bbox<ZeroEdgeExtension>(); }
+TEST(Transform, SourceBBoxIsWhatItReadsConstant) { expect_transforms_read_their_source_bbox<ConstantEdgeExtension>(); }
+TEST(Transform, SourceBBoxIsWhatItReadsReflect) { expect_transforms_read_their_source_bbox<ReflectEdgeExtension>(); }
+TEST(Transform, SourceBBoxIsWhatItReadsPeriodic) { expect_transforms_read_their_source_bbox<PeriodicEdgeExtension>(); }
 
 } // namespace
