@@ -12,6 +12,11 @@
 // and is right whatever it does). Memory views compare their own layout; per-pixel views
 // combine their children's answers; views that read their child elsewhere (filters, transforms,
 // flips, crops) turn any read of their child into `overlapping` (reads_elsewhere below).
+// The question is about the whole view, so it does not use source_bbox (ViewTraits.h): for
+// a whole output the box read is, for every library view but a lazy crop, all of its
+// child. Narrowing it (`crop(im, 0, 0, 8, 8) = crop(gaussian_filter(im), 50, 50, 8, 8)` reads
+// none of the destination) would need the question asked per region; today such an
+// assignment is right, through a temporary.
 #ifndef VW_IMAGE_ALIASING_H
 #define VW_IMAGE_ALIASING_H
 
