@@ -1,6 +1,6 @@
-// The lazy views behind the functions of Manipulation.h, used when their argument is not a
-// view over memory (over memory those functions return a StridedView instead, which is pure
-// stride arithmetic). Each view remaps coordinates in operator() and row(), and states in
+// The lazy views behind the functions of Manipulation.h, used when their argument has no
+// strides (HasStrides, ViewTraits.h: a lazy view, or a BufferView; over an ImageView or a
+// StridedView those functions return a StridedView instead, which is pure stride arithmetic). Each view remaps coordinates in operator() and row(), and states in
 // one small member function, source_bbox(out), which region of its child an output region
 // reads; prerasterize(bbox) asks the child for exactly that region.
 //
