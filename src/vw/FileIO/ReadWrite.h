@@ -108,10 +108,10 @@ void write_image(DiskImageResource& resource, ImageViewBase<ViewT> const& view,
                            << resource.cols() << "x" << resource.rows() << "x" << resource.planes() << ")");
   BBox2i const whole(0, 0, v.cols(), v.rows());
   Vector2i const block = resource.block_write_size();
-  if (resource.sequential_writes() && !IsMemoryView<ViewT>::value && block.y() < v.rows()) {
+  if (resource.sequential_writes() && !HasStrides_v<ViewT> && block.y() < v.rows()) {
     detail::write_bands_in_order(resource, v, block.y(), options);
   } else if ((block.x() >= v.cols() && block.y() >= v.rows()) || resource.sequential_writes()) {
-    if constexpr (IsMemoryView<ViewT>::value) {
+    if constexpr (HasStrides_v<ViewT>) {  // written from its own memory
       write_resource(resource, image_buffer_of(v), whole);
     } else {
       ImageView<P> image(v.cols(), v.rows(), v.planes());
