@@ -53,7 +53,7 @@ void vw_malvar(benchmark::State& state, int threads) {
   opt.num_threads = threads;
   auto view = camera::inverse_bayer_filter(in.raw, camera::BayerPattern::RGGB);
   for (auto _ : state) {
-    rasterize_parallel(view, in.out, opt);
+    rasterize(view, in.out, opt);
     benchmark::ClobberMemory();
   }
 }

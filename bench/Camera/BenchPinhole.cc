@@ -182,7 +182,7 @@ void undistort_vw(benchmark::State& state) {
   auto view = camera_transform(in.image, in.big_distorted, in.big_ideal, ZeroEdgeExtension(),
                                BilinearInterpolation());
   for (auto _ : state) {
-    rasterize_parallel(view, in.undistorted, opt);
+    rasterize(view, in.undistorted, opt);
     benchmark::ClobberMemory();
   }
   state.SetItemsProcessed(state.iterations() * Inputs::kCols * Inputs::kRows);

@@ -109,7 +109,7 @@ void conv_vw(benchmark::State& s, int threads, int ki, int32 tile_rows) {
   auto& in = conv_inputs();
   auto const view = fft_convolution_filter(in.image, in.kernels[ki]);
   for (auto _ : s) {
-    rasterize_parallel(view, in.out, RasterizeOptions{threads, tile_rows});
+    rasterize(view, in.out, RasterizeOptions{threads, Vector2i(0, tile_rows)});
     benchmark::DoNotOptimize(in.out.data());
   }
 }

@@ -79,7 +79,7 @@ template <class InterpT> void h_vw(benchmark::State& state, int threads) {
   opt.num_threads = threads;
   auto view = transform(in.src, HomographyTransform(in.H), ZeroEdgeExtension(), InterpT());
   for (auto _ : state) {
-    rasterize_parallel(view, in.dst, opt);
+    rasterize(view, in.dst, opt);
     benchmark::ClobberMemory();
   }
 }
@@ -103,7 +103,7 @@ void f_vw(benchmark::State& state, int threads) {
   opt.num_threads = threads;
   auto chain = gaussian_filter(crop(transform(in.src, HomographyTransform(in.H)), in.bbox), 2.0) * 0.5f + 0.1f;
   for (auto _ : state) {
-    rasterize_parallel(chain, in.small_dst, opt);
+    rasterize(chain, in.small_dst, opt);
     benchmark::ClobberMemory();
   }
 }

@@ -63,7 +63,7 @@ void vw_add(benchmark::State& s, int threads) {
 void vw_assign(benchmark::State& s, int threads) {
   auto& im = images();
   vw_settings().set_default_num_threads(threads);
-  for (auto _ : s) rasterize_parallel(im.background + 0.1f * (im.source - im.background), im.background, {threads, 0, nullptr});
+  for (auto _ : s) rasterize(im.background + 0.1f * (im.source - im.background), im.background, {threads, Vector2i(0, 0), nullptr});
   finish(s);
 }
 void fused(benchmark::State& s, int threads) {
@@ -76,10 +76,10 @@ void fused(benchmark::State& s, int threads) {
 }
 void via_copy(benchmark::State& s, int threads) {
   auto& im = images();
-  RasterizeOptions const opt{threads, 0, nullptr};
+  RasterizeOptions const opt{threads, Vector2i(0, 0), nullptr};
   for (auto _ : s)
     detail::rasterize_checked(im.background + 0.1f * (im.source - im.background), FlipVerticalView<ImageView<float>>(im.background),
-                              [&](auto const& src, auto const& dst, bool) { detail::rasterize_bands(src, dst, opt); });
+                              [&](auto const& src, auto const& dst, bool) { detail::rasterize_tiles(src, dst, opt); });
   finish(s);
 }
 

@@ -1,16 +1,16 @@
 // Rasterization speed on a compute-bound per-pixel view, sqrt(exp(a)) + sin(b) over two
 // 4096 x 4096 float images:
-//   direct/N      rasterize_parallel with N threads (row bands)
-//   block/N       block_rasterize in 256 x 256 blocks, N threads
-//   block_bands/1 block_rasterize in 4096 x 16 blocks (the shape of the row bands)
-//   ref/1         the same view behind an ImageViewRef<float>, 1 thread (row bands: each
-//                 band is computed into a buffer, then copied)
-//   ref_block/1   the ref through block_rasterize (one virtual rasterize per block, straight
-//                 into the destination)
-//   cache_hit/1   a warm block_cache of the view, 1 thread, row bands (each band assembled
-//                 from 16 cached blocks, then copied)
-//   cache_hit_block/1  the same through block_rasterize with the cache's block size (each
-//                 block read in place from the cache: one copy)
+//   direct/N      rasterize with N threads (the view's hint: row bands)
+//   block/N       rasterize in 256 x 256 tiles (tile_size), N threads
+//   block_bands/1 rasterize in 4096 x 16 tiles given as tile_size (the shape of the bands)
+//   ref/1         the same view behind an ImageViewRef<float>, 1 thread (row bands, one
+//                 virtual rasterize per band, straight into the destination)
+//   ref_block/1   the ref in 256 x 256 tiles
+//   cache_hit/1   a warm block_cache of the view, 1 thread, the cache's hint (squares: each
+//                 tile is one cached block, read in place: one copy)
+//   cache_hit_bands/1  the same in full-width bands (each band assembled from 16 cached
+//                 blocks, then copied)
+//   cache_hit_block/1  the same with the cache's block size given as tile_size
 //   copy/1        rasterizing a plain ImageView, 1 thread (the memory-bound floor)
 // After the runs it prints ratios of the median and of the fastest real times (run with
 // --benchmark_repetitions=5; on a shared machine check the load first, and trust the
@@ -72,35 +72,35 @@ void finish(benchmark::State& state) {
 void direct(benchmark::State& state) {
   auto v = expensive_view();
   int const threads = int(state.range(0));
-  for (auto _ : state) rasterize_parallel(v, output(), {threads, 0, nullptr});
+  for (auto _ : state) rasterize(v, output(), {threads, Vector2i(0, 0), nullptr});
   finish(state);
 }
 
 void block(benchmark::State& state) {
   auto v = expensive_view();
   int const threads = int(state.range(0));
-  for (auto _ : state) block_rasterize(v, output(), Vector2i(256, 256), {threads, 0, nullptr});
+  for (auto _ : state) rasterize(v, output(), {threads, Vector2i(256, 256), nullptr});
   finish(state);
 }
 
 void block_bands(benchmark::State& state) {
   auto v = expensive_view();
   int const threads = int(state.range(0));
-  for (auto _ : state) block_rasterize(v, output(), Vector2i(kSize, 16), {threads, 0, nullptr});
+  for (auto _ : state) rasterize(v, output(), {threads, Vector2i(kSize, 16), nullptr});
   finish(state);
 }
 
 void ref(benchmark::State& state) {
   ImageViewRef<float> v = expensive_view();
   int const threads = int(state.range(0));
-  for (auto _ : state) rasterize_parallel(v, output(), {threads, 0, nullptr});
+  for (auto _ : state) rasterize(v, output(), {threads, Vector2i(0, 0), nullptr});
   finish(state);
 }
 
 void ref_block(benchmark::State& state) {
   ImageViewRef<float> v = expensive_view();
   int const threads = int(state.range(0));
-  for (auto _ : state) block_rasterize(v, output(), Vector2i(256, 256), {threads, 0, nullptr});
+  for (auto _ : state) rasterize(v, output(), {threads, Vector2i(256, 256), nullptr});
   finish(state);
 }
 
@@ -108,8 +108,8 @@ void cache_hit_block(benchmark::State& state) {
   Cache cache(std::size_t(256) << 20);
   auto v = block_cache(expensive_view(), Vector2i(256, 256), cache);
   int const threads = int(state.range(0));
-  rasterize_parallel(v, output(), {2, 0, nullptr});
-  for (auto _ : state) block_rasterize(v, output(), Vector2i(256, 256), {threads, 0, nullptr});
+  rasterize(v, output(), {2, Vector2i(0, 0), nullptr});
+  for (auto _ : state) rasterize(v, output(), {threads, Vector2i(256, 256), nullptr});
   finish(state);
 }
 
@@ -117,14 +117,23 @@ void cache_hit(benchmark::State& state) {
   Cache cache(std::size_t(256) << 20);
   auto v = block_cache(expensive_view(), Vector2i(256, 256), cache);
   int const threads = int(state.range(0));
-  rasterize_parallel(v, output(), {2, 0, nullptr});  // warm: every block computed
-  for (auto _ : state) rasterize_parallel(v, output(), {threads, 0, nullptr});
+  rasterize(v, output(), {2, Vector2i(0, 0), nullptr});  // warm: every block computed
+  for (auto _ : state) rasterize(v, output(), {threads, Vector2i(0, 0), nullptr});
+  finish(state);
+}
+
+void cache_hit_bands(benchmark::State& state) {
+  Cache cache(std::size_t(256) << 20);
+  auto v = block_cache(expensive_view(), Vector2i(256, 256), cache);
+  int const threads = int(state.range(0));
+  rasterize(v, output(), {2, Vector2i(0, 0), nullptr});  // warm: every block computed
+  for (auto _ : state) rasterize(v, output(), {threads, Vector2i(kSize, 16), nullptr});
   finish(state);
 }
 
 void copy(benchmark::State& state) {
   int const threads = int(state.range(0));
-  for (auto _ : state) rasterize_parallel(input(0), output(), {threads, 0, nullptr});
+  for (auto _ : state) rasterize(input(0), output(), {threads, Vector2i(0, 0), nullptr});
   finish(state);
 }
 
@@ -140,6 +149,7 @@ int main(int argc, char** argv) {
   benchmark::RegisterBenchmark("ref", ref)->Arg(1)->UseRealTime()->ComputeStatistics("min", vw::bench::fastest_run);
   benchmark::RegisterBenchmark("ref_block", ref_block)->Arg(1)->UseRealTime()->ComputeStatistics("min", vw::bench::fastest_run);
   benchmark::RegisterBenchmark("cache_hit", cache_hit)->Arg(1)->UseRealTime()->ComputeStatistics("min", vw::bench::fastest_run);
+  benchmark::RegisterBenchmark("cache_hit_bands", cache_hit_bands)->Arg(1)->UseRealTime()->ComputeStatistics("min", vw::bench::fastest_run);
   benchmark::RegisterBenchmark("cache_hit_block", cache_hit_block)->Arg(1)->UseRealTime()->ComputeStatistics("min", vw::bench::fastest_run);
   benchmark::RegisterBenchmark("copy", copy)->Arg(1)->UseRealTime()->ComputeStatistics("min", vw::bench::fastest_run);
   benchmark::Initialize(&argc, argv);
@@ -159,10 +169,11 @@ int main(int argc, char** argv) {
       {"speed-up 1 -> 2 threads, blocks", "block/1", "block/2", ">= 1.7"},
       {"block 256x256 / row bands (1 thr)", "block/1", "direct/1", "~1"},
       {"block 256x256 / row bands (2 thr)", "block/2", "direct/2", "~1"},
-      {"block_rasterize 4096x16 / row bands", "block_bands/1", "direct/1", "~1"},
+      {"tiles 4096x16 / row bands", "block_bands/1", "direct/1", "~1"},
       {"ImageViewRef / direct (1 thr)", "ref/1", "direct/1", "~1"},
       {"ImageViewRef / direct, blocks", "ref_block/1", "block/1", "~1"},
-      {"block_cache hit / plain copy", "cache_hit/1", "copy/1", "small"},
+      {"block_cache hit (hint) / plain copy", "cache_hit/1", "copy/1", "~1"},
+      {"block_cache hit in bands / copy", "cache_hit_bands/1", "copy/1", "small"},
       {"block_cache hit aligned / copy", "cache_hit_block/1", "copy/1", "~1"},
       {"block_cache hit / compute", "cache_hit/1", "direct/1", "<< 1"},
   };

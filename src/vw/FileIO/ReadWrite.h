@@ -77,17 +77,19 @@ void write_image(DiskImageResource& resource, ImageViewBase<ViewT> const& view,
       write_resource(resource, image_buffer_of(v), whole);
     } else {
       ImageView<P> image(v.cols(), v.rows(), v.planes());
-      rasterize_parallel(v, image, options);
+      vw::rasterize(v, image, options);
       write_resource(resource, image_buffer_of(image), whole);
     }
   } else {
     std::mutex one_writer;
     bool const concurrent = resource.concurrent_writes();
-    rasterize_blocks(v, block, [&](ImageView<P> const& pixels, BBox2i const& where) {
+    RasterizeOptions in_blocks = options;
+    in_blocks.tile_size = block;  // the tiles are the blocks the resource takes
+    rasterize_to_sink(v, [&](ImageView<P> const& pixels, BBox2i const& where) {
       std::unique_lock lock(one_writer, std::defer_lock);
       if (!concurrent) lock.lock();
       write_resource(resource, image_buffer_of(pixels), where);
-    }, options);
+    }, in_blocks);
   }
   resource.flush();
 }

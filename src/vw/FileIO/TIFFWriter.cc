@@ -6,6 +6,7 @@
 #include <vw/FileIO/detail/TIFFDriver.h>
 #include <vw/FileIO/DiskImageResourceTIFF.h>
 #include <vw/Core/Exception.h>
+#include <vw/Core/ScratchArena.h>
 
 #define TIFF_DISABLE_DEPRECATED  // libtiff's int32 etc. would clash with vw's
 #include <tiffio.h>
@@ -280,8 +281,10 @@ template <class T> void difference_row(unsigned char* row, std::size_t n, std::s
 /// The deflate of n bytes into out as a zlib stream (what TIFF's deflate compression holds),
 /// by libdeflate: whole-buffer compression, about twice zlib's speed at the same level (libtiff
 /// itself uses it when built with it, as Debian's is). One compressor per thread and level:
-/// allocating one costs more than compressing a small block. False only when out of memory.
-bool deflate_block(unsigned char const* data, std::size_t n, int level, std::vector<unsigned char>& out,
+/// allocating one costs more than compressing a small block. It is a configured object kept
+/// for the thread's life, not scratch memory, so it stays a thread_local here (the scratch
+/// arena lends bytes, Core/ScratchArena.h). False only when out of memory.
+bool deflate_block(unsigned char const* data, std::size_t n, int level, ScratchArray<unsigned char>& out,
                    std::size_t& size) {
   struct Compressor {
     libdeflate_compressor* c = nullptr;
@@ -310,9 +313,8 @@ void Writer::compress_block(ImageBuffer const& src, BBox2i const& bbox, uint32 b
   std::size_t const sz = m_bits / 8, tplanes = m_separate ? m_samples : 1;
   std::size_t const block_rows = m_tiled ? m_bh : uint32(rows), encoded = m_row_bytes * block_rows;
   // The block in the file's layout (edge tiles padded with zeros), its own copy: the
-  // predictor works in place.
-  static thread_local std::vector<unsigned char> raw, packed;
-  raw.resize(m_plane_bytes * tplanes);
+  // predictor works in place. Both buffers are scratch from the thread's arena.
+  ScratchArray<unsigned char> raw(m_plane_bytes * tplanes), packed;
   if (cols != int32(m_bw) || std::size_t(rows) != block_rows) std::fill(raw.begin(), raw.end(), 0);
   ImageFormat f = m_format;
   f.cols = cols;

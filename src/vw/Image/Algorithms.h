@@ -132,7 +132,7 @@ template <class V, class F> void for_each_pixel(V const& view, F&& f) {
 /// A deep copy of any view in a new ImageView of its pixel type (rasterized in parallel).
 template <ImageViewConcept V> ImageView<view_pixel_t<V>> copy(V const& view) {
   ImageView<view_pixel_t<V>> result(view.cols(), view.rows(), view.planes());
-  rasterize_parallel(view, result);
+  rasterize(view, result);
   return result;
 }
 

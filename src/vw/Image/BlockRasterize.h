@@ -1,15 +1,11 @@
-// Rasterization in 2-D blocks, and a view that caches an expensive view block by block.
+// BlockRasterizeView: a view that caches an expensive view block by block.
 //
-//   block_rasterize(view, dest, {256, 256});     // dest = view, blocks in parallel
-//   rasterize_blocks(view, {512, 512},           // each block to a sink, from worker threads,
-//       [&](ImageView<P> const& block, BBox2i const& where) { write(block, where); });
 //   auto cached = block_cache(expensive, {256, 256});   // computed per block on demand,
 //   cached(10, 20);                                      // kept in vw_system_cache()
+//   ImageView<float> out = cached;                       // tiles fall on the blocks
 //
-// Blocks are numbered row-major over the image: block (i, j) covers
-// [i * bw, min((i + 1) * bw, cols)) x [j * bh, min((j + 1) * bh, rows)), so blocks at the
-// right and bottom edges are smaller when the block size does not divide the image size.
-// Results are identical for any thread count and block size.
+// Blocks are those of a BlockGrid (Rasterize.h) over the image. DiskImageView reads files
+// through one. The rasterizer itself (tiles, threads, sinks) is in Rasterize.h.
 #ifndef VW_IMAGE_BLOCKRASTERIZE_H
 #define VW_IMAGE_BLOCKRASTERIZE_H
 
@@ -35,127 +31,12 @@ namespace vw {
 /// The block size used when none is given.
 inline Vector2i default_block_size() { return Vector2i(256, 256); }
 
-/// The division of a cols x rows image into blocks of (at most) block_size.
-class BlockGrid {
-public:
-  BlockGrid(int32 cols, int32 rows, Vector2i const& block_size)
-      : m_cols(cols), m_rows(rows), m_bw(block_size.x()), m_bh(block_size.y()) {
-    if (m_bw <= 0 || m_bh <= 0)
-      vw_throw(ArgumentErr() << "Block size must be positive, not " << m_bw << "x" << m_bh);
-    if (cols < 0 || rows < 0)
-      vw_throw(ArgumentErr() << "BlockGrid: negative image size " << cols << "x" << rows);
-    m_nx = cols == 0 ? 0 : int32((int64(cols) + m_bw - 1) / m_bw);
-    m_ny = rows == 0 ? 0 : int32((int64(rows) + m_bh - 1) / m_bh);
-  }
-
-  int32 blocks_x() const { return m_nx; }
-  int32 blocks_y() const { return m_ny; }
-  std::size_t size() const { return std::size_t(m_nx) * std::size_t(m_ny); }
-  Vector2i block_size() const { return Vector2i(m_bw, m_bh); }
-
-  /// Block (i, j) of the grid.
-  BBox2i bbox(int32 i, int32 j) const {
-    int32 const x = i * m_bw, y = j * m_bh;
-    return BBox2i(x, y, std::min(m_bw, m_cols - x), std::min(m_bh, m_rows - y));
-  }
-  /// Block number k, row-major.
-  BBox2i bbox(std::size_t k) const { return bbox(int32(k % std::size_t(m_nx)), int32(k / std::size_t(m_nx))); }
-  /// Column and row of the block holding pixel column x / row y.
-  int32 block_col(int32 x) const { return x / m_bw; }
-  int32 block_row(int32 y) const { return y / m_bh; }
-  std::size_t index(int32 i, int32 j) const { return std::size_t(j) * std::size_t(m_nx) + std::size_t(i); }
-
-private:
-  int32 m_cols, m_rows, m_bw, m_bh, m_nx = 0, m_ny = 0;
-};
-
-namespace detail {
-
-/// The bbox-sized window of a memory destination at bbox.min() (non-owning: it lives only
-/// while the caller's dest does).
-template <class P> StridedView<P> memory_window(ImageView<P> const& dest, BBox2i const& bbox) {
-  return StridedView<P>(nullptr, &dest(bbox.min().x(), bbox.min().y(), 0), bbox.width(), bbox.height(),
-                        dest.planes(), dest.cstride(), dest.rstride(), dest.pstride());
-}
-template <class P> StridedView<P> memory_window(StridedView<P> const& dest, BBox2i const& bbox) {
-  return StridedView<P>(nullptr, &dest(bbox.min().x(), bbox.min().y(), 0), bbox.width(), bbox.height(),
-                        dest.planes(), dest.cstride(), dest.rstride(), dest.pstride());
-}
-template <class D>
-concept HasMemoryWindow = requires(D const& d) { memory_window(d, BBox2i()); };
-
-template <class F> void run_blocks(std::size_t count, F&& body, RasterizeOptions const& options) {
-  if (options.progress) parallel_for(count, body, *options.progress, options.num_threads);
-  else parallel_for(count, body, options.num_threads);
-}
-
-} // namespace detail
-
-/// Rasterizes all of view into the same-sized dest in blocks of block_size, in parallel on the
-/// Core thread pool (options.num_threads; options.tile_rows is not used). Each block runs the
-/// row loops over view.prerasterize(block), or, for a view that PrefersDirectRasterize and a
-/// memory destination, view.rasterize(window of dest, block).
-/// Progress is the fraction of blocks done; an abort request stops starting blocks and throws
-/// vw::Aborted.
-template <ImageViewConcept V, class DestT>
-void block_rasterize(V const& view, DestT const& dest, Vector2i const& block_size = default_block_size(),
-                     RasterizeOptions const& options = {}) {
-  int32 const cols = view.cols(), rows = view.rows();
-  detail::check_rasterize_sizes(view.planes(), BBox2i(0, 0, cols, rows), dest.cols(), dest.rows(),
-                                dest.planes());
-  BlockGrid const grid(cols, rows, block_size);
-  if (grid.size() == 0 || view.planes() == 0) {
-    if (options.progress) options.progress->report_finished();
-    return;
-  }
-  // A view that reads dest's memory other than pixel for pixel goes through a fresh image.
-  detail::rasterize_checked(view, dest, [&](auto const& src, auto const& out, bool first) {
-    using S = std::remove_cvref_t<decltype(src)>;
-    using D = std::remove_cvref_t<decltype(out)>;
-    auto body = [&](std::size_t k) {
-      BBox2i const block = grid.bbox(k);
-      if constexpr (PrefersDirectRasterize<S>::value && detail::HasMemoryWindow<D>)
-        src.rasterize(detail::memory_window(out, block), block);
-      else
-        detail::rasterize_rows(src.prerasterize(block), out, block, block.min().x(), block.min().y());
-    };
-    RasterizeOptions o = options;
-    if (!first) o.progress = nullptr;
-    detail::run_blocks(grid.size(), body, o);
-  });
-}
-
-/// Computes view block by block and calls sink(ImageView<P> const& block, BBox2i const& where)
-/// for each, exactly once, in no particular order and possibly from several threads at once
-/// (the sink must be thread-safe). `block` holds the pixels of `where` (block(0, 0) is
-/// view(where.min())); its memory is reused for a later block once the sink returns unless
-/// the sink keeps a copy of it, so at most one block per thread is alive beyond what the
-/// sink keeps. Progress, abort and exceptions (the sink's too) as for block_rasterize.
-template <ImageViewConcept V, class SinkT>
-void rasterize_blocks(V const& view, Vector2i const& block_size, SinkT&& sink,
-                      RasterizeOptions const& options = {}) {
-  using P = view_pixel_t<V>;
-  BlockGrid const grid(view.cols(), view.rows(), block_size);
-  if (grid.size() == 0 || view.planes() == 0) {
-    if (options.progress) options.progress->report_finished();
-    return;
-  }
-  int32 const planes = view.planes();
-  auto body = [&](std::size_t k) {
-    BBox2i const where = grid.bbox(k);
-    ImageView<P> block = detail::scratch_image<P>(where.width(), where.height(), planes);
-    view.rasterize(block, where);
-    sink(std::as_const(block), where);
-  };
-  detail::run_blocks(grid.size(), body, options);
-}
-
 /// A view that computes the view it wraps one block at a time, on demand, and keeps the
 /// blocks in a vw::Cache (each block is one cache entry of its size in bytes), so reading a
 /// region again costs a copy, not a recomputation, while the cache holds it. Evicted blocks
 /// are recomputed when read again. Copies share the blocks. Thread-safe: any number of
 /// threads may read one BlockRasterizeView (the child's rasterize must be safe to call
-/// concurrently, as for rasterize_parallel).
+/// concurrently, as for rasterize).
 ///
 /// prerasterize(bbox) inside one block returns a BufferView on the cached block itself (no
 /// copy); across blocks it assembles them into a buffer. The cached pixels are shared:
@@ -168,6 +49,8 @@ public:
   using result_type = pixel_type;
   using prerasterize_type = BufferView<pixel_type>;
   using block_type = ImageView<pixel_type>;
+  /// Square tiles, so that the rasterizer's 256 x 256 tiles fall on default-sized blocks.
+  static constexpr TileHint tile_hint = TileHint::squares;
 
   /// The cache generator of one block.
   struct BlockGenerator {

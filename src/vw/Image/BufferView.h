@@ -15,7 +15,6 @@
 #include <vw/Image/ImageViewBase.h>
 #include <vw/Image/Rasterize.h>
 
-#include <atomic>
 #include <cstddef>
 #include <type_traits>
 
@@ -74,37 +73,6 @@ private:
 };
 
 template <class P> struct IsMemoryView<BufferView<P>> : std::true_type {};
-
-/// Views whose rasterize(dest, bbox) into a memory destination beats prerasterize(bbox)
-/// followed by the row loops (it saves a copy: ImageViewRef, BlockRasterizeView). The block
-/// rasterizer hands such views a window of the destination.
-template <class V> struct PrefersDirectRasterize : std::false_type {};
-
-namespace detail {
-
-/// Largest scratch image (in bytes) a thread keeps for reuse between calls.
-inline constexpr std::size_t max_retained_scratch_bytes = std::size_t(8) << 20;
-
-/// A cols x rows x planes image for a prerasterize buffer. Its pixels are unspecified (the
-/// caller overwrites them all). Each thread keeps the last one it handed out and hands it out
-/// again when nothing else refers to it any more, so rasterizing tile after tile reuses one
-/// buffer per thread instead of allocating (and zeroing) one per tile.
-template <class PixelT> ImageView<PixelT> scratch_image(int32 cols, int32 rows, int32 planes) {
-  std::size_t const bytes = std::size_t(cols) * std::size_t(rows) * std::size_t(planes) * sizeof(PixelT);
-  if (bytes > max_retained_scratch_bytes) return ImageView<PixelT>(cols, rows, planes);
-  static thread_local ImageView<PixelT> retained;
-  if (!retained.unique()) retained = ImageView<PixelT>();  // still in use elsewhere: let it go
-  // The last other owner may have let go on another thread: order its accesses before ours
-  // (its release decremented the count; use_count() is a relaxed load). ThreadSanitizer does
-  // not model fences; the library itself never lets go of a scratch buffer on another thread.
-#if !defined(__SANITIZE_THREAD__)
-  std::atomic_thread_fence(std::memory_order_acquire);
-#endif
-  retained.set_size(cols, rows, planes);                     // no-op when the size matches
-  return retained;
-}
-
-} // namespace detail
 
 /// The pixels of `view` over bbox, computed now (view.rasterize(buffer, bbox)), as a view in
 /// view's coordinates.

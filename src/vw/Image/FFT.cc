@@ -3,6 +3,7 @@
 // execute functions, which are), the raw transforms, and overlap-save convolution.
 #include <vw/Image/FFT.h>
 
+#include <vw/Core/ScratchArena.h>
 #include <vw/Core/Thread.h>
 #include <vw/Core/ThreadPool.h>
 
@@ -198,16 +199,6 @@ template <class T> void check_size(char const* what, int32 cols, int32 rows) {
 }
 
 // ---- Overlap-save convolution -------------------------------------------------------------
-
-/// Per-thread FFT work arrays (aligned, grown as needed, kept between tiles).
-template <class T> struct Workspace {
-  AlignedArray<T> real;
-  AlignedArray<std::complex<T>> spectrum;
-  static Workspace& get() {
-    static thread_local Workspace workspace;
-    return workspace;
-  }
-};
 
 /// Relative cost of the FFT work per value of a block beyond the log2 term: the copies in
 /// and out, the zero padding and the product with the kernel spectrum.
@@ -447,11 +438,11 @@ void FftKernel<T>::convolve(T const* in, std::ptrdiff_t in_stride, T* out, std::
   int32 const nx = block.nx, ny = block.ny, hx = nx / 2 + 1;
   int32 const step_x = nx - kc + 1, step_y = ny - kr + 1;  // valid outputs per block
   auto const spectrum = m_impl->spectrum(nx, ny);
-  Workspace<T>& work = Workspace<T>::get();
-  work.real.resize(std::size_t(nx) * ny);
-  work.spectrum.resize(std::size_t(hx) * ny);
-  T* const real = work.real.data;
-  std::complex<T>* const freq = work.spectrum.data;
+  // The work arrays, from the thread's scratch arena (64-byte aligned, reused tile after tile).
+  ScratchArray<T> const work_real(std::size_t(nx) * ny);
+  ScratchArray<std::complex<T>> const work_freq(std::size_t(hx) * ny);
+  T* const real = work_real.data();
+  std::complex<T>* const freq = work_freq.data();
   auto const forward = plan_for<T>(Kind::r2c, nx, ny, 0, real, freq);
   auto const backward = plan_for<T>(Kind::c2r, nx, ny, 0, freq, real);
   std::complex<T> const* const k = spectrum->data;

@@ -45,9 +45,9 @@
 // threads), and keeps the tile. Results agree with the spatial sum to float rounding, not bit
 // for bit (measured: under 1e-7 of the sum of |kernel| times the image's range).
 //
-// Each tile pays for the kernel's padding (kernel rows - 1 extra rows), so tall tiles are
-// faster: on 2048x2048 with a 63x63 kernel, 256-row tiles (rasterize_parallel(view, dest,
-// {0, 256}) or block_rasterize) take half the time of the default 64K-pixel (32-row) ones.
+// Each tile pays for the kernel's padding (kernel - 1 extra rows and columns), so the view asks
+// for square tiles (TileHint.h): on 2048x2048 with a 63x63 kernel, 256-row tiles take half the
+// time of 64K-pixel full-width (32-row) bands.
 //
 // fft_convolution_is_faster(kernel_cols, kernel_rows, tile_cols, tile_rows) is the cost model
 // (calibrated by bench/Image/BenchFFT.cc on a 2-core x86-64 with AVX2) that says when the FFT
@@ -62,6 +62,7 @@
 #include <vw/Image/ImageView.h>
 #include <vw/Image/ImageViewBase.h>
 #include <vw/Image/PixelTypeInfo.h>
+#include <vw/Image/TileHint.h>
 #include <vw/TypeDeduction.h>
 
 #include <complex>
@@ -244,6 +245,8 @@ public:
   using pixel_type = PixelChannelCast_t<child_pixel, compute_type>;
   using result_type = pixel_type;
   using prerasterize_type = BufferView<pixel_type>;
+  /// Each tile pays for the kernel's padding on its perimeter: square tiles pay least.
+  static constexpr TileHint tile_hint = TileHint::squares;
 
   /// kernel: non-empty, one plane; (ox, oy) inside it (fft_convolution_filter checks).
   FFTConvolutionView(ViewT child, ImageView<compute_type> const& kernel, int32 ox, int32 oy)

@@ -17,12 +17,14 @@
 #define VW_IMAGE_FILTERVIEWS_H
 
 #include <vw/Core/Exception.h>
+#include <vw/Core/ScratchArena.h>
 #include <vw/Image/BufferView.h>
 #include <vw/Image/EdgeExtension.h>
 #include <vw/Image/ImageView.h>
 #include <vw/Image/ImageViewBase.h>
 #include <vw/Image/PixelTypeInfo.h>
 #include <vw/Image/Rasterize.h>
+#include <vw/Image/TileHint.h>
 
 #include <algorithm>
 #include <cstddef>
@@ -267,12 +269,6 @@ inline void weighted_sum2(F* out0, F* out1, F const* const* src, PairT const* pa
   }
 }
 
-/// Per-thread scratch the row loops reuse (they never call a child while holding it).
-template <class T> std::vector<T>& filter_scratch(int which) {
-  static thread_local std::vector<T> buffers[4];
-  return buffers[which];
-}
-
 /// The child pixels over a source box, as raw channel rows of FP: the child's own memory
 /// when its prerasterized form is an image of FP with unit column stride, else a copy.
 template <class ViewT, class FP> class FilterSource {
@@ -307,10 +303,8 @@ public:
 
 private:
   void copy_child() {
-    static thread_local ImageView<FP> copy;
-    copy.set_size(m_box.width(), m_box.height(), m_pre.planes());
-    vw::rasterize(m_pre, copy, m_box);
-    m_copy = copy;
+    m_copy = scratch_image<FP>(m_box.width(), m_box.height(), m_pre.planes());
+    vw::rasterize(m_pre, m_copy, m_box);
     m_base = reinterpret_cast<F const*>(m_copy.data());
     m_rstride = m_copy.rstride() * N;
     m_pstride = m_copy.pstride() * N;
@@ -326,6 +320,8 @@ private:
 /// Shared parts of the two filter views.
 template <class ViewT, class EdgeT> class FilterViewCommon {
 public:
+  /// A tile's padded input grows with its perimeter: square tiles read least.
+  static constexpr TileHint tile_hint = TileHint::squares;
   using pixel_type = FilterPixel_t<typename ViewT::pixel_type>;
   using F = PixelChannelType_t<pixel_type>;
   static constexpr int32 N = int32(PixelNumChannels_v<pixel_type>);
@@ -440,10 +436,10 @@ private:
     }
     detail::FilterSource<ViewT, pixel_type> const src(this->m_child, BBox2i(sx0, sy0, sx1 - sx0, sy1 - sy0));
     std::ptrdiff_t const sw = std::ptrdiff_t(sx1 - sx0) * N;
-    std::vector<F>& line = detail::filter_scratch<F>(0);  // the vertical pass's result
-    std::vector<F>& zero = detail::filter_scratch<F>(1);
-    line.resize(std::size_t(sw));
-    zero.assign(std::size_t(sw), F(0));
+    // Scratch rows from the thread's arena (Core/ScratchArena.h): the vertical pass's result
+    // and a row of zeros.
+    ScratchArray<F> const line(std::size_t(sw)), zero(std::size_t(sw));
+    std::fill(zero.begin(), zero.end(), F(0));
     std::vector<F const*> rows(static_cast<std::size_t>(ny)), taps(static_cast<std::size_t>(nx));
     // Output columns [ix0, ix1) have all their taps inside the image.
     int32 const ix0 = std::clamp(ox, x0, x1), ix1 = std::clamp(W - m_kx.after(), ix0, x1);
@@ -527,8 +523,8 @@ private:
       return;
     }
     detail::FilterSource<ViewT, pixel_type> const src(this->m_child, BBox2i(sx0, sy0, sx1 - sx0, sy1 - sy0));
-    std::vector<F>& zero = detail::filter_scratch<F>(1);
-    zero.assign(std::size_t(sx1 - sx0) * N, F(0));
+    ScratchArray<F> const zero(std::size_t(sx1 - sx0) * N);  // a row of zeros (Core/ScratchArena.h)
+    std::fill(zero.begin(), zero.end(), F(0));
     int32 const kh = m_k.top + m_k.bottom + 1;
     std::vector<F const*> rows(static_cast<std::size_t>(kh + 1)), taps(static_cast<std::size_t>(n));
     auto const& pairs = *m_k.pairs;

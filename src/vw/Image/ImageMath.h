@@ -68,9 +68,9 @@ using NegateFunc = PerChannel<NegateChannel>;
 template <class B>
 concept CompoundOperand = ImageViewConcept<B> || ImageMathValue<B>;
 
-/// dest = f(dest, b), in place, in parallel bands.
+/// dest = f(dest, b), in place, in parallel tiles.
 template <class F, class DestT, class B> void assign_in_place(DestT const& dest, B const& b) {
-  rasterize_parallel(make_binary_view<F>(dest, b), dest);
+  rasterize(make_binary_view<F>(dest, b), dest);
 }
 
 } // namespace detail

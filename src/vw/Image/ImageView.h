@@ -82,6 +82,10 @@ public:
   ImageView() = default;
   /// cols x rows (x planes) zero pixels.
   ImageView(int32 cols, int32 rows, int32 planes = 1) { set_size(cols, rows, planes); }
+  /// cols x rows x planes pixels at `data`, whose memory `owner` keeps alive (the rasterizer's
+  /// scratch images, detail::scratch_image); the pixels are what is there.
+  ImageView(std::shared_ptr<void> owner, PixelT* data, int32 cols, int32 rows, int32 planes)
+      : m_buffer(std::move(owner)), m_data(data), m_cols(cols), m_rows(rows), m_planes(planes) {}
   ImageView(ImageView const&) = default;
   ImageView(ImageView&&) noexcept = default;
   ImageView& operator=(ImageView const&) = default;  // shallow, like the copy
@@ -104,8 +108,8 @@ public:
   ImageView& operator=(V const& view) {
     bool const fresh = view.cols() != m_cols || view.rows() != m_rows || view.planes() != m_planes;
     set_size(view.cols(), view.rows(), view.planes());
-    if (fresh) detail::rasterize_bands(view, *this, {});  // new memory: nothing reads it
-    else rasterize_parallel(view, *this);
+    if (fresh) detail::rasterize_tiles(view, *this, {});  // new memory: nothing reads it
+    else vw::rasterize(view, *this);
     return *this;
   }
 
@@ -206,7 +210,7 @@ public:
       vw_throw(ArgumentErr() << "Cannot assign a " << view.cols() << "x" << view.rows() << "x"
                              << view.planes() << " view to a non-resizable " << m_cols << "x"
                              << m_rows << "x" << m_planes << " view");
-    rasterize_parallel(view, *this);
+    vw::rasterize(view, *this);
     return *this;
   }
   StridedView const& operator=(StridedView const& view) const {

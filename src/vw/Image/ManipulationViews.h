@@ -56,7 +56,7 @@ template <class DestT, class SrcT> void assign_through_view(DestT const& dest, S
     vw_throw(ArgumentErr() << "Cannot assign a " << src.cols() << "x" << src.rows() << "x"
                            << src.planes() << " view to a non-resizable " << dest.cols() << "x"
                            << dest.rows() << "x" << dest.planes() << " view");
-  rasterize_parallel(src, dest);
+  rasterize(src, dest);
 }
 
 /// An empty box stays empty (its corners are sentinels; no arithmetic on them).

@@ -25,6 +25,7 @@
 #define VW_IMAGE_TRANSFORMFUNCTORS_H
 
 #include <vw/Core/Exception.h>
+#include <vw/Core/ScratchArena.h>
 #include <vw/Image/ImageView.h>
 #include <vw/Math/BBox.h>
 #include <vw/Math/Matrix.h>
@@ -73,10 +74,8 @@ template <class ImplT> struct TransformBase {
       grow(s[0], s[1]);
     };
     // The top and bottom rows through reverse_row, which functors may compute fast.
-    thread_local std::vector<double> sx_row, sy_row;
     std::size_t const w = std::size_t(x1 - x0 + 1);
-    sx_row.resize(w);
-    sy_row.resize(w);
+    ScratchArray<double> const sx_row(w), sy_row(w);  // Core/ScratchArena.h
     for (int32 y : {y0, y1}) {
       impl().reverse_row(x0, y, int32(w), sx_row.data(), sy_row.data());
       for (std::size_t i = 0; i < w; ++i) grow(sx_row[i], sy_row[i]);

@@ -5,10 +5,10 @@
 //   ImageView<float> out = warped;                         // same size as the input
 //   ImageView<float> part = crop(warped, -50, -50, 800, 600);   // any window of the plane
 //
-// Rasterizing a tile reverse-maps it (reverse_bbox), reads the input over the region that
-// needs (prerasterizing a lazy input there once: a tile needing a disproportionate region,
-// as under a strong rotation or perspective, is split first, and a region too large to hold
-// is read pixel by pixel instead), then runs one loop per row over raw memory: pixels whose
+// The view asks the rasterizer for square tiles (TileHint.h). Rasterizing a tile reverse-maps
+// it (reverse_bbox), reads the input over the region that needs (prerasterizing a lazy input
+// there once; a region too large to hold, as under a strong zoom-out, is read pixel by pixel
+// instead), then runs one loop per row over raw memory: pixels whose
 // taps all lie in that memory take the check-free path, the others (near the edges, or
 // outside the region) go through the edge extension. Both paths compute the same values, so
 // results do not depend on the tiling. Positions that are not finite (w = 0 of a
@@ -21,6 +21,8 @@
 #include <vw/Image/ImageView.h>
 #include <vw/Image/ImageViewBase.h>
 #include <vw/Image/Interpolation.h>
+#include <vw/Image/Rasterize.h>
+#include <vw/Image/TileHint.h>
 #include <vw/Image/TransformFunctors.h>
 
 #include <algorithm>
@@ -45,13 +47,15 @@ template <class P> struct SourceWindow {
   P const* ptr = nullptr;  // pixel (x0, y0) of plane 0
   std::ptrdiff_t cs = 1, rs = 0, ps = 0;
   int32 x0 = 0, y0 = 0, w = 0, h = 0;
+  SourceWindow() = default;
+  /// The pixels of a memory window (detail::memory_window) as the region at (x0, y0).
+  template <class M>
+  SourceWindow(M const& mem, int32 x0_, int32 y0_)
+      : ptr(mem.data()), cs(mem.cstride()), rs(mem.rstride()), ps(mem.pstride()), x0(x0_), y0(y0_),
+        w(mem.cols()), h(mem.rows()) {}
   bool contains(int32 x, int32 y) const { return x >= x0 && x < x0 + w && y >= y0 && y < y0 + h; }
   P const& at(int32 x, int32 y, int32 p) const { return ptr[(x - x0) * cs + (y - y0) * rs + p * ps]; }
 };
-
-template <class M> SourceWindow<typename M::pixel_type> memory_window(M const& m, int32 x0, int32 y0) {
-  return {m.data(), m.cstride(), m.rstride(), m.pstride(), x0, y0, m.cols(), m.rows()};
-}
 
 } // namespace detail
 
@@ -61,6 +65,8 @@ public:
   using pixel_type = typename ViewT::pixel_type;
   using result_type = pixel_type;
   using prerasterize_type = BufferView<pixel_type>;
+  /// A tile's input region grows with its diagonal under a rotation: square tiles read least.
+  static constexpr TileHint tile_hint = TileHint::squares;
 
   /// The warped `child` seen through a cols x rows window at the origin of the output plane.
   TransformView(ViewT child, TransformT func, int32 cols, int32 rows)
@@ -262,33 +268,29 @@ private:
       return;
     }
     if constexpr (IsMemoryView<ViewT>::value) {
-      run(bbox, dest, ox, oy, detail::memory_window(m_child, 0, 0));
+      BBox2i const all(0, 0, m_child.cols(), m_child.rows());
+      run(bbox, dest, ox, oy, Window(detail::memory_window(m_child, all), 0, 0));
     } else {
-      BBox2i const need = source_bbox(bbox);
-      auto area_of = [](BBox2i const& b) { return b.empty() ? 0.0 : double(b.width()) * double(b.height()); };
-      double const area = area_of(need);
-      // A tile whose input region is much larger than itself (rotated rows) is split when
-      // the halves need clearly less in total.
-      if (area > 2.0 * double(bbox.width()) * bbox.height() + 16384 && (bbox.width() > 32 || bbox.height() > 32)) {
-        bool const by_x = bbox.width() >= bbox.height();
-        int32 const half = by_x ? bbox.width() / 2 : bbox.height() / 2;
-        BBox2i const a = by_x ? BBox2i(bbox.min().x(), bbox.min().y(), half, bbox.height())
-                              : BBox2i(bbox.min().x(), bbox.min().y(), bbox.width(), half);
-        BBox2i const b = by_x ? BBox2i(bbox.min().x() + half, bbox.min().y(), bbox.width() - half, bbox.height())
-                              : BBox2i(bbox.min().x(), bbox.min().y() + half, bbox.width(), bbox.height() - half);
-        BBox2i const na = source_bbox(a), nb = source_bbox(b);
-        if (area_of(na) + area_of(nb) < 0.75 * area) {
-          render(a, dest, ox, oy);
-          render(b, dest, ox, oy);
-          return;
+      // The rasterizer hands this view the square tiles of its hint. A larger request (from a
+      // caller that does not tile: a type-erased ref, a whole-image read) is cut into those
+      // tiles, so that no part materializes an input region much larger than itself.
+      Vector2i const tile = tile_size_of(tile_hint, bbox.width(), bbox.height());
+      if (bbox.width() > tile.x() || bbox.height() > tile.y()) {
+        BlockGrid const grid(bbox.width(), bbox.height(), tile);
+        for (std::size_t k = 0; k < grid.size(); ++k) {
+          BBox2i const t = grid.bbox(k);
+          render(BBox2i(bbox.min().x() + t.min().x(), bbox.min().y() + t.min().y(), t.width(), t.height()), dest, ox, oy);
         }
+        return;
       }
-      if (need.empty() || area > double(kMaxSourcePixels)) {
+      BBox2i const need = source_bbox(bbox);
+      if (need.empty() || double(need.width()) * double(need.height()) > double(kMaxSourcePixels)) {
         run(bbox, dest, ox, oy, Window{});
         return;
       }
       BufferView<P> const src = make_buffer_view(m_child, need);
-      run(bbox, dest, ox, oy, detail::memory_window(src.buffer(), need.min().x(), need.min().y()));
+      run(bbox, dest, ox, oy, Window(detail::memory_window(src.buffer(), BBox2i(0, 0, need.width(), need.height())),
+                                     need.min().x(), need.min().y()));
     }
   }
 

@@ -154,8 +154,8 @@ TEST(BayerFilter, TiledParallelEqualsWhole) {
       ImageView<PixelRGB<uint16_t>> tiled(61, 47);
       RasterizeOptions opt;
       opt.num_threads = 2;
-      opt.tile_rows = tile_rows;
-      rasterize_parallel(view, tiled, opt);
+      opt.tile_size = Vector2i(0, tile_rows);
+      rasterize(view, tiled, opt);
       for (int32 y = 0; y < 47; ++y)
         for (int32 x = 0; x < 61; ++x) ASSERT_EQ(tiled(x, y), whole(x, y)) << tile_rows;
     }

@@ -57,10 +57,10 @@ TEST(CameraTransformAliasing, UndistortionInPlaceEqualsFreshImage) {
   for (int threads : {1, 2})
     for (int32 tile_rows : {0, 1, 7, 32}) {
       SCOPED_TRACE(::testing::Message() << threads << " threads, tile_rows " << tile_rows);
-      RasterizeOptions const opt{threads, tile_rows, nullptr};
+      RasterizeOptions const opt{threads, Vector2i(0, tile_rows), nullptr};
       ImageView<float> expected(80, 60), in_place = copy(input);
-      rasterize_parallel(camera_transform(src, distorted, ideal), expected, opt);
-      rasterize_parallel(camera_transform(in_place, distorted, ideal), in_place, opt);
+      rasterize(camera_transform(src, distorted, ideal), expected, opt);
+      rasterize(camera_transform(in_place, distorted, ideal), in_place, opt);
       EXPECT_EQ(differing(in_place, expected), 0u);
     }
 }

@@ -294,8 +294,8 @@ TEST(DiskImageViewConcurrency, ManyThreadsReadingOneViewSeeTheSamePixels) {
     ImageView<PixelRGB<uint8>> out(300, 200);
     RasterizeOptions options;
     options.num_threads = 4;
-    options.tile_rows = 7;
-    rasterize_parallel(view, out, options);
+    options.tile_size = Vector2i(0, 7);
+    rasterize(view, out, options);
     expect_same(out, pattern(300, 200));
   }
 }

@@ -50,20 +50,20 @@ struct Tiling {
 };
 constexpr Tiling tilings[] = {{1, 0}, {2, 0}, {1, 1}, {2, 1}, {1, 5}, {2, 7}, {2, 64}};
 
-/// For each tiling: rasterize_parallel(make(im), im) equals rasterize_parallel(make(src), fresh)
+/// For each tiling: rasterize(make(im), im) equals rasterize(make(src), fresh)
 /// where src and im start as copies of `input`; and `im = make(im)` equals `fresh = make(src)`.
 template <class P, class MakeT> void expect_fresh_result(ImageView<P> const& input, MakeT make) {
   for (Tiling const t : tilings) {
     SCOPED_TRACE(::testing::Message() << t.threads << " threads, tile_rows " << t.tile_rows);
-    RasterizeOptions const opt{t.threads, t.tile_rows, nullptr};
+    RasterizeOptions const opt{t.threads, Vector2i(0, t.tile_rows), nullptr};
     ImageView<P> const src = copy(input);
     auto const reference_view = make(src);
     ImageView<P> fresh(reference_view.cols(), reference_view.rows(), reference_view.planes());
-    rasterize_parallel(reference_view, fresh, opt);
+    rasterize(reference_view, fresh, opt);
     ImageView<P> im = copy(input);
     if (fresh.cols() == im.cols() && fresh.rows() == im.rows()) {
       ImageView<P> const alias = im;  // a shallow copy must see the result too
-      rasterize_parallel(make(im), im, opt);
+      rasterize(make(im), im, opt);
       EXPECT_EQ(differing(im, fresh), 0u);
       EXPECT_EQ(alias.data(), im.data());
     }
@@ -236,8 +236,8 @@ TEST(Aliasing, Manipulation) {
   EXPECT_EQ(differing(ImageView<float>(crop(im, 0, 0, w, h)), fresh), 0u);
   for (Tiling const t : tilings) {
     ImageView<float> im2 = copy(in);
-    rasterize_parallel(crop(im2, 2, 1, w, h) * 0.5f + crop(im2, 0, 0, w, h), crop(im2, 0, 0, w, h),
-                       {t.threads, t.tile_rows, nullptr});
+    rasterize(crop(im2, 2, 1, w, h) * 0.5f + crop(im2, 0, 0, w, h), crop(im2, 0, 0, w, h),
+                       {t.threads, Vector2i(0, t.tile_rows), nullptr});
     EXPECT_EQ(differing(ImageView<float>(crop(im2, 0, 0, w, h)), fresh), 0u);
     EXPECT_EQ(differing(ImageView<float>(crop(im2, w, 0, 24 - w, 24)), ImageView<float>(crop(in, w, 0, 24 - w, 24))), 0u);
   }
@@ -257,9 +257,9 @@ TEST(Aliasing, BlockRasterizeAndRefs) {
   for (Tiling const t : tilings) {
     ImageView<float> const src = copy(in);
     ImageView<float> fresh(50, 30);
-    block_rasterize(flip_horizontal(src), fresh, {16, 8}, {t.threads, 0, nullptr});
+    rasterize(flip_horizontal(src), fresh, {t.threads, Vector2i(16, 8), nullptr});
     ImageView<float> im = copy(in);
-    block_rasterize(flip_horizontal(im), im, {16, 8}, {t.threads, 0, nullptr});
+    rasterize(flip_horizontal(im), im, {t.threads, Vector2i(16, 8), nullptr});
     EXPECT_EQ(differing(im, fresh), 0u);
   }
   expect_fresh_result(in, [](auto const& a) { return ImageViewRef<float>(gaussian_filter(a, 1.0)); });

@@ -52,135 +52,6 @@ std::vector<Vector2i> block_sizes() {
           Vector2i(1000, 1000)};
 }
 
-TEST(BlockGrid, CoversTheImageRowMajor) {
-  BlockGrid g(10, 7, Vector2i(4, 3));
-  EXPECT_EQ(g.blocks_x(), 3);
-  EXPECT_EQ(g.blocks_y(), 3);
-  EXPECT_EQ(g.size(), 9u);
-  EXPECT_EQ(g.bbox(0), BBox2i(0, 0, 4, 3));
-  EXPECT_EQ(g.bbox(2), BBox2i(8, 0, 2, 3));
-  EXPECT_EQ(g.bbox(8), BBox2i(8, 6, 2, 1));
-  EXPECT_EQ(BlockGrid(0, 5, Vector2i(4, 4)).size(), 0u);
-  EXPECT_THROW(BlockGrid(4, 4, Vector2i(0, 4)), ArgumentErr);
-}
-
-TEST(BlockRasterize, SerialIdenticalForAnyBlockSize) {
-  ImageView<float> a = ramp(53, 37, 2);
-  auto v = per_pixel_filter(a, [](float x) { return std::sin(x) + x; });
-  ImageView<float> ref(53, 37, 2);
-  rasterize(v, ref);
-  for (Vector2i bs : block_sizes()) {
-    ImageView<float> out(53, 37, 2);
-    block_rasterize(v, out, bs, {1, 0, nullptr});
-    EXPECT_TRUE(same(out, ref)) << bs.x() << "x" << bs.y();
-    // A non-memory destination (a BufferView over a fresh image) goes the generic way.
-    ImageView<float> mem(53, 37, 2);
-    BufferView<float> dst(mem, BBox2i(0, 0, 53, 37));
-    block_rasterize(v, dst, bs, {1, 0, nullptr});
-    EXPECT_TRUE(same(mem, ref)) << bs.x() << "x" << bs.y();
-  }
-  ImageView<float> wrong(5, 5);
-  EXPECT_THROW(block_rasterize(v, wrong), ArgumentErr);
-}
-
-TEST(BlockRasterizeConcurrency, IdenticalForAnyThreadCountAndBlockSize) {
-  ImageView<float> a = ramp(301, 167);
-  ImageViewRef<float> v = per_pixel_filter(a, [](float x) { return std::sin(x) * x; });
-  ImageView<float> ref(301, 167);
-  rasterize(v, ref);
-  for (int threads : {1, 2, 3, 8})
-    for (Vector2i bs : block_sizes()) {
-      if (bs.x() * bs.y() < 16 && threads > 2) continue;  // 1x1 blocks: keep the test quick
-      ImageView<float> out(301, 167);
-      block_rasterize(v, out, bs, {threads, 0, nullptr});
-      EXPECT_TRUE(std::equal(out.begin(), out.end(), ref.begin())) << threads << " " << bs.x();
-    }
-}
-
-TEST(BlockRasterizeConcurrency, ProgressReachesOneAndAbortThrows) {
-  ImageView<float> a = ramp(256, 256);
-  ImageView<float> out(256, 256);
-  ProgressCallback progress;
-  block_rasterize(a, out, Vector2i(32, 32), {2, 0, &progress});
-  EXPECT_DOUBLE_EQ(progress.progress(), 1.0);
-  EXPECT_TRUE(std::equal(out.begin(), out.end(), a.begin()));
-
-  // Abort from inside the computation after a few blocks.
-  std::atomic<long> calls{0};
-  ProgressCallback abort_me;
-  auto v = per_pixel_filter(a, [&](float x) {
-    if (calls.fetch_add(1, std::memory_order_relaxed) == 5 * 32 * 32) abort_me.request_abort();
-    return x;
-  });
-  ImageView<float> out2(256, 256);
-  EXPECT_THROW(block_rasterize(v, out2, Vector2i(32, 32), {2, 0, &abort_me}), Aborted);
-  EXPECT_LT(calls.load(), 256L * 256) << "stopped early";
-  EXPECT_LT(abort_me.progress(), 1.0);
-}
-
-TEST(RasterizeBlocksConcurrency, SinkGetsEveryBlockOnceAndMemoryIsBounded) {
-  ImageView<float> a = ramp(250, 130, 2);
-  auto v = per_pixel_filter(a, [](float x) { return x * 2; });
-  for (int threads : {1, 2, 4}) {
-    Mutex mutex;
-    std::vector<int> seen(BlockGrid(250, 130, Vector2i(32, 24)).size(), 0);
-    std::set<float const*> buffers;
-    std::vector<std::weak_ptr<void>> live;
-    std::size_t peak_live = 0;
-    ImageView<float> assembled(250, 130, 2);
-    std::atomic<int> inside{0}, peak_inside{0};
-    ProgressCallback progress;
-    rasterize_blocks(
-        v, Vector2i(32, 24),
-        [&](ImageView<float> const& block, BBox2i const& where) {
-          int const now = inside.fetch_add(1) + 1;
-          int prev = peak_inside.load();
-          while (now > prev && !peak_inside.compare_exchange_weak(prev, now)) {}
-          BlockGrid g(250, 130, Vector2i(32, 24));
-          {
-            std::lock_guard<Mutex> lock(mutex);
-            seen[g.index(g.block_col(where.min().x()), g.block_row(where.min().y()))]++;
-            buffers.insert(block.data());
-            std::erase_if(live, [](auto const& w) { return w.expired(); });
-            std::shared_ptr<void> const& mine = block.buffer();
-            bool const known = std::any_of(live.begin(), live.end(), [&](auto const& w) {
-              return !w.owner_before(mine) && !mine.owner_before(w);
-            });
-            if (!known) live.push_back(mine);
-            peak_live = std::max(peak_live, live.size());
-          }
-          EXPECT_EQ(block.cols(), where.width());
-          EXPECT_EQ(block.rows(), where.height());
-          EXPECT_EQ(block.planes(), 2);
-          for (int32 p = 0; p < 2; ++p)
-            for (int32 y = 0; y < block.rows(); ++y)
-              for (int32 x = 0; x < block.cols(); ++x)
-                assembled(where.min().x() + x, where.min().y() + y, p) = block(x, y, p);
-          inside.fetch_sub(1);
-        },
-        {threads, 0, &progress});
-    EXPECT_TRUE(std::all_of(seen.begin(), seen.end(), [](int n) { return n == 1; }));
-    EXPECT_TRUE(same(assembled, v));
-    EXPECT_LE(peak_inside.load(), threads);
-    EXPECT_LE(peak_live, std::size_t(threads));
-    EXPECT_LT(buffers.size(), seen.size() / 2) << "block memory is reused per thread";
-    EXPECT_DOUBLE_EQ(progress.progress(), 1.0);
-  }
-}
-
-TEST(RasterizeBlocksConcurrency, AbortStopsEarly) {
-  ImageView<float> a = ramp(512, 512);
-  ProgressCallback progress;
-  std::atomic<int> blocks{0};
-  EXPECT_THROW(rasterize_blocks(a, Vector2i(16, 16),
-                                [&](ImageView<float> const&, BBox2i const&) {
-                                  if (blocks.fetch_add(1) == 3) progress.request_abort();
-                                },
-                                {2, 0, &progress}),
-               Aborted);
-  EXPECT_LT(blocks.load(), 32 * 32);
-}
-
 TEST(BlockCache, EqualsTheChildEverywhere) {
   ImageView<float> a = ramp(77, 45, 2);
   std::atomic<long> calls{0};
@@ -197,10 +68,10 @@ TEST(BlockCache, EqualsTheChildEverywhere) {
         for (int32 x = 0; x < 77; ++x) ASSERT_EQ(r[x], v(x, y, p));
         for (int32 x = 76; x >= 0; x -= 5) ASSERT_EQ(r[x], v(x, y, p));
       }
-    ImageView<float> out = c;  // rasterize_parallel through prerasterize
+    ImageView<float> out = c;  // tiles of the cache's hint
     EXPECT_TRUE(same(out, v));
     ImageView<float> out2(77, 45, 2);
-    block_rasterize(c, out2, Vector2i(10, 9), {1, 0, nullptr});
+    rasterize(c, out2, {1, Vector2i(10, 9), nullptr});
     EXPECT_TRUE(same(out2, v));
   }
 }
@@ -228,9 +99,9 @@ TEST(BlockCache, ReadingTwiceComputesEachPixelOnce) {
   auto c = block_cache(per_pixel_filter(a, Counting{&calls}), Vector2i(64, 64), cache);
   EXPECT_EQ(calls.load(), 0) << "nothing computed before a read";
   ImageView<float> first(200, 150), second(200, 150);
-  block_rasterize(c, first, Vector2i(50, 50), {1, 0, nullptr});
+  rasterize(c, first, {1, Vector2i(50, 50), nullptr});
   EXPECT_EQ(calls.load(), 200L * 150);
-  block_rasterize(c, second, Vector2i(30, 70), {2, 0, nullptr});
+  rasterize(c, second, {2, Vector2i(30, 70), nullptr});
   ImageView<float> third = c;
   EXPECT_EQ(calls.load(), 200L * 150) << "second and third reads come from the cache";
   EXPECT_TRUE(same(first, second));
@@ -255,8 +126,8 @@ TEST(BlockCache, TinyCacheRegeneratesAndStaysCorrect) {
   Cache cache(16 * 16 * sizeof(float));  // room for one block
   auto c = block_cache(v, Vector2i(16, 16), cache);
   ImageView<float> first(120, 90), second(120, 90);
-  block_rasterize(c, first, Vector2i(16, 16), {1, 0, nullptr});
-  block_rasterize(c, second, Vector2i(16, 16), {1, 0, nullptr});
+  rasterize(c, first, {1, Vector2i(16, 16), nullptr});
+  rasterize(c, second, {1, Vector2i(16, 16), nullptr});
   EXPECT_TRUE(same(first, ref));
   EXPECT_TRUE(same(second, ref));
   EXPECT_GT(calls.load(), 120L * 90) << "evicted blocks were regenerated";
@@ -278,7 +149,7 @@ TEST(BlockCacheConcurrency, ManyThreadsReadOneCachedView) {
   std::atomic<long> calls{0};
   auto v = per_pixel_filter(a, Counting{&calls});
   ImageView<float> ref(333, 222);
-  rasterize(v, ref);
+  rasterize(v, ref, {1, Vector2i(v.cols(), v.rows())});  // one tile, serially
   calls = 0;
   for (std::size_t cache_bytes : {std::size_t(1) << 24, std::size_t(3 * 32 * 32 * sizeof(float))}) {
     Cache cache(cache_bytes);
@@ -286,10 +157,10 @@ TEST(BlockCacheConcurrency, ManyThreadsReadOneCachedView) {
     for (int threads : {2, 4})
       for (Vector2i bs : {Vector2i(17, 23), Vector2i(64, 64), Vector2i(400, 1)}) {
         ImageView<float> out(333, 222);
-        block_rasterize(c, out, bs, {threads, 0, nullptr});
+        rasterize(c, out, {threads, bs, nullptr});
         EXPECT_TRUE(std::equal(out.begin(), out.end(), ref.begin()));
         ImageView<float> out2(333, 222);
-        rasterize_parallel(c, out2, {threads, 5, nullptr});
+        rasterize(c, out2, {threads, Vector2i(0, 5), nullptr});
         EXPECT_TRUE(std::equal(out2.begin(), out2.end(), ref.begin()));
       }
     if (cache_bytes > (1u << 20)) {

@@ -42,8 +42,8 @@ TEST(ConvolutionChoice, SmallKernelsStaySpatialLargeOnesUseTheFFT) {
   ImageView<float> tiled(300, 200);
   RasterizeOptions options;
   options.num_threads = 3;
-  options.tile_rows = 7;
-  rasterize_parallel(view, tiled, options);
+  options.tile_size = Vector2i(0, 7);
+  rasterize(view, tiled, options);
   ImageView<float> part = crop(view, 40, 50, 100, 60);
   for (int32 y = 0; y < 200; ++y)
     for (int32 x = 0; x < 300; ++x) ASSERT_NEAR(tiled(x, y), out(x, y), 2e-6 * std::abs(out(x, y)) + 1e-6);

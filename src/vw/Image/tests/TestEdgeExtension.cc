@@ -125,9 +125,9 @@ TEST(EdgeExtension, TiledRasterizationEqualsWhole) {
   ImageView<float> whole = ext;
   ImageView<float> tiled(80, 45);
   RasterizeOptions options;
-  options.tile_rows = 4;
+  options.tile_size = Vector2i(0, 4);
   options.num_threads = 3;
-  rasterize_parallel(ext, tiled, options);
+  rasterize(ext, tiled, options);
   for (int32 y = 0; y < 45; ++y)
     for (int32 x = 0; x < 80; ++x) ASSERT_EQ(whole(x, y), tiled(x, y));
 }

@@ -370,9 +370,9 @@ TEST(FFTConvolution, TiledInParallelEqualsWholeAndCropsAndPixels) {
   ImageView<float> const k = random_kernel(31, 17, 6);
   auto const view = fft_convolution_filter(im, k, SymmetricEdgeExtension());
   ImageView<float> whole(120, 90);
-  rasterize(view, whole);  // one tile
+  rasterize(view, whole, {1, Vector2i(view.cols(), view.rows())});  // one tile, serially
   ImageView<float> tiled(120, 90);
-  rasterize_parallel(view, tiled, RasterizeOptions{3, 7});  // 3 threads, 7-row tiles
+  rasterize(view, tiled, RasterizeOptions{3, Vector2i(0, 7)});  // 3 threads, 7-row tiles
   EXPECT_LT(max_abs_difference(whole, tiled), 2e-6);
   EXPECT_LT(max_abs_difference(whole, naive_convolution<SymmetricEdgeExtension>(im, k, 15, 8)), 1e-4);
   ImageView<float> const window = crop(view, 33, 21, 40, 30);
@@ -444,7 +444,7 @@ TEST(FFTConcurrency, OneConvolutionViewRasterizedByThreeThreads) {
   ImageView<float> const k = random_kernel(13, 11, 22);
   auto const view = fft_convolution_filter(im, k, ReflectEdgeExtension());  // spectra cached on first use
   ImageView<float> tiled(61, 47);
-  rasterize_parallel(view, tiled, RasterizeOptions{3, 4});
+  rasterize(view, tiled, RasterizeOptions{3, Vector2i(0, 4)});
   EXPECT_LT(max_abs_difference(tiled, naive_convolution<ReflectEdgeExtension>(im, k, 6, 5)), 1e-4);
 }
 

@@ -320,17 +320,17 @@ TEST(Filter, TiledEqualsWhole) {
   auto d = derivative_filter(im, 1, 1, 5, 3, SymmetricEdgeExtension());
   auto l = laplacian_filter(im, ZeroEdgeExtension());
   ImageView<PixelRGB<float>> g1(83, 71), gt(83, 71), d1(83, 71), dt(83, 71), l1(83, 71), lt(83, 71);
-  rasterize_parallel(g, g1, {1, 0});
-  rasterize_parallel(g, gt, {3, 3});
-  rasterize_parallel(d, d1, {1, 0});
-  rasterize_parallel(d, dt, {3, 5});
-  rasterize_parallel(l, l1, {1, 0});
-  rasterize_parallel(l, lt, {3, 1});
+  rasterize(g, g1, {1, Vector2i(0, 0)});
+  rasterize(g, gt, {3, Vector2i(0, 3)});
+  rasterize(d, d1, {1, Vector2i(0, 0)});
+  rasterize(d, dt, {3, Vector2i(0, 5)});
+  rasterize(l, l1, {1, Vector2i(0, 0)});
+  rasterize(l, lt, {3, Vector2i(0, 1)});
   // A dense 2-D kernel runs two rows at a time: odd tiles end with a single row.
   auto k = convolution_filter(im, random_image(5, 4, 12), ReflectEdgeExtension());
   ImageView<PixelRGB<float>> k1(83, 71), kt(83, 71);
-  rasterize_parallel(k, k1, {1, 0});
-  rasterize_parallel(k, kt, {3, 3});
+  rasterize(k, k1, {1, Vector2i(0, 0)});
+  rasterize(k, kt, {3, Vector2i(0, 3)});
   for (int32 y = 0; y < 71; ++y)
     for (int32 x = 0; x < 83; ++x)
       for (int c = 0; c < 3; ++c) {
@@ -408,7 +408,7 @@ TEST(Filter, TilesReadOnlyTheirPaddedRegion) {
   v.im = random_image(40, 64, 13);
   auto g = gaussian_filter(v, 1.0);  // 9 taps: 4 rows and columns of padding
   ImageView<float> out(40, 64);
-  rasterize_parallel(g, out, {3, 8});
+  rasterize(g, out, {3, Vector2i(0, 8)});
   ASSERT_EQ(v.asked->size(), 8u);
   for (BBox2i const& b : *v.asked) {
     EXPECT_LE(b.height(), 8 + 2 * 4);

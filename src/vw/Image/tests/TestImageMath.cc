@@ -392,8 +392,8 @@ TEST(ImageMath, ParallelTilesEqualSerialResult) {
   ImageView<float> a = ramp(300, 257, 0.1f, 0.01f), b = ramp(300, 257, 5, -0.02f);
   auto expr = abs(a - b) * 0.5f + min(a, b) * a;
   ImageView<float> serial(300, 257), tiled(300, 257);
-  rasterize(expr, serial);
-  rasterize_parallel(expr, tiled, RasterizeOptions{2, 7, nullptr});
+  rasterize(expr, serial, {1, Vector2i(expr.cols(), expr.rows())});  // one tile, serially
+  rasterize(expr, tiled, RasterizeOptions{2, Vector2i(0, 7), nullptr});
   for (int32 y = 0; y < 257; ++y)
     for (int32 x = 0; x < 300; ++x) {
       ASSERT_EQ(serial(x, y), tiled(x, y));

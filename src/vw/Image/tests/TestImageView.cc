@@ -116,11 +116,11 @@ TEST(Rasterize, TiledParallelEqualsSerialForAnyTilingAndThreads) {
   ImageView<float> a = ramp(257, 131, 2);
   auto view = per_pixel_filter(a, [](float v) { return v * 0.5f - 3; });
   ImageView<float> reference(257, 131, 2);
-  rasterize(view, reference);
+  rasterize(view, reference, {1, Vector2i(view.cols(), view.rows())});  // one tile, serially
   for (int threads : {1, 2, 3}) {
     for (int32 tile_rows : {1, 7, 64, 1000}) {
       ImageView<float> out(257, 131, 2);
-      rasterize_parallel(view, out, {threads, tile_rows, nullptr});
+      rasterize(view, out, {threads, Vector2i(0, tile_rows), nullptr});
       EXPECT_TRUE(std::equal(out.begin(), out.end(), reference.begin()))
           << threads << " threads, " << tile_rows << " rows per tile";
     }
@@ -133,7 +133,7 @@ TEST(Rasterize, ReportsProgress) {
     void report_progress(double f) const override { last = f; }
   } progress;
   ImageView<float> a = ramp(64, 64), out(64, 64);
-  rasterize_parallel(a, out, {2, 4, &progress});
+  rasterize(a, out, {2, Vector2i(0, 4), &progress});
   EXPECT_DOUBLE_EQ(progress.last, 1.0);
 }
 

@@ -86,12 +86,12 @@ TEST(ImageViewRef, TiledEqualsWholeForAnyTiling) {
   ImageView<float> a = ramp(211, 97);
   ImageViewRef<float> r = per_pixel_filter(a, [](float x) { return x * 0.25f - 3; });
   ImageView<float> whole(211, 97);
-  rasterize(r, whole);
+  rasterize(r, whole, {1, Vector2i(r.cols(), r.rows())});  // one tile, serially
   expect_equal_everywhere(whole, r);
   for (int threads : {1, 2, 4})
     for (int32 tile_rows : {1, 7, 97, 500}) {
       ImageView<float> out(211, 97);
-      rasterize_parallel(r, out, {threads, tile_rows, nullptr});
+      rasterize(r, out, {threads, Vector2i(0, tile_rows), nullptr});
       expect_equal_everywhere(out, whole);
     }
   ImageView<float> assigned = r;
@@ -158,10 +158,10 @@ TEST(ImageViewRefConcurrency, ManyThreadsRasterizeOneRef) {
   ImageView<float> a = ramp(512, 300);
   ImageViewRef<float> r = per_pixel_filter(a, [](float x) { return x * 3; });
   ImageView<float> ref(512, 300);
-  rasterize_parallel(r, ref, {1, 0, nullptr});
+  rasterize(r, ref, {1, Vector2i(0, 0), nullptr});
   for (int round = 0; round < 3; ++round) {
     ImageView<float> out(512, 300);
-    rasterize_parallel(r, out, {4, 3, nullptr});
+    rasterize(r, out, {4, Vector2i(0, 3), nullptr});
     ASSERT_TRUE(std::equal(out.begin(), out.end(), ref.begin()));
   }
 }

@@ -546,14 +546,14 @@ TEST(Manipulation, TiledRasterizationEqualsWhole) {
   auto check = [](auto const& view) {
     using P = view_pixel_t<decltype(view)>;
     ImageView<P> whole(view.cols(), view.rows(), view.planes());
-    rasterize(view, whole);
+    rasterize(view, whole, {1, Vector2i(view.cols(), view.rows())});  // one tile, serially
     for (int32 tile_rows : {1, 3, 7, 64})
       for (int threads : {1, 2, 4}) {
         ImageView<P> tiled(view.cols(), view.rows(), view.planes());
         RasterizeOptions options;
-        options.tile_rows = tile_rows;
+        options.tile_size = Vector2i(0, tile_rows);
         options.num_threads = threads;
-        rasterize_parallel(view, tiled, options);
+        rasterize(view, tiled, options);
         expect_same(tiled, whole);
       }
   };

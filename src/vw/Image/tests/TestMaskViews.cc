@@ -188,7 +188,7 @@ TEST(MaskViews, EdgeMaskColumnsReachTheBorderToo) {
                                    "91119",
                                    "99999"});
   ImageView<PixelMask<float>> out(5, 5);
-  rasterize_parallel(edge_mask(nines, 9), out, RasterizeOptions{2, 1, nullptr});
+  rasterize(edge_mask(nines, 9), out, RasterizeOptions{2, Vector2i(0, 1), nullptr});
   EXPECT_EQ(validity(out), (std::vector<std::string>{"xxxxx", "xxxxx", "xxvxx", "xxxxx", "xxxxx"}));
   // Copies share the scans' result and give the same pixels.
   auto e = edge_mask(im);

@@ -121,21 +121,21 @@ TEST(Transform, TiledEqualsWholeAndLazyInputEqualsMemoryInput) {
   ImageView<float> tiled(97, 61);
   RasterizeOptions opt;
   opt.num_threads = 3;
-  opt.tile_rows = 3;
-  rasterize_parallel(t, tiled, opt);
+  opt.tile_size = Vector2i(0, 3);
+  rasterize(t, tiled, opt);
   EXPECT_EQ(max_abs_diff(tiled, whole), 0.0);
   // A lazy input (im * 1 + 0) prerasterized per tile gives the same pixels.
   auto lazy_in = im * 1.0f + 0.0f;
   auto t2 = transform(lazy_in, H, ReflectEdgeExtension(), BicubicInterpolation());
   ImageView<float> tiled2(97, 61);
-  rasterize_parallel(t2, tiled2, opt);
+  rasterize(t2, tiled2, opt);
   EXPECT_EQ(max_abs_diff(tiled2, whole), 0.0);
   // Strong rotation of a lazy input: tiles are split, results unchanged.
   auto r1 = rotate(im, 0.7, ConstantEdgeExtension(), BilinearInterpolation());
   auto r2 = rotate(lazy_in, 0.7, ConstantEdgeExtension(), BilinearInterpolation());
   ImageView<float> a = r1, b(97, 61);
-  opt.tile_rows = 0;
-  rasterize_parallel(r2, b, opt);
+  opt.tile_size = Vector2i(0, 0);
+  rasterize(r2, b, opt);
   EXPECT_EQ(max_abs_diff(a, b), 0.0);
 }
 
@@ -167,8 +167,8 @@ TEST(Transform, FilterOfACropOfATransformEqualsStepByStep) {
   ImageView<float> a(50, 55);
   RasterizeOptions opt;
   opt.num_threads = 3;
-  opt.tile_rows = 4;
-  rasterize_parallel(fused, a, opt);
+  opt.tile_size = Vector2i(0, 4);
+  rasterize(fused, a, opt);
   ImageView<float> warped = transform(im, HomographyTransform(homography()));
   ImageView<float> cropped = crop(transform(im, HomographyTransform(homography())), box);
   ImageView<float> blurred = gaussian_filter(cropped, 2.0);

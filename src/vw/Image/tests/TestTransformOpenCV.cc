@@ -186,8 +186,8 @@ TEST(TransformOpenCV, ColourImageTiledMatchesWarpPerspective) {
   ImageView<PixelRGB<float>> out(f.cols, f.rows);
   RasterizeOptions opt;
   opt.num_threads = 2;
-  opt.tile_rows = 7;
-  rasterize_parallel(transform(im, HomographyTransform(inverse(Mv))), out, opt);
+  opt.tile_size = Vector2i(0, 7);
+  rasterize(transform(im, HomographyTransform(inverse(Mv))), out, opt);
   double m = 0;
   for (int y = 0; y < f.rows; ++y)
     for (int x = 0; x < f.cols; ++x)
