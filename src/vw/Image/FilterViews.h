@@ -438,7 +438,7 @@ private:
     std::ptrdiff_t const sw = std::ptrdiff_t(sx1 - sx0) * N;
     // Scratch rows from the thread's arena (Core/ScratchArena.h): the vertical pass's result
     // and a row of zeros.
-    ScratchArray<F> const line(std::size_t(sw)), zero(std::size_t(sw));
+    ScratchArray<F> const line{std::size_t(sw)}, zero{std::size_t(sw)};
     std::fill(zero.begin(), zero.end(), F(0));
     std::vector<F const*> rows(static_cast<std::size_t>(ny)), taps(static_cast<std::size_t>(nx));
     // Output columns [ix0, ix1) have all their taps inside the image.

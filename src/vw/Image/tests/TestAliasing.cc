@@ -47,15 +47,16 @@ template <class P> std::size_t differing(ImageView<P> const& a, ImageView<P> con
 struct Tiling {
   int threads;
   int32 tile_rows;
+  int32 tile_cols = 0;  // 0: the hint's (full width for bands)
 };
-constexpr Tiling tilings[] = {{1, 0}, {2, 0}, {1, 1}, {2, 1}, {1, 5}, {2, 7}, {2, 64}};
+constexpr Tiling tilings[] = {{1, 0}, {2, 0}, {1, 1}, {2, 1}, {1, 5}, {2, 7}, {2, 64}, {2, 3, 5}, {1, 16, 16}};
 
 /// For each tiling: rasterize(make(im), im) equals rasterize(make(src), fresh)
 /// where src and im start as copies of `input`; and `im = make(im)` equals `fresh = make(src)`.
 template <class P, class MakeT> void expect_fresh_result(ImageView<P> const& input, MakeT make) {
   for (Tiling const t : tilings) {
     SCOPED_TRACE(::testing::Message() << t.threads << " threads, tile_rows " << t.tile_rows);
-    RasterizeOptions const opt{t.threads, Vector2i(0, t.tile_rows), nullptr};
+    RasterizeOptions const opt{t.threads, Vector2i(t.tile_cols, t.tile_rows), nullptr};
     ImageView<P> const src = copy(input);
     auto const reference_view = make(src);
     ImageView<P> fresh(reference_view.cols(), reference_view.rows(), reference_view.planes());
@@ -237,7 +238,7 @@ TEST(Aliasing, Manipulation) {
   for (Tiling const t : tilings) {
     ImageView<float> im2 = copy(in);
     rasterize(crop(im2, 2, 1, w, h) * 0.5f + crop(im2, 0, 0, w, h), crop(im2, 0, 0, w, h),
-                       {t.threads, Vector2i(0, t.tile_rows), nullptr});
+                       {t.threads, Vector2i(t.tile_cols, t.tile_rows), nullptr});
     EXPECT_EQ(differing(ImageView<float>(crop(im2, 0, 0, w, h)), fresh), 0u);
     EXPECT_EQ(differing(ImageView<float>(crop(im2, w, 0, 24 - w, 24)), ImageView<float>(crop(in, w, 0, 24 - w, 24))), 0u);
   }

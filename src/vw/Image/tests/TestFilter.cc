@@ -321,16 +321,18 @@ TEST(Filter, TiledEqualsWhole) {
   auto l = laplacian_filter(im, ZeroEdgeExtension());
   ImageView<PixelRGB<float>> g1(83, 71), gt(83, 71), d1(83, 71), dt(83, 71), l1(83, 71), lt(83, 71);
   rasterize(g, g1, {1, Vector2i(0, 0)});
-  rasterize(g, gt, {3, Vector2i(0, 3)});
+  static_assert(tile_hint_v<decltype(g)> == TileHint::squares && tile_hint_v<decltype(g * 2.0f)> == TileHint::squares);
+  rasterize(g, gt, {3, Vector2i(7, 3)});  // blocks
   rasterize(d, d1, {1, Vector2i(0, 0)});
-  rasterize(d, dt, {3, Vector2i(0, 5)});
+  rasterize(d, dt, {3, Vector2i(5, 11)});
   rasterize(l, l1, {1, Vector2i(0, 0)});
   rasterize(l, lt, {3, Vector2i(0, 1)});
   // A dense 2-D kernel runs two rows at a time: odd tiles end with a single row.
   auto k = convolution_filter(im, random_image(5, 4, 12), ReflectEdgeExtension());
   ImageView<PixelRGB<float>> k1(83, 71), kt(83, 71);
   rasterize(k, k1, {1, Vector2i(0, 0)});
-  rasterize(k, kt, {3, Vector2i(0, 3)});
+  static_assert(tile_hint_v<decltype(k)> == TileHint::squares);
+  rasterize(k, kt, {3, Vector2i(9, 3)});
   for (int32 y = 0; y < 71; ++y)
     for (int32 x = 0; x < 83; ++x)
       for (int c = 0; c < 3; ++c) {

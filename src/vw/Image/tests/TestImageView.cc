@@ -118,11 +118,13 @@ TEST(Rasterize, TiledParallelEqualsSerialForAnyTilingAndThreads) {
   ImageView<float> reference(257, 131, 2);
   rasterize(view, reference, {1, Vector2i(view.cols(), view.rows())});  // one tile, serially
   for (int threads : {1, 2, 3}) {
-    for (int32 tile_rows : {1, 7, 64, 1000}) {
+    // Bands of any height, squares, odd blocks and the view's own hint (bands).
+    for (Vector2i const tile : {Vector2i(0, 1), Vector2i(0, 7), Vector2i(0, 64), Vector2i(0, 1000), Vector2i(5, 3),
+                                Vector2i(64, 64), Vector2i(256, 256), Vector2i(300, 2), Vector2i(0, 0)}) {
       ImageView<float> out(257, 131, 2);
-      rasterize(view, out, {threads, Vector2i(0, tile_rows), nullptr});
+      rasterize(view, out, {threads, tile, nullptr});
       EXPECT_TRUE(std::equal(out.begin(), out.end(), reference.begin()))
-          << threads << " threads, " << tile_rows << " rows per tile";
+          << threads << " threads, tiles " << tile;
     }
   }
 }

@@ -7,6 +7,7 @@
 #include <vw/Image/Filter.h>
 #include <vw/Image/ImageMath.h>
 #include <vw/Image/ImageView.h>
+#include <vw/Image/ImageViewRef.h>
 #include <vw/Image/Manipulation.h>
 #include <vw/Image/PixelTypes.h>
 #include <vw/Image/Rasterize.h>
@@ -130,13 +131,33 @@ TEST(Transform, TiledEqualsWholeAndLazyInputEqualsMemoryInput) {
   ImageView<float> tiled2(97, 61);
   rasterize(t2, tiled2, opt);
   EXPECT_EQ(max_abs_diff(tiled2, whole), 0.0);
-  // Strong rotation of a lazy input: tiles are split, results unchanged.
+  // Strong rotation of a lazy input, in the hint's squares and in bands: results unchanged.
   auto r1 = rotate(im, 0.7, ConstantEdgeExtension(), BilinearInterpolation());
   auto r2 = rotate(lazy_in, 0.7, ConstantEdgeExtension(), BilinearInterpolation());
   ImageView<float> a = r1, b(97, 61);
-  opt.tile_size = Vector2i(0, 0);
-  rasterize(r2, b, opt);
-  EXPECT_EQ(max_abs_diff(a, b), 0.0);
+  for (Vector2i const tile : {Vector2i(0, 0), Vector2i(97, 5), Vector2i(16, 16)}) {
+    opt.tile_size = tile;
+    rasterize(r2, b, opt);
+    EXPECT_EQ(max_abs_diff(a, b), 0.0) << tile;
+  }
+}
+
+TEST(Transform, AsksForSquareTilesAndCutsLargerRequestsIntoThem) {
+  static_assert(tile_hint_v<decltype(transform(ImageView<float>(), HomographyTransform(homography())))> ==
+                TileHint::squares);
+  static_assert(tile_hint_v<decltype(crop(rotate(ImageView<float>() * 2.0f, 0.3, ZeroEdgeExtension(), BilinearInterpolation()), 0, 0, 5, 5))> == TileHint::squares);
+  // Behind a ref (which hides the hint: bands) a strongly rotated lazy input is asked for
+  // full-width bands; the transform cuts them into its squares. Same pixels as from memory.
+  ImageView<float> im = noise(700, 520, 21);
+  auto lazy_in = im * 1.0f + 0.0f;
+  ImageView<float> expected = rotate(im, 0.8, ConstantEdgeExtension(), BicubicInterpolation());
+  ImageViewRef<float> ref = rotate(lazy_in, 0.8, ConstantEdgeExtension(), BicubicInterpolation());
+  static_assert(tile_hint_v<ImageViewRef<float>> == TileHint::bands);
+  for (Vector2i const tile : {Vector2i(0, 0), Vector2i(0, 40), Vector2i(700, 520), Vector2i(33, 300)}) {
+    ImageView<float> got(700, 520);
+    rasterize(ref, got, {2, tile, nullptr});
+    EXPECT_EQ(max_abs_diff(got, expected), 0.0) << tile;
+  }
 }
 
 TEST(Transform, HorizonAndHugeSourceRegions) {
