@@ -180,7 +180,6 @@ public:
   using pixel_type = typename Spatial::pixel_type;
   using result_type = pixel_type;
   using prerasterize_type = BufferView<pixel_type>;
-  static constexpr TileHint tile_hint = TileHint::squares;  // as both its forms
 
   ConvolutionView(Spatial spatial, std::optional<Fft> fft) : m_spatial(std::move(spatial)), m_fft(std::move(fft)) {}
 
@@ -219,9 +218,10 @@ ConvolutionView<V, EdgeT> convolution_filter(V const& im, K const& kernel, int32
   FilterView2D<V, EdgeT> spatial(
       im, detail::Kernel2D<F>(detail::reversed(detail::kernel_image_values(kernel)), kc, kr, kc - 1 - ox, kr - 1 - oy));
   if constexpr (View::fft_capable) {
-    // The tiles the rasterizer will ask this view for (its hint's).
-    Vector2i const tile = tile_size_of(View::tile_hint, im.cols(), im.rows());
-    if (fft_convolution_is_faster(kc, kr, tile.x(), tile.y()))
+    // The rasterizer's tiles hold about 64K pixels: whole rows of up to a few thousand.
+    int32 const tile_cols = std::clamp(im.cols(), 1, 2048);
+    int32 const tile_rows = std::clamp(65536 / std::max(im.cols(), 1), 16, 256);
+    if (fft_convolution_is_faster(kc, kr, tile_cols, tile_rows))
       return View(std::move(spatial), fft_convolution_filter(im, kernel, ox, oy, EdgeT()));
   }
   return View(std::move(spatial), std::nullopt);

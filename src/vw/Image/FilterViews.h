@@ -24,7 +24,6 @@
 #include <vw/Image/ImageViewBase.h>
 #include <vw/Image/PixelTypeInfo.h>
 #include <vw/Image/Rasterize.h>
-#include <vw/Image/TileHint.h>
 
 #include <algorithm>
 #include <cstddef>
@@ -320,8 +319,6 @@ private:
 /// Shared parts of the two filter views.
 template <class ViewT, class EdgeT> class FilterViewCommon {
 public:
-  /// A tile's padded input grows with its perimeter: square tiles read least.
-  static constexpr TileHint tile_hint = TileHint::squares;
   using pixel_type = FilterPixel_t<typename ViewT::pixel_type>;
   using F = PixelChannelType_t<pixel_type>;
   static constexpr int32 N = int32(PixelNumChannels_v<pixel_type>);

@@ -9,8 +9,9 @@
 //                                          src(bbox.min.x + i, bbox.min.y + j, p), unchecked
 //
 // The output is cut into a grid of tiles (BlockGrid) whose shape comes from the view's tile
-// hint (TileHint.h: full-width bands of rows for per-pixel views, 256 x 256 squares for
-// transforms and neighbourhood views; a composed view takes its children's strictest), unless
+// hint (TileHint.h: full-width bands of rows for per-pixel views and filters, 256 x 256 squares
+// for transforms, FFT convolution and block caches; a composed view takes its children's
+// strictest), unless
 // options.tile_size says otherwise. Each tile asks the view for what it reads
 // (view.prerasterize(tile): a filter materializes its padded input there) and runs the row
 // loops on it; a view that PrefersDirectRasterize writes a memory destination's window itself.

@@ -9,10 +9,12 @@
 //
 // - bands: full-width bands of rows (about 64K pixels each). Per-pixel views and memory: a
 //   long row is the best inner loop, and a band streams through memory once.
-// - squares: square tiles (256 x 256). Views that read a neighbourhood of each pixel (filters,
-//   FFT convolution) or anywhere (transforms): the input region a tile needs grows with its
-//   perimeter, and under a rotation with its diagonal, so square tiles read the least input.
-//   Block caches ask for them too, so tiles fall on their blocks.
+// - squares: square tiles (256 x 256). Views whose tiles pay for a margin or a region of input
+//   around them: transforms (the input region grows with the tile's diagonal under a
+//   rotation) and FFT convolution (each tile pads by the kernel on every side). Block caches
+//   ask for them too, so tiles fall on their blocks. The spatial filters do not: over memory,
+//   full-width bands redo no work and keep rows long (measured: squares cost them 20-45%);
+//   over a transform they take its squares.
 // A view states its own hint with `static constexpr TileHint tile_hint`; without one it
 // asks for bands. A view type's hint is the strictest of its own and those of the views among
 // its template arguments, so a composed view takes its children's strictest hint without

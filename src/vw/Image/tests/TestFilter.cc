@@ -8,6 +8,7 @@
 #include <vw/Image/Manipulation.h>
 #include <vw/Image/PixelTypes.h>
 #include <vw/Image/Rasterize.h>
+#include <vw/Image/Transform.h>
 
 #include <gtest/gtest.h>
 
@@ -321,7 +322,10 @@ TEST(Filter, TiledEqualsWhole) {
   auto l = laplacian_filter(im, ZeroEdgeExtension());
   ImageView<PixelRGB<float>> g1(83, 71), gt(83, 71), d1(83, 71), dt(83, 71), l1(83, 71), lt(83, 71);
   rasterize(g, g1, {1, Vector2i(0, 0)});
-  static_assert(tile_hint_v<decltype(g)> == TileHint::squares && tile_hint_v<decltype(g * 2.0f)> == TileHint::squares);
+  // Over memory the spatial filters ask for bands (no tile redoes another's work); over a
+  // transform they take its squares.
+  static_assert(tile_hint_v<decltype(g)> == TileHint::bands);
+  static_assert(tile_hint_v<decltype(gaussian_filter(transform(im, TranslateTransform(1, 2)), 1.0))> == TileHint::squares);
   rasterize(g, gt, {3, Vector2i(7, 3)});  // blocks
   rasterize(d, d1, {1, Vector2i(0, 0)});
   rasterize(d, dt, {3, Vector2i(5, 11)});
@@ -331,7 +335,6 @@ TEST(Filter, TiledEqualsWhole) {
   auto k = convolution_filter(im, random_image(5, 4, 12), ReflectEdgeExtension());
   ImageView<PixelRGB<float>> k1(83, 71), kt(83, 71);
   rasterize(k, k1, {1, Vector2i(0, 0)});
-  static_assert(tile_hint_v<decltype(k)> == TileHint::squares);
   rasterize(k, kt, {3, Vector2i(9, 3)});
   for (int32 y = 0; y < 71; ++y)
     for (int32 x = 0; x < 83; ++x)
