@@ -16,7 +16,6 @@
 #include <vw/Image/Rasterize.h>
 #include <vw/Image/ViewTraits.h>
 
-#include <atomic>
 #include <cstddef>
 #include <type_traits>
 
@@ -74,31 +73,6 @@ private:
 // A BufferView has raw rows but no strides (ViewTraits.h): it is only one region of its
 // image, so crops, flips and transposes of it are lazy views.
 
-namespace detail {
-
-/// Largest scratch image (in bytes) a thread keeps for reuse between calls.
-inline constexpr std::size_t max_retained_scratch_bytes = std::size_t(8) << 20;
-
-/// A cols x rows x planes image for a prerasterize buffer. Its pixels are unspecified (the
-/// caller overwrites them all). Each thread keeps the last one it handed out and hands it out
-/// again when nothing else refers to it any more, so rasterizing tile after tile reuses one
-/// buffer per thread instead of allocating (and zeroing) one per tile.
-template <class PixelT> ImageView<PixelT> scratch_image(int32 cols, int32 rows, int32 planes) {
-  std::size_t const bytes = std::size_t(cols) * std::size_t(rows) * std::size_t(planes) * sizeof(PixelT);
-  if (bytes > max_retained_scratch_bytes) return ImageView<PixelT>(cols, rows, planes);
-  static thread_local ImageView<PixelT> retained;
-  if (!retained.unique()) retained = ImageView<PixelT>();  // still in use elsewhere: let it go
-  // The last other owner may have let go on another thread: order its accesses before ours
-  // (its release decremented the count; use_count() is a relaxed load). ThreadSanitizer does
-  // not model fences; the library itself never lets go of a scratch buffer on another thread.
-#if !defined(__SANITIZE_THREAD__)
-  std::atomic_thread_fence(std::memory_order_acquire);
-#endif
-  retained.set_size(cols, rows, planes);                     // no-op when the size matches
-  return retained;
-}
-
-} // namespace detail
 
 /// The pixels of `view` over bbox, computed now (view.rasterize(buffer, bbox)), as a view in
 /// view's coordinates.

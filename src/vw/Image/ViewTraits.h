@@ -11,8 +11,10 @@
 //   HasStrides<V>              ImageView, StridedView                Manipulation.h (strided crop, transpose,
 //                                                                    ...), TransformView, DiskImageView,
 //                                                                    write_image: address the pixels directly
-//   PrefersDirectRasterize<V>  ImageViewRef, BlockRasterizeView,     block_rasterize: calls
-//                              DiskImageView                         view.rasterize(window of dest, block)
+//   PrefersDirectRasterize<V>  ImageViewRef, BlockRasterizeView,     rasterize: calls
+//                              DiskImageView, Bayer                  view.rasterize(window of dest, tile)
+//   tile_hint (member)         TransformView, FFTConvolutionView,    rasterize: tile shape (TileHint.h;
+//                              BlockRasterizeView (squares)          default bands, strictest child wins)
 //   real_coordinates (member)  InterpolationView, ImageViewRef       ImageViewRef: forwards view(x, y) at
 //                                                                    double positions
 //   prerasterize_type (member) every library view                   nobody: the spec's documented name for
@@ -26,6 +28,7 @@
 #ifndef VW_IMAGE_VIEWTRAITS_H
 #define VW_IMAGE_VIEWTRAITS_H
 
+#include <vw/Image/TileHint.h>
 #include <vw/Math/BBox.h>
 
 #include <type_traits>
@@ -79,7 +82,7 @@ template <class V> inline constexpr bool HasStrides_v = HasStrides<std::remove_c
 /// True when view.rasterize(dest, bbox) into a memory destination beats prerasterize(bbox)
 /// followed by the row loops, because it writes dest directly and saves a copy (a type-erased
 /// ref runs its wrapped view's own rasterize; a block cache or a file copies its blocks).
-/// block_rasterize then hands the view a window of the destination. Default: false.
+/// rasterize then hands the view a window of the destination. Default: false.
 /// Declared beside ImageViewRef, BlockRasterizeView and DiskImageView.
 template <class V> struct PrefersDirectRasterize : std::false_type {};
 
