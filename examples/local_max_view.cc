@@ -118,7 +118,7 @@ int main() {
   check(same, "rasterized pixels equal operator()");
   for (int32 tile_rows : {1, 5, 64}) {
     ImageView<float> tiled(whole.cols(), whole.rows());
-    rasterize_parallel(lazy, tiled, RasterizeOptions{2, tile_rows, nullptr});
+    rasterize(lazy, tiled, RasterizeOptions{2, Vector2i(0, tile_rows), nullptr});
     bool equal = true;
     for (int32 y = 0; y < tiled.rows(); ++y)
       for (int32 x = 0; x < tiled.cols(); ++x) equal = equal && tiled(x, y) == whole(x, y);

@@ -304,7 +304,7 @@ void check_against_opencv() {
   {
     RasterizeOptions opt;
     opt.num_threads = 1;
-    rasterize_parallel(camera_transform(in.image, in.big_distorted, in.big_ideal, ZeroEdgeExtension(),
+    rasterize(camera_transform(in.image, in.big_distorted, in.big_ideal, ZeroEdgeExtension(),
                                         BilinearInterpolation()),
                        in.undistorted, opt);
     auto interior = [&](cv::Mat const& theirs) {

@@ -91,7 +91,7 @@ void whole_image_case(benchmark::State& s, char const* ext) {
   for (auto _ : s) {
     auto const t0 = std::chrono::steady_clock::now();
     vw::ImageView<vw::PixelRGB<float>> image(g_size, g_size);
-    vw::rasterize_parallel(0.5f * p + vw::PixelRGB<float>(0.25f, 0.25f, 0.25f), image);
+    vw::rasterize(0.5f * p + vw::PixelRGB<float>(0.25f, 0.25f, 0.25f), image);
     vw::write_image(out, image, o);
     s.SetIterationTime(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
   }

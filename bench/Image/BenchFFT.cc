@@ -185,7 +185,7 @@ void check_against_opencv() {
   auto& c = conv_inputs();
   for (int ki = 0; ki < 3; ++ki) {
     ImageView<float> const& k = c.kernels[ki];
-    rasterize_parallel(fft_convolution_filter(c.image, k), c.out, RasterizeOptions{2, 0});
+    rasterize(fft_convolution_filter(c.image, k), c.out, RasterizeOptions{2});
     cv::Mat flipped, theirs;
     cv::flip(as_mat(k), flipped, -1);
     cv::filter2D(c.mat, theirs, CV_32F, flipped, cv::Point(k.cols() - 1 - k.cols() / 2, k.rows() - 1 - k.rows() / 2),

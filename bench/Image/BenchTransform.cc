@@ -159,17 +159,17 @@ void check_against_opencv() {
   RasterizeOptions opt;
   opt.num_threads = 2;
   cv::setNumThreads(2);
-  rasterize_parallel(transform(in.src, HomographyTransform(in.H), ZeroEdgeExtension(), BilinearInterpolation()), in.dst, opt);
+  rasterize(transform(in.src, HomographyTransform(in.H), ZeroEdgeExtension(), BilinearInterpolation()), in.dst, opt);
   cv::warpPerspective(in.msrc, in.mdst, in.cM, in.msrc.size(), cv::INTER_LINEAR | cv::WARP_INVERSE_MAP,
                       cv::BORDER_CONSTANT, cv::Scalar(0));
   vw::bench::record_agreement("h_bilinear", interior_difference(in.dst, in.mdst, Vector2i()), 1.5);
-  rasterize_parallel(transform(in.src, HomographyTransform(in.H), ZeroEdgeExtension(), BicubicInterpolation()), in.dst, opt);
+  rasterize(transform(in.src, HomographyTransform(in.H), ZeroEdgeExtension(), BicubicInterpolation()), in.dst, opt);
   cv::warpPerspective(in.msrc, in.mdst, in.cM, in.msrc.size(), cv::INTER_CUBIC | cv::WARP_INVERSE_MAP,
                       cv::BORDER_CONSTANT, cv::Scalar(0));
   vw::bench::record_agreement("h_bicubic", interior_difference(in.dst, in.mdst, Vector2i()), 2.0);
 #if VW_BENCH_HAVE_FILTER
-  rasterize_parallel(gaussian_filter(crop(transform(in.src, HomographyTransform(in.H)), in.bbox), 2.0) * 0.5f + 0.1f,
-                     in.small_dst, opt);
+  rasterize(gaussian_filter(crop(transform(in.src, HomographyTransform(in.H)), in.bbox), 2.0) * 0.5f + 0.1f,
+            in.small_dst, opt);
   int const ksize = gaussian_kernel_size(2.0);
   cv::Rect const roi(in.bbox.min().x(), in.bbox.min().y(), in.bbox.width(), in.bbox.height());
   cv::warpPerspective(in.msrc, in.mtmp, in.cM, in.msrc.size(), cv::INTER_LINEAR | cv::WARP_INVERSE_MAP,

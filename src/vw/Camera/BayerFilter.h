@@ -54,6 +54,7 @@
 #define VW_CAMERA_BAYERFILTER_H
 
 #include <vw/Core/Exception.h>
+#include <vw/Core/ScratchArena.h>
 #include <vw/Image/BufferView.h>
 #include <vw/Image/EdgeExtension.h>
 #include <vw/Image/ImageView.h>
@@ -187,12 +188,10 @@ private:
     constexpr bool in_memory = requires { Row::unit_stride; } &&
                                std::is_same_v<decltype(std::declval<Row>()[0]), T&>;
     std::vector<T const*> src_rows(std::size_t(h) + 4);
+    ScratchArray<T> copied;  // the copied rows of a child not in memory (Core/ScratchArena.h)
     if constexpr (in_memory) {
       for (int32 j = 0; j < h + 4; ++j) src_rows[j] = &pre.row(ReflectEdgeExtension::map(y0 - 2 + j, H), 0)[c0];
     } else {
-      // The one per-thread scratch buffer of this view, reused from tile to tile so that a
-      // band does not allocate: the copied rows. Only this thread uses it, only in this call.
-      static thread_local std::vector<T> copied;
       copied.resize(std::size_t(sw) * std::size_t(src.height()));
       for (int32 r = 0; r < src.height(); ++r) {
         auto const row = pre.row(r0 + r, 0);
