@@ -12,6 +12,7 @@
 #include <algorithm>
 #include <cstring>
 #include <mutex>
+#include <memory>
 
 namespace vw {
 namespace tiff {
@@ -115,37 +116,35 @@ int memory_map(thandle_t h, void** base, toff_t* size) {
 void memory_unmap(thandle_t, void*, toff_t) {}
 } // namespace
 
-TIFF* open_tiff_memory(MemorySource const& source, char const* mode, MessageSink* sink) {
-  TIFFOpenOptions* opts = TIFFOpenOptionsAlloc();
+/// The open options every TIFF open uses: the allocation cap and the messages into sink.
+/// Null (with sink->first_error set) when libtiff cannot allocate them.
+std::unique_ptr<TIFFOpenOptions, void (*)(TIFFOpenOptions*)> open_options(MessageSink* sink) {
+  std::unique_ptr<TIFFOpenOptions, void (*)(TIFFOpenOptions*)> opts(TIFFOpenOptionsAlloc(), &TIFFOpenOptionsFree);
   if (!opts) {
     sink->first_error = "out of memory";
-    return nullptr;
+    return opts;
   }
-  TIFFOpenOptionsSetMaxSingleMemAlloc(opts, tmsize_t(DiskImageResourceTIFF::max_block_bytes));
-  TIFFOpenOptionsSetErrorHandlerExtR(opts, &on_error, sink);
-  TIFFOpenOptionsSetWarningHandlerExtR(opts, &on_warning, sink);
+  TIFFOpenOptionsSetMaxSingleMemAlloc(opts.get(), tmsize_t(DiskImageResourceTIFF::max_block_bytes));
+  TIFFOpenOptionsSetErrorHandlerExtR(opts.get(), &on_error, sink);
+  TIFFOpenOptionsSetWarningHandlerExtR(opts.get(), &on_warning, sink);
+  return opts;
+}
+
+TIFF* open_tiff_memory(MemorySource const& source, char const* mode, MessageSink* sink) {
+  auto const opts = open_options(sink);
+  if (!opts) return nullptr;
   auto* cursor = new MemoryCursor{&source};
   // TIFFClose calls the close procedure (freeing the cursor); a failed open does not.
   TIFF* tif = TIFFClientOpenExt(source.name().c_str(), mode, cursor, memory_read, memory_write, memory_seek,
-                                memory_close, memory_size, memory_map, memory_unmap, opts);
-  TIFFOpenOptionsFree(opts);
+                                memory_close, memory_size, memory_map, memory_unmap, opts.get());
   if (!tif) delete cursor;
   return tif;
 }
 
 TIFF* open_tiff(std::string const& name, char const* mode, int fd, MessageSink* sink) {
-  TIFFOpenOptions* opts = TIFFOpenOptionsAlloc();
-  if (!opts) {
-    sink->first_error = "out of memory";
-    return nullptr;
-  }
-  TIFFOpenOptionsSetMaxSingleMemAlloc(opts, tmsize_t(DiskImageResourceTIFF::max_block_bytes));
-  TIFFOpenOptionsSetErrorHandlerExtR(opts, &on_error, sink);
-  TIFFOpenOptionsSetWarningHandlerExtR(opts, &on_warning, sink);
-  TIFF* tif = fd < 0 ? TIFFOpenExt(name.c_str(), mode, opts)
-                     : TIFFFdOpenExt(fd, name.c_str(), mode, opts);
-  TIFFOpenOptionsFree(opts);
-  return tif;
+  auto const opts = open_options(sink);
+  if (!opts) return nullptr;
+  return fd < 0 ? TIFFOpenExt(name.c_str(), mode, opts.get()) : TIFFFdOpenExt(fd, name.c_str(), mode, opts.get());
 }
 
 ImageBuffer crop(ImageBuffer const& b, int32 x, int32 y, int32 w, int32 h) {

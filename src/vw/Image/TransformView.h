@@ -149,55 +149,15 @@ private:
     }
   }
 
-  /// The bicubic sum given the weights (stride: of wx and wy, so the fast loop can pass
-  /// its per-row weight tables).
-  template <class Tap> static P cubic_sum(F const* wx, F const* wy, Tap const& tap, int32 stride = 1) {
+  /// The bicubic sum given the weights.
+  template <class Tap> static P cubic_sum(F const* wx, F const* wy, Tap const& tap) {
     FP sum{};
     for (int32 j = 0; j < 4; ++j) {
       FP line{};
-      for (int32 i = 0; i < 4; ++i) line = FP(line + to_float(tap(i - 1, j - 1)) * wx[i * stride]);
-      sum = FP(sum + line * wy[j * stride]);
+      for (int32 i = 0; i < 4; ++i) line = FP(line + to_float(tap(i - 1, j - 1)) * wx[i]);
+      sum = FP(sum + line * wy[j]);
     }
     return detail::round_pixel<P>(sum);
-  }
-
-  /// Bicubic rows in chunks: the positions, offsets and weights first (a loop of pure
-  /// arithmetic that vectorizes), then the 16-tap sums.
-  template <bool kUnit>
-  void bicubic_row_loop(double const* sx, double const* sy, int32 n, P* out, int32 p, Window const& win) const {
-    constexpr int32 kChunk = 128;
-    double const xlo = win.x0 + 1.0, xhi = win.x0 + win.w - 2.0;
-    double const ylo = win.y0 + 1.0, yhi = win.y0 + win.h - 2.0;
-    std::ptrdiff_t const cs = kUnit ? 1 : win.cs, rs = win.rs;
-    P const* const base = win.ptr ? win.ptr + p * win.ps : nullptr;
-    alignas(64) F wx[4 * kChunk], wy[4 * kChunk];
-    alignas(64) std::ptrdiff_t off[kChunk];
-    alignas(64) unsigned char inside[kChunk];
-    for (int32 i0 = 0; i0 < n; i0 += kChunk) {
-      int32 const m = std::min(kChunk, n - i0);
-      for (int32 k = 0; k < m; ++k) {
-        double const x = sx[i0 + k], y = sy[i0 + k];
-        bool const in = x >= xlo && x < xhi && y >= ylo && y < yhi;
-        double const xs = in ? x : xlo, ys = in ? y : ylo;  // keeps the conversions defined
-        int32 const ix = int32(xs), iy = int32(ys);
-        F w[4];
-        BicubicInterpolation::weights(F(xs - double(ix)), w);
-        for (int32 t = 0; t < 4; ++t) wx[t * kChunk + k] = w[t];
-        BicubicInterpolation::weights(F(ys - double(iy)), w);
-        for (int32 t = 0; t < 4; ++t) wy[t * kChunk + k] = w[t];
-        off[k] = (ix - win.x0) * cs + (iy - win.y0) * rs;
-        inside[k] = in;
-      }
-      for (int32 k = 0; k < m; ++k) {
-        if (inside[k]) [[likely]] {
-          P const* const c = base + off[k];
-          auto tap = [c, cs, rs](int32 a, int32 b) -> P const& { return c[a * cs + b * rs]; };
-          out[i0 + k] = cubic_sum(wx + k, wy + k, tap, kChunk);
-        } else {
-          out[i0 + k] = sample_edge(sx[i0 + k], sy[i0 + k], p, win);
-        }
-      }
-    }
   }
 
   /// The general path: each tap through the edge extension, from `win` when it holds it.
@@ -219,7 +179,7 @@ private:
   }
 
   /// Bilinear and bicubic rows of pixels made of channels of a kernel type (RowKernels.h) run
-  /// in the library's dispatched kernels; the others, and nearest, in the loops below.
+  /// in the library's dispatched kernels; the others, and nearest, in the per-pixel loop below.
   using Ch = PixelChannelType_t<P>;
   static constexpr bool kRowKernel = !kNearest && detail::IsInterpolationKernelChannel_v<Ch> &&
                                      (std::is_same_v<P, Ch> || detail::IsColorPixel_v<P>);
@@ -249,10 +209,6 @@ private:
         kernel_row(sx, sy, n, out, p, win);
         return;
       }
-    }
-    if constexpr (kBicubic) {
-      bicubic_row_loop<kUnit>(sx, sy, n, out, p, win);
-      return;
     }
     double const off = kNearest ? -0.5 : 0.0;
     // Positions whose every tap is in win (its x0, y0 are >= 0, so truncation is floor).

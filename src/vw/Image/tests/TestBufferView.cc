@@ -6,16 +6,14 @@
 
 #include <gtest/gtest.h>
 
+#include "ViewTestSupport.h"
+
 #include <numeric>
 
 namespace {
 using namespace vw;
+using test::ramp;
 
-ImageView<float> ramp(int32 cols, int32 rows, int32 planes = 1) {
-  ImageView<float> im(cols, rows, planes);
-  std::iota(im.begin(), im.end(), 0.0f);
-  return im;
-}
 
 static_assert(ImageViewConcept<BufferView<float>>);
 static_assert(WritableView<BufferView<float>>);

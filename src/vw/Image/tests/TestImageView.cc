@@ -5,18 +5,16 @@
 
 #include <gtest/gtest.h>
 
+#include "ViewTestSupport.h"
+
 #include <algorithm>
 #include <memory>
 #include <numeric>
 
 namespace {
 using namespace vw;
+using test::ramp;
 
-ImageView<float> ramp(int32 cols, int32 rows, int32 planes = 1) {
-  ImageView<float> im(cols, rows, planes);
-  std::iota(im.begin(), im.end(), 0.0f);
-  return im;
-}
 
 TEST(ImageView, SizeZeroInitAndIndexing) {
   ImageView<float> empty;

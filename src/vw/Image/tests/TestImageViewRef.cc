@@ -7,6 +7,8 @@
 
 #include <gtest/gtest.h>
 
+#include "ViewTestSupport.h"
+
 #include <atomic>
 #include <stdexcept>
 #include <cmath>
@@ -14,12 +16,8 @@
 
 namespace {
 using namespace vw;
+using test::ramp;
 
-ImageView<float> ramp(int32 cols, int32 rows, int32 planes = 1) {
-  ImageView<float> im(cols, rows, planes);
-  std::iota(im.begin(), im.end(), 0.0f);
-  return im;
-}
 
 static_assert(ImageViewConcept<ImageViewRef<float>>);
 static_assert(!WritableView<ImageViewRef<float>>);

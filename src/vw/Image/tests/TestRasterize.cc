@@ -14,6 +14,8 @@
 
 #include <gtest/gtest.h>
 
+#include "ViewTestSupport.h"
+
 #include <algorithm>
 #include <functional>
 #include <atomic>
@@ -26,26 +28,12 @@
 
 namespace {
 using namespace vw;
+using test::ramp;
+using test::same;
+using test::block_sizes;
 
-ImageView<float> ramp(int32 cols, int32 rows, int32 planes = 1) {
-  ImageView<float> im(cols, rows, planes);
-  std::iota(im.begin(), im.end(), 0.0f);
-  return im;
-}
 
-template <class A, class B> bool same(A const& a, B const& b) {
-  if (a.cols() != b.cols() || a.rows() != b.rows() || a.planes() != b.planes()) return false;
-  for (int32 p = 0; p < a.planes(); ++p)
-    for (int32 y = 0; y < a.rows(); ++y)
-      for (int32 x = 0; x < a.cols(); ++x)
-        if (!(a(x, y, p) == b(x, y, p))) return false;
-  return true;
-}
 
-std::vector<Vector2i> block_sizes() {
-  return {Vector2i(1, 1), Vector2i(7, 5), Vector2i(16, 16), Vector2i(64, 3), Vector2i(256, 256),
-          Vector2i(1000, 1000)};
-}
 
 TEST(BlockGrid, CoversTheImageRowMajor) {
   BlockGrid g(10, 7, Vector2i(4, 3));

@@ -1,4 +1,4 @@
-// Helpers the Image tests share: random images, and the checks of a view's source_bbox
+// Helpers the Image tests share: ramp and random images, exact comparison, block sizes, and the checks of a view's source_bbox
 // (ViewTraits.h) that every neighbourhood view's tests run.
 #ifndef VW_IMAGE_TESTS_VIEWTESTSUPPORT_H
 #define VW_IMAGE_TESTS_VIEWTESTSUPPORT_H
@@ -12,7 +12,9 @@
 #include <cmath>
 #include <limits>
 #include <mutex>
+#include <numeric>
 #include <random>
+#include <vector>
 
 namespace vw::test {
 
@@ -23,6 +25,30 @@ inline ImageView<float> random_image(int32 cols, int32 rows, unsigned seed = 1, 
   ImageView<float> im(cols, rows, planes);
   for (float& v : im) v = u(rng);
   return im;
+}
+
+/// cols x rows x planes of 0, 1, 2, ... in memory order: every pixel different.
+inline ImageView<float> ramp(int32 cols, int32 rows, int32 planes = 1) {
+  ImageView<float> im(cols, rows, planes);
+  std::iota(im.begin(), im.end(), 0.0f);
+  return im;
+}
+
+/// The same size and exactly the same pixels (NaN equals nothing).
+template <class A, class B> bool same(A const& a, B const& b) {
+  if (a.cols() != b.cols() || a.rows() != b.rows() || a.planes() != b.planes()) return false;
+  for (int32 p = 0; p < a.planes(); ++p)
+    for (int32 y = 0; y < a.rows(); ++y)
+      for (int32 x = 0; x < a.cols(); ++x)
+        if (!(a(x, y, p) == b(x, y, p))) return false;
+  return true;
+}
+
+/// Tile and block sizes the engine tests try: single pixels, odd shapes, one thin band,
+/// squares, and one larger than the images.
+inline std::vector<Vector2i> block_sizes() {
+  return {Vector2i(1, 1), Vector2i(7, 5), Vector2i(16, 16), Vector2i(64, 3), Vector2i(256, 256),
+          Vector2i(1000, 1000)};
 }
 
 /// A view of an image in memory that records the box of every pixel read through it, and
