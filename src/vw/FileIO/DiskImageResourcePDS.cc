@@ -3,7 +3,7 @@
 // anything is allocated. Reads pread the needed lines into a packed native buffer, swap
 // bytes when the file's order is not the host's, and convert() into the caller's buffer.
 #include <vw/FileIO/DiskImageResourcePDS.h>
-#include <vw/FileIO/detail/UniqueFd.h>
+#include <vw/FileIO/UniqueFd.h>
 #include <vw/FileIO/detail/AtomicFile.h>
 #include <vw/Core/Exception.h>
 

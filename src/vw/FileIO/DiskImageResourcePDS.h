@@ -20,7 +20,7 @@
 
 #include <vw/FileIO/DiskImageResource.h>
 #include <vw/FileIO/PDSLabel.h>
-#include <vw/FileIO/detail/UniqueFd.h>
+#include <vw/FileIO/UniqueFd.h>
 
 #include <memory>
 #include <optional>

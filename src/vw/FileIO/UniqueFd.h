@@ -1,5 +1,5 @@
 // UniqueFd: a POSIX file descriptor that closes itself (the drivers' RAII handle in place
-// of close() calls on every error path).
+// of close() calls on every error path). Public because DiskImageResourcePDS holds one.
 #ifndef VW_FILEIO_UNIQUEFD_H
 #define VW_FILEIO_UNIQUEFD_H
 
