@@ -178,10 +178,13 @@ private:
     return combine(F(x - fx), F(y - fy), tap);
   }
 
-  /// Bilinear and bicubic rows of pixels made of channels of a kernel type (RowKernels.h) run
-  /// in the library's dispatched kernels; the others, and nearest, in the per-pixel loop below.
+  /// Bicubic rows of pixels made of channels of a kernel type (RowKernels.h) run in the
+  /// library's dispatched kernel; bilinear, nearest and the other types in the per-pixel loop
+  /// below. Bilinear stays here because the call and the inside flags cost more than its four
+  /// taps: measured on a quiet machine, the dispatched bilinear_row made bench_transform's
+  /// homography 20% slower (179 ms against 148 ms, one thread, 2048x2048 uint8).
   using Ch = PixelChannelType_t<P>;
-  static constexpr bool kRowKernel = !kNearest && detail::IsInterpolationKernelChannel_v<Ch> &&
+  static constexpr bool kRowKernel = kBicubic && detail::IsInterpolationKernelChannel_v<Ch> &&
                                      (std::is_same_v<P, Ch> || detail::IsColorPixel_v<P>);
 
   /// The kernel computes the pixels whose taps are all in win, then the edge path the rest.
