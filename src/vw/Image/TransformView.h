@@ -198,8 +198,7 @@ private:
     for (int32 i0 = 0; i0 < n; i0 += kChunk) {
       int32 const m = std::min(kChunk, n - i0);
       Ch* const o = reinterpret_cast<Ch*>(out + i0);
-      if constexpr (kBicubic) detail::bicubic_row(kw, sx + i0, sy + i0, m, o, inside);
-      else detail::bilinear_row(kw, sx + i0, sy + i0, m, o, inside);
+      detail::bicubic_row(kw, sx + i0, sy + i0, m, o, inside);  // kRowKernel: bicubic only
       for (int32 k = 0; k < m; ++k)
         if (!inside[k]) out[i0 + k] = sample_edge(sx[i0 + k], sy[i0 + k], p, win);
     }
