@@ -210,8 +210,18 @@ public:
   prerasterize_type prerasterize(BBox2i const& bbox) const {
     return m_fft ? m_fft->prerasterize(bbox) : m_spatial.prerasterize(bbox);
   }
+  /// The path's own rasterize: the spatial one writes a memory destination directly.
+  template <class DestT> void rasterize(DestT const& dest, BBox2i const& bbox) const {
+    if (m_fft) m_fft->rasterize(dest, bbox);
+    else m_spatial.rasterize(dest, bbox);
+  }
   /// Reads its child at other positions than the pixel it computes (Aliasing.h).
   MemoryReads reads_memory(MemoryLayout const& dest) const { return reads_elsewhere(view_reads_memory(m_spatial, dest)); }
+  MemoryReads reads_memory(MemoryLayout const& dest, BBox2i const& region) const {
+    return m_fft ? view_reads_memory(*m_fft, dest, region) : m_spatial.reads_memory(dest, region);
+  }
+  /// The spatial path's hint at run time (its child's).
+  TileHint runtime_tile_hint() const { return tile_hint_of(m_spatial); }
   /// The child region output region `out` reads: that of the path it takes (ViewTraits.h).
   BBox2i source_bbox(BBox2i const& out) const { return m_fft ? m_fft->source_bbox(out) : m_spatial.source_bbox(out); }
   /// True when this view convolves through the FFT.
@@ -221,6 +231,8 @@ private:
   Spatial m_spatial;
   std::optional<Fft> m_fft;
 };
+
+template <class V, class EdgeT> struct PrefersDirectRasterize<ConvolutionView<V, EdgeT>> : std::true_type {};
 
 /// Convolution with an image kernel whose pixel (ox, oy) is the origin. Large kernels
 /// (from about 25x25) are convolved through the FFT, automatically (ConvolutionView).

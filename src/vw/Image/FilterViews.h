@@ -12,7 +12,9 @@
 // that vectorize: the y extension is a table of row pointers, the x extension applies only to
 // the few columns whose taps leave the image. The separable view runs the vertical pass first
 // (into one row of scratch, over the source columns) then the horizontal pass, so each tile
-// costs what its own rows cost, however tall the kernel.
+// costs what its own rows cost, however tall the kernel. Rasterized into memory of their
+// pixel type (an ImageView, a window of one), the row loops write the destination's rows
+// directly (PrefersDirectRasterize), not a tile buffer that would then be copied.
 #ifndef VW_IMAGE_FILTERVIEWS_H
 #define VW_IMAGE_FILTERVIEWS_H
 
@@ -29,6 +31,7 @@
 #include <algorithm>
 #include <cstddef>
 #include <memory>
+#include <optional>
 #include <type_traits>
 #include <utility>
 #include <vector>
@@ -194,9 +197,12 @@ public:
   int32 cols() const { return m_child.cols(); }
   int32 rows() const { return m_child.rows(); }
   int32 planes() const { return m_child.planes(); }
-  /// Reads its child at other positions than the pixel it computes (Aliasing.h).
+  /// Reads its child at other positions than the pixel it computes (Aliasing.h); the views
+  /// answer per region too, through their source_bbox.
   MemoryReads reads_memory(MemoryLayout const& dest) const { return reads_elsewhere(view_reads_memory(m_child, dest)); }
   ViewT const& child() const { return m_child; }
+  /// The child's tile hint at run time (an ImageViewRef child gives its held view's).
+  TileHint runtime_tile_hint() const { return tile_hint_of(m_child); }
 
 protected:
   /// The child pixels that output region `out` reads through a kernel reaching `left`,
@@ -222,18 +228,58 @@ protected:
   }
   static F* channels(pixel_type& p) { return reinterpret_cast<F*>(&p); }
 
-  /// A bbox-sized output buffer, and whether there is anything to compute: a child with no
-  /// pixels gives zeros under zero extension and is an error under the others.
-  bool start(BBox2i const& bbox, ImageView<pixel_type>& out) const {
-    out = scratch_image<pixel_type>(bbox.width(), bbox.height(), planes());
+  /// Where the row loops write a bbox region: channel row j (of the region) of plane p starts
+  /// at base + j rs + p ps, its pixels contiguous. A tile buffer, or the destination itself.
+  struct OutRows {
+    F* base;
+    std::ptrdiff_t rs, ps;
+    F* row(int32 j, int32 p) const { return base + j * rs + p * ps; }
+  };
+  template <class P> static OutRows rows_of(P* data, std::ptrdiff_t rstride, std::ptrdiff_t pstride) {
+    return {reinterpret_cast<F*>(data), rstride * N, pstride * N};
+  }
+  /// The rows of a memory destination the views write directly, when dest is one (its data()
+  /// is pixel_type* and its pixels are contiguous in a row): an ImageView or a window of one.
+  template <class DestT> static std::optional<OutRows> direct_rows(DestT const& dest) {
+    if constexpr (requires { dest.cstride(); dest.rstride(); dest.pstride(); } &&
+                  std::is_same_v<decltype(dest.data()), pixel_type*>) {
+      if (dest.cstride() == 1) return rows_of(dest.data(), dest.rstride(), dest.pstride());
+    }
+    return std::nullopt;
+  }
+
+  /// Whether there is anything to compute over bbox into out (zeros written where not): a
+  /// child with no pixels gives zeros under zero extension and is an error under the others.
+  bool start(BBox2i const& bbox, OutRows const& out) const {
     if (bbox.empty() || planes() == 0) return false;
     if (m_child.cols() == 0 || m_child.rows() == 0) {
       if (!std::is_same_v<EdgeT, ZeroEdgeExtension>)
         vw_throw(ArgumentErr() << "filter: an empty image has no edge to extend");
-      std::fill(out.begin(), out.end(), pixel_type{});
+      fill_zero(bbox, out);
       return false;
     }
     return true;
+  }
+  void fill_zero(BBox2i const& bbox, OutRows const& out) const {
+    for (int32 p = 0; p < planes(); ++p)
+      for (int32 j = 0; j < bbox.height(); ++j) std::fill_n(out.row(j, p), std::ptrdiff_t(bbox.width()) * N, F(0));
+  }
+
+  /// prerasterize and rasterize of a view Self whose compute(OutRows, bbox) writes the bbox
+  /// region: into a tile buffer, or straight into a memory destination of the pixel type
+  /// (saving the copy out of the buffer; the rasterizer asks for this, PrefersDirectRasterize).
+  template <class Self> BufferView<pixel_type> prerasterize_with(Self const& self, BBox2i const& bbox) const {
+    ImageView<pixel_type> out = scratch_image<pixel_type>(bbox.width(), bbox.height(), planes());
+    if (OutRows const o = rows_of(out.data(), out.rstride(), out.pstride()); start(bbox, o)) self.compute(o, bbox);
+    return BufferView<pixel_type>(std::move(out), bbox.min().x(), bbox.min().y(), cols(), rows());
+  }
+  template <class Self, class DestT> void rasterize_with(Self const& self, DestT const& dest, BBox2i const& bbox) const {
+    check_rasterize_sizes(planes(), bbox, dest.cols(), dest.rows(), dest.planes());
+    if (std::optional<OutRows> const o = direct_rows(dest)) {
+      if (start(bbox, *o)) self.compute(*o, bbox);
+    } else {
+      vw::rasterize(prerasterize_with(self, bbox), dest, bbox);
+    }
   }
 
   /// Row pointers of the source rows y + dy for dy in [-top, bottom] (a zero row where the
@@ -284,10 +330,11 @@ public:
     return out;
   }
 
-  prerasterize_type prerasterize(BBox2i const& bbox) const {
-    ImageView<pixel_type> out;
-    if (this->start(bbox, out)) compute(out, bbox);
-    return prerasterize_type(std::move(out), bbox.min().x(), bbox.min().y(), cols(), rows());
+  prerasterize_type prerasterize(BBox2i const& bbox) const { return this->prerasterize_with(*this, bbox); }
+  /// Writes the bbox region into dest: straight into its rows when they are contiguous pixels
+  /// of pixel_type (an ImageView, a window of one), else through prerasterize.
+  template <class DestT> void rasterize(DestT const& dest, BBox2i const& bbox) const {
+    this->rasterize_with(*this, dest, bbox);
   }
 
   /// The child region output region `out` reads (ViewTraits.h): the kernels' reach around
@@ -295,18 +342,24 @@ public:
   BBox2i source_bbox(BBox2i const& out) const {
     return this->kernel_source_bbox(out, m_kx.origin, m_kx.after(), m_ky.origin, m_ky.after());
   }
+  /// How computing region reads dest: as the child over source_bbox(region) (Aliasing.h).
+  using Common::reads_memory;
+  MemoryReads reads_memory(MemoryLayout const& dest, BBox2i const& region) const {
+    return reads_elsewhere_over(this->m_child, dest, source_bbox(region));
+  }
 
   detail::Kernel1D<F> const& x_kernel() const { return m_kx; }
   detail::Kernel1D<F> const& y_kernel() const { return m_ky; }
 
 private:
-  void compute(ImageView<pixel_type> const& out, BBox2i const& bbox) const {
+  friend Common;
+  void compute(typename Common::OutRows const& out, BBox2i const& bbox) const {
     int32 const W = this->m_child.cols();
     int32 const x0 = bbox.min().x(), x1 = bbox.max().x(), y0 = bbox.min().y();
     int32 const nx = m_kx.size(), ny = m_ky.size(), ox = m_kx.origin;
     BBox2i const need = source_bbox(bbox);
     if (need.empty()) {  // everything reads zero
-      std::fill(out.begin(), out.end(), pixel_type{});
+      this->fill_zero(bbox, out);
       return;
     }
     int32 const sx0 = need.min().x(), sx1 = need.max().x();
@@ -325,7 +378,7 @@ private:
       for (int32 j = 0; j < bbox.height(); ++j) {
         this->source_rows(src, y0 + j, m_ky.origin, m_ky.after(), p, zero.data(), rows.data());
         detail::weighted_sum(line.data(), rows.data(), m_ky.data(), ny, m_ky.symmetry, sw);
-        F* o = reinterpret_cast<F*>(&out(0, j, p));
+        F* o = out.row(j, p);
         detail::weighted_sum(o + std::ptrdiff_t(ix0 - x0) * N, taps.data(), m_kx.data(), nx,
                              m_kx.symmetry, std::ptrdiff_t(ix1 - ix0) * N);
         for (int32 x = x0; x < ix0; ++x) border_pixel(o + std::ptrdiff_t(x - x0) * N, line.data(), x, sx0, W);
@@ -378,10 +431,11 @@ public:
     return out;
   }
 
-  prerasterize_type prerasterize(BBox2i const& bbox) const {
-    ImageView<pixel_type> out;
-    if (this->start(bbox, out)) compute(out, bbox);
-    return prerasterize_type(std::move(out), bbox.min().x(), bbox.min().y(), cols(), rows());
+  prerasterize_type prerasterize(BBox2i const& bbox) const { return this->prerasterize_with(*this, bbox); }
+  /// Writes the bbox region into dest: straight into its rows when they are contiguous pixels
+  /// of pixel_type (an ImageView, a window of one), else through prerasterize.
+  template <class DestT> void rasterize(DestT const& dest, BBox2i const& bbox) const {
+    this->rasterize_with(*this, dest, bbox);
   }
 
   /// The child region output region `out` reads (ViewTraits.h): the kernel's reach around
@@ -389,15 +443,21 @@ public:
   BBox2i source_bbox(BBox2i const& out) const {
     return this->kernel_source_bbox(out, m_k.left, m_k.right, m_k.top, m_k.bottom);
   }
+  /// How computing region reads dest: as the child over source_bbox(region) (Aliasing.h).
+  using Common::reads_memory;
+  MemoryReads reads_memory(MemoryLayout const& dest, BBox2i const& region) const {
+    return reads_elsewhere_over(this->m_child, dest, source_bbox(region));
+  }
 
 private:
-  void compute(ImageView<pixel_type> const& out, BBox2i const& bbox) const {
+  friend Common;
+  void compute(typename Common::OutRows const& out, BBox2i const& bbox) const {
     int32 const W = this->m_child.cols();
     int32 const x0 = bbox.min().x(), x1 = bbox.max().x(), y0 = bbox.min().y();
     BBox2i const need = source_bbox(bbox);
     int32 const n = m_k.size();
     if (need.empty() || n == 0) {
-      std::fill(out.begin(), out.end(), pixel_type{});
+      this->fill_zero(bbox, out);
       return;
     }
     int32 const sx0 = need.min().x(), sx1 = need.max().x();
@@ -417,8 +477,8 @@ private:
           this->source_rows(src, y0 + j, m_k.top, m_k.bottom + 1, p, zero.data(), rows.data());
           for (std::size_t e = 0; e < pairs.size() && ix0 < ix1; ++e)
             pair_ptrs[e] = rows[pairs[e].r] + std::ptrdiff_t(ix0 + pairs[e].dx - sx0) * N;
-          F* o0 = reinterpret_cast<F*>(&out(0, j, p));
-          F* o1 = reinterpret_cast<F*>(&out(0, j + 1, p));
+          F* o0 = out.row(j, p);
+          F* o1 = out.row(j + 1, p);
           std::ptrdiff_t const off = std::ptrdiff_t(ix0 - x0) * N;
           detail::weighted_sum2(o0 + off, o1 + off, pair_ptrs.data(), pairs.data(), kw, kh,
                                 std::ptrdiff_t(ix1 - ix0) * N);
@@ -435,7 +495,7 @@ private:
           auto const tap = (*m_k.taps)[t];
           taps[t] = rows[tap.dy + m_k.top] + std::ptrdiff_t(ix0 + tap.dx - sx0) * N;
         }
-        F* o = reinterpret_cast<F*>(&out(0, j, p));
+        F* o = out.row(j, p);
         detail::weighted_sum(o + std::ptrdiff_t(ix0 - x0) * N, taps.data(), m_k.weights->data(), n, 0,
                              std::ptrdiff_t(ix1 - ix0) * N);
         for (int32 x = x0; x < ix0; ++x) border_pixel(o + std::ptrdiff_t(x - x0) * N, rows.data(), x, sx0, W);
@@ -457,6 +517,10 @@ private:
 
   detail::Kernel2D<F> m_k;
 };
+
+/// The rasterizer lets the filters write a memory destination's tiles themselves.
+template <class ViewT, EdgeExtensionMode EdgeT> struct PrefersDirectRasterize<SeparableFilterView<ViewT, EdgeT>> : std::true_type {};
+template <class ViewT, EdgeExtensionMode EdgeT> struct PrefersDirectRasterize<FilterView2D<ViewT, EdgeT>> : std::true_type {};
 
 } // namespace vw
 

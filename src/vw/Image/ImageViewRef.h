@@ -15,7 +15,9 @@
 //   else onto a buffer the wrapped view is rasterized into over bbox;
 // - row(y, p) on the ref itself fetches spans of up to row_chunk pixels per virtual call;
 // - operator() is one virtual call per pixel (for random access, not for loops).
-// A ref is read-only: its result_type is P by value.
+// A ref is read-only: its result_type is P by value. It gives the rasterizer the wrapped
+// view's tile hint at run time (runtime_tile_hint, TileHint.h): a ref of a transform is cut
+// into squares, a ref of a per-pixel view into bands.
 //
 // Real coordinates: r(0.5, 2.25) reaches the wrapped view's own real-coordinate access when
 // it has one (an interpolate() view, another ref), so a ref over an interpolating view
@@ -76,8 +78,11 @@ public:
     /// The wrapped view readable over bbox: its own prerasterize when that is already memory
     /// of PixelT (an ImageView, a block cache), else computed into a buffer.
     virtual BufferView<PixelT> prerasterize(BBox2i const& bbox) const = 0;
-    /// The wrapped view's answer to reads_memory (Aliasing.h).
+    /// The wrapped view's answer to reads_memory (Aliasing.h), for all of it or a region.
     virtual MemoryReads reads_memory(MemoryLayout const& dest) const = 0;
+    virtual MemoryReads reads_memory(MemoryLayout const& dest, BBox2i const& region) const = 0;
+    /// The wrapped view's tile hint (tile_hint_of, TileHint.h).
+    virtual TileHint tile_hint() const = 0;
   };
 
   /// Pixels per virtual call of the row accessor (about 1 KiB of them, 4 to 64).
@@ -142,6 +147,11 @@ public:
   /// thread when free).
   prerasterize_type prerasterize(BBox2i const& bbox) const { return m_impl->prerasterize(bbox); }
   MemoryReads reads_memory(MemoryLayout const& dest) const { return m_impl->reads_memory(dest); }
+  MemoryReads reads_memory(MemoryLayout const& dest, BBox2i const& region) const {
+    return m_impl->reads_memory(dest, region);
+  }
+  /// The wrapped view's tile hint, which the rasterizer cuts the ref's output by (TileHint.h).
+  TileHint runtime_tile_hint() const { return m_impl->tile_hint(); }
 
   void rasterize(ImageView<PixelT> const& dest, BBox2i const& bbox) const {
     m_impl->rasterize(dest, bbox);
@@ -203,6 +213,10 @@ private:
       }
     }
     MemoryReads reads_memory(MemoryLayout const& dest) const override { return view_reads_memory(view, dest); }
+    MemoryReads reads_memory(MemoryLayout const& dest, BBox2i const& region) const override {
+      return view_reads_memory(view, dest, region);
+    }
+    TileHint tile_hint() const override { return tile_hint_of(view); }
     V view;
   };
 

@@ -211,8 +211,12 @@ public:
     return prerasterize_type(m_child.prerasterize(source_bbox(bbox)), m_x0, m_y0, m_cols, m_rows);
   }
 
-  /// Reads its child at other positions than the pixel it computes (Aliasing.h).
-  MemoryReads reads_memory(MemoryLayout const& dest) const { return reads_elsewhere(view_reads_memory(m_child, dest)); }
+  /// Reads its child at other positions than the pixel it computes (Aliasing.h); a region of
+  /// the crop reads the child's region under it only.
+  MemoryReads reads_memory(MemoryLayout const& dest) const { return reads_memory(dest, BBox2i(0, 0, m_cols, m_rows)); }
+  MemoryReads reads_memory(MemoryLayout const& dest, BBox2i const& region) const {
+    return reads_elsewhere_over(m_child, dest, source_bbox(region));
+  }
   ViewT const& child() const { return m_child; }
   BBox2i window() const { return BBox2i(m_x0, m_y0, m_cols, m_rows); }
 

@@ -40,6 +40,7 @@
 #include <vw/Math/Vector.h>
 
 #include <algorithm>
+#include <atomic>
 #include <cstddef>
 #include <cstring>
 #include <memory>
@@ -178,12 +179,21 @@ template <class PixelT> ImageView<PixelT> scratch_image(int32 cols, int32 rows, 
   return ImageView<PixelT>(cols, rows, planes);
 }
 
-/// The tile size the rasterizer cuts a cols x rows output of a V into (see RasterizeOptions).
-template <class V> Vector2i rasterize_tile_size(int32 cols, int32 rows, RasterizeOptions const& options) {
-  Vector2i size = tile_size_of(tile_hint_v<V>, cols, rows);
+/// The tile size the rasterizer cuts a cols x rows output of hint `hint` into (see
+/// RasterizeOptions).
+inline Vector2i rasterize_tile_size(TileHint hint, int32 cols, int32 rows, RasterizeOptions const& options) {
+  Vector2i size = tile_size_of(hint, cols, rows);
   if (options.tile_size.x() > 0) size.x() = options.tile_size.x();
   if (options.tile_size.y() > 0) size.y() = options.tile_size.y();
   return size;
+}
+/// ... for a view type V (its compile-time hint).
+template <class V> Vector2i rasterize_tile_size(int32 cols, int32 rows, RasterizeOptions const& options) {
+  return rasterize_tile_size(tile_hint_v<V>, cols, rows, options);
+}
+/// ... for the view itself (its hint at run time: tile_hint_of, TileHint.h).
+template <class V> Vector2i rasterize_tile_size(V const& view, RasterizeOptions const& options) {
+  return rasterize_tile_size(tile_hint_of(view), view.cols(), view.rows(), options);
 }
 
 /// One tile of src into dest at the same position.
@@ -208,20 +218,27 @@ void rasterize_tiles(SrcT const& src, DestT const& dest, RasterizeOptions const&
     if (options.progress) options.progress->report_finished();
     return;
   }
-  BlockGrid const grid(cols, rows, rasterize_tile_size<SrcT>(cols, rows, options));
+  BlockGrid const grid(cols, rows, rasterize_tile_size(src, options));
   run_tiles(grid.size(), [&](std::size_t k) { rasterize_tile(src, dest, grid.bbox(k)); }, options);
 }
 
 /// True when src reads the memory dest writes other than pixel for pixel (or cannot tell),
-/// so that writing dest while src is evaluated would change what src reads.
+/// so that writing dest while src is evaluated would change what src reads. Asked of all of
+/// src's pixels, so views that know what a region reads (Aliasing.h) narrow it.
 template <class SrcT, class DestT> bool must_rasterize_through_temporary(SrcT const& src, DestT const& dest) {
-  return view_reads_memory(src, written_memory(dest)) == MemoryReads::overlapping;
+  return view_reads_memory(src, written_memory(dest), BBox2i(0, 0, src.cols(), src.rows())) ==
+         MemoryReads::overlapping;
 }
+
+/// The number of temporaries rasterize_checked has made, for tests that observe whether an
+/// assignment went through one.
+inline std::atomic<std::size_t> aliasing_temporaries{0};
 
 /// run(src, dest, first), through a fresh image of dest's pixel type when src reads dest's
 /// memory (first: whether this is the pass that evaluates src).
 template <class SrcT, class DestT, class RunT> void rasterize_checked(SrcT const& src, DestT const& dest, RunT&& run) {
   if (must_rasterize_through_temporary(src, dest)) {
+    aliasing_temporaries.fetch_add(1, std::memory_order_relaxed);
     ImageView<typename std::remove_cvref_t<DestT>::pixel_type> fresh(src.cols(), src.rows(), src.planes());
     run(src, fresh, true);
     run(fresh, dest, false);  // a plain copy: fresh shares no memory with dest
@@ -268,7 +285,7 @@ void rasterize_to_sink(V const& view, SinkT&& sink, RasterizeOptions const& opti
     if (options.progress) options.progress->report_finished();
     return;
   }
-  BlockGrid const grid(cols, rows, detail::rasterize_tile_size<V>(cols, rows, options));
+  BlockGrid const grid(cols, rows, detail::rasterize_tile_size(view, options));
   auto body = [&](std::size_t k) {
     BBox2i const where = grid.bbox(k);
     ImageView<P> tile = detail::scratch_image<P>(where.width(), where.height(), planes);

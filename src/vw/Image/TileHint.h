@@ -18,7 +18,9 @@
 // A view states its own hint with `static constexpr TileHint tile_hint`; without one it
 // asks for bands. A view type's hint is the strictest of its own and those of the views among
 // its template arguments, so a composed view takes its children's strictest hint without
-// saying anything. RasterizeOptions::tile_size overrides the hint.
+// saying anything. A type-erased view (ImageViewRef) knows its hint only at run time: it
+// answers runtime_tile_hint(), and tile_hint_of(view) is what the rasterizer uses.
+// RasterizeOptions::tile_size overrides the hint.
 #ifndef VW_IMAGE_TILEHINT_H
 #define VW_IMAGE_TILEHINT_H
 
@@ -83,6 +85,16 @@ template <template <class...> class C, class... A> struct TileHintOf<C<A...>> {
 
 /// The tile shape the view type V asks for (see the top of this file).
 template <class V> inline constexpr TileHint tile_hint_v = detail::TileHintOf<std::remove_cvref_t<V>>::value;
+
+/// The tile shape the view v asks for: tile_hint_v of its type, made stricter by
+/// `TileHint runtime_tile_hint() const` for a view whose hint is known only at run time (an
+/// ImageViewRef gives its held view's; a filter forwards its child's). The rasterizer asks this.
+template <class V> constexpr TileHint tile_hint_of(V const& v) {
+  if constexpr (requires { { v.runtime_tile_hint() } -> std::convertible_to<TileHint>; })
+    return tile_hint_v<V> | v.runtime_tile_hint();
+  else
+    return tile_hint_v<V>;
+}
 
 } // namespace vw
 

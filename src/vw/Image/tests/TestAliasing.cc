@@ -281,3 +281,77 @@ TEST(Aliasing, MaskedViews) {
   // Masking in place is pointwise.
   EXPECT_EQ(view_reads_memory(copy_mask(in, in), in.memory_layout()), MemoryReads::pointwise);
 }
+
+// ---- Per region: what a region reads ------------------------------------------------------
+
+TEST(Aliasing, InterleavedWindowsOfOneImageAreDisjoint) {
+  ImageView<float> a(64, 16);
+  MemoryLayout const left = crop(a, 0, 0, 20, 16).memory_layout();
+  // Their byte ranges interleave, row by row; their pixels do not meet.
+  EXPECT_EQ(view_reads_memory(crop(a, 30, 0, 20, 16), left), MemoryReads::none);
+  EXPECT_EQ(view_reads_memory(crop(a, 20, 3, 20, 13), left), MemoryReads::none);  // adjacent
+  EXPECT_EQ(view_reads_memory(crop(a, 19, 3, 20, 13), left), MemoryReads::overlapping);
+  EXPECT_EQ(view_reads_memory(flip_vertical(crop(a, 30, 2, 20, 10)), left), MemoryReads::none);  // rows upward
+  EXPECT_EQ(view_reads_memory(flip_vertical(crop(a, 10, 2, 20, 10)), left), MemoryReads::overlapping);
+  // The last column of row y and the first of row y + 1 are adjacent bytes, not the same.
+  EXPECT_EQ(view_reads_memory(crop(a, 44, 0, 20, 15), crop(a, 0, 1, 20, 15).memory_layout()), MemoryReads::none);
+  // A window of a memory view over a region of it.
+  EXPECT_EQ(view_reads_memory(a, left, BBox2i(20, 0, 44, 16)), MemoryReads::none);
+  EXPECT_EQ(view_reads_memory(a, left, BBox2i(19, 5, 2, 2)), MemoryReads::overlapping);
+  EXPECT_EQ(view_reads_memory(a, a.memory_layout(), BBox2i(0, 0, 64, 16)), MemoryReads::pointwise);
+}
+
+TEST(Aliasing, FiltersAnswerForTheSourceBoxOfARegion) {
+  ImageView<float> im = noise(300, 60);
+  MemoryLayout const dest = crop(im, 0, 0, 100, 50).memory_layout();
+  auto const g = gaussian_filter(im, 2.0);  // 17 taps: reaches 8 pixels
+  EXPECT_EQ(view_reads_memory(g, dest), MemoryReads::overlapping);
+  EXPECT_EQ(view_reads_memory(g, dest, BBox2i(108, 0, 100, 50)), MemoryReads::none);
+  EXPECT_EQ(view_reads_memory(g, dest, BBox2i(107, 0, 100, 50)), MemoryReads::overlapping);
+  EXPECT_EQ(view_reads_memory(g, dest, BBox2i(0, 58, 100, 2)), MemoryReads::none);  // rows 50.. only
+  EXPECT_EQ(view_reads_memory(crop(g, 108, 0, 100, 50), dest), MemoryReads::none);
+  EXPECT_EQ(view_reads_memory(crop(g, 107, 0, 100, 50), dest), MemoryReads::overlapping);
+  ImageView<float> k = noise(5, 5, 3);
+  EXPECT_EQ(view_reads_memory(crop(convolution_filter(im, k), 102, 0, 10, 10), dest), MemoryReads::none);
+  EXPECT_EQ(view_reads_memory(crop(convolution_filter(im, k), 101, 0, 10, 10), dest), MemoryReads::overlapping);
+  EXPECT_EQ(view_reads_memory(ImageViewRef<float>(crop(g, 108, 0, 100, 50)), dest), MemoryReads::none);
+  EXPECT_EQ(view_reads_memory(ImageViewRef<float>(crop(g, 100, 0, 100, 50)), dest), MemoryReads::overlapping);
+}
+
+/// rasterize(make(im), crop(im, 0, 0, w, h)) for each tiling equals the same into a fresh
+/// image, leaves the rest of im alone, and makes a temporary exactly when `temporary`.
+template <class MakeT> void expect_window_result(ImageView<float> const& input, int32 w, int32 h, MakeT make, bool temporary) {
+  ImageView<float> const src = copy(input);
+  ImageView<float> const fresh = make(src);
+  ASSERT_EQ(fresh.cols(), w);
+  ASSERT_EQ(fresh.rows(), h);
+  auto const rest = [&](ImageView<float> const& v) { return ImageView<float>(crop(v, w, 0, v.cols() - w, v.rows())); };
+  for (Tiling const t : tilings) {
+    SCOPED_TRACE(::testing::Message() << t.threads << " threads, tile " << t.tile_cols << "x" << t.tile_rows);
+    ImageView<float> im = copy(input);
+    std::size_t const before = detail::aliasing_temporaries.load();
+    rasterize(make(im), crop(im, 0, 0, w, h), {t.threads, Vector2i(t.tile_cols, t.tile_rows), nullptr});
+    EXPECT_EQ(detail::aliasing_temporaries.load() - before, temporary ? 1u : 0u);
+    EXPECT_EQ(differing(ImageView<float>(crop(im, 0, 0, w, h)), fresh), 0u);
+    EXPECT_EQ(differing(rest(im), rest(input)), 0u);
+  }
+  ImageView<float> im = copy(input);
+  std::size_t const before = detail::aliasing_temporaries.load();
+  crop(im, 0, 0, w, h) = make(im);
+  EXPECT_EQ(detail::aliasing_temporaries.load() - before, temporary ? 1u : 0u);
+  EXPECT_EQ(differing(ImageView<float>(crop(im, 0, 0, w, h)), fresh), 0u);
+}
+
+TEST(Aliasing, FilterOfADisjointWindowIsWrittenInPlace) {
+  ImageView<float> const in = noise(420, 110);
+  // The expression: the filter's source box is the window at 300, far from 0..99.
+  expect_window_result(in, 100, 100, [](ImageView<float> const& a) { return gaussian_filter(crop(a, 300, 0, 100, 100), 2.0); }, false);
+  expect_window_result(in, 100, 100, [](ImageView<float> const& a) { return gaussian_filter(crop(a, 60, 5, 100, 100), 2.0); }, true);
+  // A crop of a filter of the whole image: the box reaches 8 pixels left of the crop.
+  expect_window_result(in, 100, 50, [](ImageView<float> const& a) { return crop(gaussian_filter(a, 2.0), 108, 0, 100, 50); }, false);
+  expect_window_result(in, 100, 50, [](ImageView<float> const& a) { return crop(gaussian_filter(a, 2.0), 107, 0, 100, 50); }, true);
+  ImageView<float> const k = noise(5, 5, 4);
+  expect_window_result(in, 100, 50, [&](ImageView<float> const& a) { return crop(convolution_filter(a, k), 102, 3, 100, 50); }, false);
+  expect_window_result(in, 100, 50, [&](ImageView<float> const& a) { return crop(convolution_filter(a, k), 101, 3, 100, 50); }, true);
+  expect_window_result(in, 100, 50, [](ImageView<float> const& a) { return crop(laplacian_filter(a), 101, 0, 100, 50); }, false);
+}

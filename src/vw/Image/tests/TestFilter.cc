@@ -546,3 +546,63 @@ TEST(Filter, SourceBBoxIsWhatTheFiltersReadSymmetric) { expect_filters_read_thei
 TEST(Filter, SourceBBoxIsWhatTheFiltersReadPeriodic) { expect_filters_read_their_source_bbox<PeriodicEdgeExtension>(); }
 
 } // namespace
+
+// The filters write a memory destination of their pixel type directly (no tile buffer copied
+// out); any other destination goes through prerasterize. Same pixels either way, for every
+// tiling, and nothing outside the destination window is touched.
+TEST(Filter, WritesMemoryDestinationsDirectly) {
+  static_assert(PrefersDirectRasterize<SeparableFilterView<ImageView<float>, ConstantEdgeExtension>>::value);
+  static_assert(PrefersDirectRasterize<FilterView2D<ImageView<float>, ConstantEdgeExtension>>::value);
+  static_assert(PrefersDirectRasterize<ConvolutionView<ImageView<float>, ConstantEdgeExtension>>::value);
+  ImageView<float> im(37, 29, 2);
+  {
+    ImageView<float> const p0 = random_image(37, 29, 31), p1 = random_image(37, 29, 32);
+    for (int32 y = 0; y < 29; ++y)
+      for (int32 x = 0; x < 37; ++x) im(x, y, 0) = p0(x, y), im(x, y, 1) = p1(x, y);
+  }
+  ImageView<float> const k = random_image(5, 5, 33);
+  auto const g = gaussian_filter(im, 1.4, ReflectEdgeExtension());
+  auto const c = convolution_filter(im, k, ZeroEdgeExtension());
+  auto expect_all_ways = [&](auto const& view) {
+    auto const pre = view.prerasterize(BBox2i(0, 0, 37, 29));  // the tile-buffer path
+    for (Vector2i const tile : {Vector2i(0, 0), Vector2i(0, 1), Vector2i(0, 3), Vector2i(7, 5), Vector2i(16, 16)})
+      for (int threads : {1, 2}) {
+        // Into a window of a larger image, its frame marked.
+        ImageView<float> big(45, 35, 2);
+        std::fill(big.begin(), big.end(), -7.0f);
+        rasterize(view, crop(big, 3, 4, 37, 29), {threads, tile});
+        // Into a transposed window (column stride != 1) and into doubles: through prerasterize.
+        ImageView<float> t(29, 37, 2);
+        rasterize(view, transpose(t), {threads, tile});
+        ImageView<double> d(37, 29, 2);
+        rasterize(view, d, {threads, tile});
+        for (int32 p = 0; p < 2; ++p)
+          for (int32 y = 0; y < 35; ++y)
+            for (int32 x = 0; x < 45; ++x) {
+              bool const inside = x >= 3 && x < 40 && y >= 4 && y < 33;
+              if (!inside) {
+                ASSERT_EQ(big(x, y, p), -7.0f) << x << "," << y;
+              } else {
+                ASSERT_EQ(big(x, y, p), pre(x - 3, y - 4, p)) << x << "," << y;
+              }
+            }
+        for (int32 p = 0; p < 2; ++p)
+          for (int32 y = 0; y < 29; ++y)
+            for (int32 x = 0; x < 37; ++x) {
+              ASSERT_EQ(t(y, x, p), pre(x, y, p));
+              ASSERT_EQ(d(x, y, p), double(pre(x, y, p)));
+            }
+      }
+  };
+  expect_all_ways(g);
+  expect_all_ways(c);
+  expect_all_ways(laplacian_filter(im, SymmetricEdgeExtension()));
+  // A sink's tiles are written directly too.
+  ImageView<float> const whole = g;
+  rasterize_to_sink(g, [&](ImageView<float> const& tile, BBox2i const& where) {
+    for (int32 p = 0; p < 2; ++p)
+      for (int32 y = 0; y < where.height(); ++y)
+        for (int32 x = 0; x < where.width(); ++x)
+          ASSERT_EQ(tile(x, y, p), whole(where.min().x() + x, where.min().y() + y, p));
+  }, {1, Vector2i(11, 6)});
+}

@@ -1,15 +1,20 @@
 // Tests of <vw/Image/ImageViewRef.h>.
 #include <vw/Image/ImageViewRef.h>
+#include <vw/Image/Filter.h>
+#include <vw/Image/ImageMath.h>
 #include <vw/Image/ImageView.h>
 #include <vw/Image/Interpolation.h>
 #include <vw/Image/PerPixelViews.h>
 #include <vw/Image/Rasterize.h>
+#include <vw/Image/Transform.h>
 
 #include <gtest/gtest.h>
 
 #include "ViewTestSupport.h"
 
 #include <atomic>
+#include <mutex>
+#include <vector>
 #include <stdexcept>
 #include <cmath>
 #include <numeric>
@@ -181,4 +186,74 @@ TEST(ImageViewRef, RealCoordinatesReachAnInterpolatingView) {
   ImageViewRef<float> plain = s;
   EXPECT_EQ(plain(2.0, 1.0), 21.0f);
   EXPECT_THROW(plain(0.5, 0.0), vw::ArgumentErr);
+}
+
+namespace {
+/// A view asking for square tiles that records the regions the rasterizer asks of it.
+struct SquareRecorder : ImageViewBase<SquareRecorder> {
+  using pixel_type = float;
+  using result_type = float;
+  static constexpr TileHint tile_hint = TileHint::squares;
+  ImageView<float> im;
+  std::shared_ptr<std::vector<BBox2i>> asked = std::make_shared<std::vector<BBox2i>>();
+  std::shared_ptr<std::mutex> lock = std::make_shared<std::mutex>();
+  int32 cols() const { return im.cols(); }
+  int32 rows() const { return im.rows(); }
+  int32 planes() const { return im.planes(); }
+  float operator()(int32 x, int32 y, int32 p = 0) const { return im(x, y, p); }
+  ImageView<float> prerasterize(BBox2i const& b) const {
+    std::lock_guard<std::mutex> const g(*lock);
+    asked->push_back(b);
+    return im;
+  }
+};
+
+/// The tiles rasterize_to_sink hands out for view, in no particular order.
+template <class V> std::vector<BBox2i> sink_tiles(V const& view, int threads) {
+  std::mutex m;
+  std::vector<BBox2i> tiles;
+  rasterize_to_sink(view, [&](ImageView<view_pixel_t<V>> const&, BBox2i const& where) {
+    std::lock_guard<std::mutex> const g(m);
+    tiles.push_back(where);
+  }, {threads});
+  return tiles;
+}
+} // namespace
+
+TEST(ImageViewRef, GivesTheRasterizerTheWrappedViewsTileHint) {
+  ImageView<float> a = ramp(600, 520);
+  // The hint of the ref's type is bands; the ref tells the held view's at run time.
+  static_assert(tile_hint_v<ImageViewRef<float>> == TileHint::bands);
+  auto const t = transform(a, TranslateTransform(1.5, -2.25));
+  static_assert(tile_hint_v<decltype(t)> == TileHint::squares);
+  ImageViewRef<float> const r = t;
+  EXPECT_EQ(tile_hint_of(r), TileHint::squares);
+  EXPECT_EQ(tile_hint_of(ImageViewRef<double>(r)), TileHint::squares);  // a ref of a ref
+  EXPECT_EQ(tile_hint_of(ImageViewRef<float>(a * 2.0f)), TileHint::bands);
+  // A filter of the ref takes its child's squares, as a filter of the transform does.
+  EXPECT_EQ(tile_hint_of(gaussian_filter(r, 1.0)), TileHint::squares);
+  EXPECT_EQ(tile_hint_of(gaussian_filter(ImageViewRef<float>(a), 1.0)), TileHint::bands);
+  for (int threads : {1, 2}) {
+    std::vector<BBox2i> const tiles = sink_tiles(r, threads);
+    ASSERT_EQ(tiles.size(), 9u);  // 256 x 256 squares over 600 x 520: 3 x 3
+    for (BBox2i const& b : tiles) {
+      EXPECT_LE(b.width(), square_tile_side);
+      EXPECT_LE(b.height(), square_tile_side);
+      EXPECT_TRUE(b.width() == square_tile_side || b.max().x() == 600);
+    }
+    std::vector<BBox2i> const bands = sink_tiles(ImageViewRef<float>(a * 2.0f), threads);
+    for (BBox2i const& b : bands) EXPECT_EQ(b.width(), 600);
+  }
+  // rasterize into memory asks the held view for its squares too, and gives its pixels.
+  SquareRecorder rec;
+  rec.im = ramp(600, 520);
+  ImageView<float> out(600, 520);
+  rasterize(ImageViewRef<float>(rec), out, {2});
+  ASSERT_EQ(rec.asked->size(), 9u);
+  for (BBox2i const& b : *rec.asked) EXPECT_LE(b.width(), square_tile_side);
+  EXPECT_EQ(out(599, 519), rec.im(599, 519));
+  ImageView<float> const direct = t;
+  ImageView<float> via_ref = r;
+  EXPECT_EQ(via_ref(300, 300), direct(300, 300));
+  EXPECT_EQ(via_ref(12, 500), direct(12, 500));
 }
