@@ -6,7 +6,8 @@
 // timing (record_agreement, with a tolerance it states), and each timed benchmark of that
 // pair starts with `if (!agrees(state, key)) return;`, which fails it with SkipWithError
 // when the two disagree. A failed benchmark has no time, so its ratio is not printed, and
-// the program's exit status (agreement_exit_status) says so.
+// the program's exit status (agreement_exit_status) says so. run_main is the part of main
+// every program shares: command line, preparation, the timed runs, the table, the status.
 #ifndef VW_BENCH_BENCHRATIO_H
 #define VW_BENCH_BENCHRATIO_H
 
@@ -17,6 +18,8 @@
 #include <cstdio>
 #include <map>
 #include <string>
+#include <type_traits>
+#include <utility>
 #include <vector>
 
 namespace vw::bench {
@@ -31,14 +34,32 @@ inline double fastest_run(std::vector<double> const& v) {
   return v.empty() ? 0.0 : *std::min_element(v.begin(), v.end());
 }
 
-/// Registers fn(state, threads) as "name/<threads>t": real time, in milliseconds, with the
-/// "min" statistic. Returns the benchmark for further settings.
+/// Registers fn (a benchmark body) as `name`: real time, in `unit`, with the "min" statistic.
+/// Returns the benchmark for further settings.
+template <class Fn>
+benchmark::internal::Benchmark* register_timed(std::string const& name, Fn fn,
+                                               benchmark::TimeUnit unit = benchmark::kMillisecond) {
+  return benchmark::RegisterBenchmark(name.c_str(), fn)->UseRealTime()->Unit(unit)->ComputeStatistics("min", fastest_run);
+}
+
+/// Registers fn(state, threads) as "name/<threads>t" with register_timed (milliseconds).
 template <class Fn> benchmark::internal::Benchmark* register_threaded(char const* name, int threads, Fn fn) {
-  return benchmark::RegisterBenchmark(threads_name(name, threads).c_str(),
-                                      [fn, threads](benchmark::State& s) { fn(s, threads); })
-      ->UseRealTime()
-      ->Unit(benchmark::kMillisecond)
-      ->ComputeStatistics("min", fastest_run);
+  return register_timed(threads_name(name, threads), [fn, threads](benchmark::State& s) { fn(s, threads); });
+}
+
+/// A benchmark's group, the part of its name before the first '/': "conv5/vw" -> "conv5".
+inline std::string group_of(std::string const& name) { return name.substr(0, name.find('/')); }
+
+/// Forward declaration: agrees() is below, with the agreement table.
+inline bool agrees(benchmark::State& state, std::string const& key);
+
+/// The body fn(state, args...) run only when the agreement check `key` passed; an empty key
+/// checks nothing.
+template <class Fn> auto checked(std::string key, Fn fn) {
+  return [key = std::move(key), fn](benchmark::State& s, auto... args) {
+    if (!key.empty() && !agrees(s, key)) return;
+    fn(s, args...);
+  };
 }
 
 /// The outcome of one comparison with the peer: the largest absolute difference found and the
@@ -125,6 +146,17 @@ public:
     return time(name);
   }
 
+  /// num's time against den's: both times, and num / den of the medians and of the fastest.
+  struct Ratio {
+    double num = 0, den = 0, median = 0, fastest = 0;
+    bool ok() const { return num != 0 && den != 0; }  // false when either did not run
+  };
+  Ratio ratio(std::string const& num, std::string const& den) const {
+    Ratio r{time(num), time(den)};
+    if (r.ok()) r.median = r.num / r.den, r.fastest = min_time(num) / min_time(den);
+    return r;
+  }
+
 private:
   // "x/2/iterations:3/real_time" -> "x/2": the options that do not name what ran.
   static std::string key(std::string name) {
@@ -139,6 +171,26 @@ private:
 
   std::map<std::string, double> m_median, m_min, m_single;
 };
+
+/// The rest of every program's main, after it has registered its benchmarks: parses the
+/// command line, runs prepare() (inputs and agreement checks, before any timing; a prepare
+/// that returns false ends the program with 1), times the benchmarks through a RatioReporter
+/// and hands it to table() to print the ratios. Returns main's status: 1 for an unknown
+/// argument, else agreement_exit_status().
+template <class Prepare, class Table> int run_main(int argc, char** argv, Prepare prepare, Table table) {
+  benchmark::Initialize(&argc, argv);
+  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+  if constexpr (std::is_same_v<decltype(prepare()), bool>) {
+    if (!prepare()) return 1;
+  } else {
+    prepare();
+  }
+  RatioReporter rep;
+  benchmark::RunSpecifiedBenchmarks(&rep);
+  benchmark::Shutdown();
+  table(rep);
+  return agreement_exit_status();
+}
 
 } // namespace vw::bench
 

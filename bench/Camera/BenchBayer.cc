@@ -144,27 +144,19 @@ int main(int argc, char** argv) {
       {"bayer/cv_ea", [](benchmark::State& s, int t) { cv_demosaic(s, t, cv::COLOR_BayerBG2BGR_EA); }},
   };
   for (auto const& e : entries)
-    for (int threads : {1, 2}) {
-      vw::bench::register_threaded(e.name, threads, e.fn);
-    }
-  benchmark::Initialize(&argc, argv);
-  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
-  inputs();
-  vw::bench::RatioReporter rep;
-  benchmark::RunSpecifiedBenchmarks(&rep);
-  benchmark::Shutdown();
-  std::printf("\n%-36s %9s %9s %8s %8s\n", "ratio = time(vw) / time(OpenCV)", "vw_ms", "cv_ms", "median", "fastest");
-  for (int t : {1, 2})
-    for (char const* peer : {"cv_bilinear", "cv_ea"}) {
-      char what[64], x[64], y[64];
-      std::snprintf(what, sizeof what, "malvar vs %s/%dt", peer, t);
-      std::snprintf(x, sizeof x, "bayer/vw_malvar/%dt", t);
-      std::snprintf(y, sizeof y, "bayer/%s/%dt", peer, t);
-      double const tx = rep.time(x), ty = rep.time(y), mx = rep.min_time(x), my = rep.min_time(y);
-      if (tx == 0 || ty == 0) continue;
-      std::printf("%-36s %9.2f %9.2f %8.3f %8.3f\n", what, tx, ty, tx / ty, mx / my);
-    }
-  std::printf("\nPSNR (dB, %d-pixel border excluded; each must be >= %.0f):\n", kBorder, kMinPsnr);
-  for (auto const& [what, p] : figures()) std::printf("  %-28s %6.2f\n", what.c_str(), p);
-  return 0;
+    for (int threads : {1, 2}) vw::bench::register_threaded(e.name, threads, e.fn);
+  return vw::bench::run_main(argc, argv, [] { inputs(); }, [](vw::bench::RatioReporter const& rep) {
+    std::printf("\n%-36s %9s %9s %8s %8s\n", "ratio = time(vw) / time(OpenCV)", "vw_ms", "cv_ms", "median", "fastest");
+    for (int t : {1, 2})
+      for (char const* peer : {"cv_bilinear", "cv_ea"}) {
+        char what[64], x[64], y[64];
+        std::snprintf(what, sizeof what, "malvar vs %s/%dt", peer, t);
+        std::snprintf(x, sizeof x, "bayer/vw_malvar/%dt", t);
+        std::snprintf(y, sizeof y, "bayer/%s/%dt", peer, t);
+        if (auto const r = rep.ratio(x, y); r.ok())
+          std::printf("%-36s %9.2f %9.2f %8.3f %8.3f\n", what, r.num, r.den, r.median, r.fastest);
+      }
+    std::printf("\nPSNR (dB, %d-pixel border excluded; each must be >= %.0f):\n", kBorder, kMinPsnr);
+    for (auto const& [what, p] : figures()) std::printf("  %-28s %6.2f\n", what.c_str(), p);
+  });
 }

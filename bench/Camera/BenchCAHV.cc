@@ -21,11 +21,7 @@
 #include <vw/Camera/CAHVORModel.h>
 #include <vw/Camera/CAHVOREModel.h>
 
-#include <opencv2/calib3d.hpp>
-#include <opencv2/core.hpp>
-
-#include <BenchRatio.h>
-#include <benchmark/benchmark.h>
+#include "CvProjectPoints.h"
 
 #include <cstdio>
 #include <random>
@@ -128,15 +124,7 @@ void cahvore_forward(benchmark::State& s) { forward(s, inputs().cahvore); }
 void cahvore_backward(benchmark::State& s) { backward(s, inputs().cahvore); }
 void fisheye_forward(benchmark::State& s) { forward(s, inputs().fisheye); }
 void fisheye_backward(benchmark::State& s) { backward(s, inputs().fisheye); }
-void cv_project(benchmark::State& state) {
-  if (!vw::bench::agrees(state, kCheck)) return;
-  Inputs& in = inputs();
-  for (auto _ : state) {
-    cv::projectPoints(in.cv_points, in.rvec, in.tvec, in.K, cv::noArray(), in.cv_pixels);
-    benchmark::DoNotOptimize(in.cv_pixels.data());
-  }
-  state.SetItemsProcessed(state.iterations() * kPoints);
-}
+void cv_project(benchmark::State& state) { vw::bench::cv_project_benchmark(state, inputs(), kCheck); }
 
 } // namespace
 
@@ -152,34 +140,23 @@ int main(int argc, char** argv) {
                            {"cahvore_fisheye/point_to_pixel", fisheye_forward},
                            {"cahvore_fisheye/pixel_to_vector", fisheye_backward},
                            {"cv/projectPoints", cv_project}};
-  for (Entry const& e : entries)
-    benchmark::RegisterBenchmark(e.name, e.fn)
-        ->UseRealTime()
-        ->Unit(benchmark::kMicrosecond)
-        ->ComputeStatistics("min", vw::bench::fastest_run);
-  benchmark::Initialize(&argc, argv);
-  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
-  Inputs& in = inputs();
-  // The reference must image the points where the CAHV does, or the comparison is moot.
-  cv::projectPoints(in.cv_points, in.rvec, in.tvec, in.K, cv::noArray(), in.cv_pixels);
-  double worst = 0;
-  for (int i = 0; i < kPoints; ++i) {
-    Vector2 const p = in.cahv.point_to_pixel(in.points[i]);
-    worst = std::max(worst, std::hypot(p[0] - in.cv_pixels[i].x, p[1] - in.cv_pixels[i].y));
-  }
-  vw::bench::record_agreement(kCheck, worst, 1e-9);
-
-  vw::bench::RatioReporter rep;
-  benchmark::RunSpecifiedBenchmarks(&rep);
-  benchmark::Shutdown();
-
-  double const cv_time = rep.time("cv/projectPoints"), cv_min = rep.min_time("cv/projectPoints");
-  std::printf("\n%-30s %12s %9s %9s\n", "ratio = time(vw) / time(cv)", "Mpoints/s", "median",
-              "fastest");
-  for (Entry const& e : entries) {
-    double const t = rep.time(e.name), m = rep.min_time(e.name);
-    if (t == 0 || cv_time == 0) continue;
-    std::printf("%-30s %12.1f %9.3f %9.3f\n", e.name, kPoints / t, t / cv_time, m / cv_min);
-  }
-  return vw::bench::agreement_exit_status();
+  for (Entry const& e : entries) vw::bench::register_timed(e.name, e.fn, benchmark::kMicrosecond);
+  auto prepare = [] {
+    // The reference must image the points where the CAHV does, or the comparison is moot.
+    Inputs& in = inputs();
+    vw::bench::cv_project_points(in);
+    double worst = 0;
+    for (int i = 0; i < kPoints; ++i) {
+      Vector2 const p = in.cahv.point_to_pixel(in.points[i]);
+      worst = std::max(worst, std::hypot(p[0] - in.cv_pixels[i].x, p[1] - in.cv_pixels[i].y));
+    }
+    vw::bench::record_agreement(kCheck, worst, 1e-9);
+  };
+  return vw::bench::run_main(argc, argv, prepare, [&entries](vw::bench::RatioReporter const& rep) {
+    std::printf("\n%-30s %12s %9s %9s\n", "ratio = time(vw) / time(cv)", "Mpoints/s", "median",
+                "fastest");
+    for (Entry const& e : entries)
+      if (auto const r = rep.ratio(e.name, "cv/projectPoints"); r.ok())
+        std::printf("%-30s %12.1f %9.3f %9.3f\n", e.name, kPoints / r.num, r.median, r.fastest);
+  });
 }

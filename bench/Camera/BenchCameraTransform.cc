@@ -161,26 +161,16 @@ void run(benchmark::State& state, Case const& c, bool rows) {
 
 int main(int argc, char** argv) {
   vw_settings().set_default_num_threads(1);
-  for (Case const& c : cases()) {
+  for (Case const& c : cases())
     for (bool rows : {true, false})
-      benchmark::RegisterBenchmark((c.name + (rows ? "/row_maps" : "/exceptions")).c_str(),
-                                   [&c, rows](benchmark::State& s) { run(s, c, rows); })
-          ->UseRealTime()
-          ->Unit(benchmark::kMillisecond)
-          ->ComputeStatistics("min", vw::bench::fastest_run);
-  }
-  benchmark::Initialize(&argc, argv);
-  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
-  vw::bench::RatioReporter rep;
-  benchmark::RunSpecifiedBenchmarks(&rep);
-  benchmark::Shutdown();
-  std::printf("\n%-30s %8s %10s %10s %8s %8s %6s\n", "ratio = row maps / exceptions", "unseen",
-              "rows_ms", "except_ms", "median", "fastest", "same");
-  for (Case const& c : cases()) {
-    std::string const a = c.name + "/row_maps", b = c.name + "/exceptions";
-    if (rep.time(a) == 0 || rep.time(b) == 0) continue;
-    std::printf("%-30s %7.1f%% %10.1f %10.1f %8.3f %8.3f %6s\n", c.name.c_str(), 100 * c.unseen, rep.time(a),
-                rep.time(b), rep.time(a) / rep.time(b), rep.min_time(a) / rep.min_time(b), c.same ? "yes" : "NO");
-  }
-  return 0;
+      vw::bench::register_timed(c.name + (rows ? "/row_maps" : "/exceptions"),
+                                [&c, rows](benchmark::State& s) { run(s, c, rows); });
+  return vw::bench::run_main(argc, argv, [] {}, [](vw::bench::RatioReporter const& rep) {
+    std::printf("\n%-30s %8s %10s %10s %8s %8s %6s\n", "ratio = row maps / exceptions", "unseen",
+                "rows_ms", "except_ms", "median", "fastest", "same");
+    for (Case const& c : cases())
+      if (auto const r = rep.ratio(c.name + "/row_maps", c.name + "/exceptions"); r.ok())
+        std::printf("%-30s %7.1f%% %10.1f %10.1f %8.3f %8.3f %6s\n", c.name.c_str(), 100 * c.unseen, r.num, r.den,
+                    r.median, r.fastest, c.same ? "yes" : "NO");
+  });
 }

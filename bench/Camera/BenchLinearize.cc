@@ -137,30 +137,21 @@ int main(int argc, char** argv) {
   cv::setNumThreads(threads);
   check<uint8>();
   check<float>();
-  auto reg = [](char const* name, auto fn) {
-    benchmark::RegisterBenchmark(name, fn)->UseRealTime()->Unit(benchmark::kMillisecond)
-        ->ComputeStatistics("min", vw::bench::fastest_run);
-  };
-  reg("uint8/vw", run_vw<uint8>);
-  reg("uint8/cv_maps_remap", [](benchmark::State& s) { run_cv<uint8>(s, true); });
-  reg("uint8/cv_remap_only", [](benchmark::State& s) { run_cv<uint8>(s, false); });
-  reg("float32/vw", run_vw<float>);
-  reg("float32/cv_maps_remap", [](benchmark::State& s) { run_cv<float>(s, true); });
-  reg("float32/cv_remap_only", [](benchmark::State& s) { run_cv<float>(s, false); });
-  benchmark::Initialize(&argc, argv);
-  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
-  vw::bench::RatioReporter rep;
-  benchmark::RunSpecifiedBenchmarks(&rep);
-  benchmark::Shutdown();
-  std::printf("\n%-40s %9s %9s %8s %8s   (%d threads)\n", "ratio = time(vw) / time(OpenCV)",
-              "vw_ms", "cv_ms", "median", "fastest", threads);
-  for (std::string t : {"uint8", "float32"})
-    for (std::string peer : {"cv_maps_remap", "cv_remap_only"}) {
-      std::string const a = t + "/vw", b = t + "/" + peer;
-      if (rep.time(a) == 0 || rep.time(b) == 0) continue;
-      std::printf("%-40s %9.1f %9.1f %8.3f %8.3f\n", (t + " vs " + peer).c_str(), rep.time(a),
-                  rep.time(b), rep.time(a) / rep.time(b), rep.min_time(a) / rep.min_time(b));
-    }
-  std::printf("goal: <= 1.2 against maps + remap (the map computation included on both sides)\n");
-  return vw::bench::agreement_exit_status();
+  using vw::bench::register_timed;
+  register_timed("uint8/vw", run_vw<uint8>);
+  register_timed("uint8/cv_maps_remap", [](benchmark::State& s) { run_cv<uint8>(s, true); });
+  register_timed("uint8/cv_remap_only", [](benchmark::State& s) { run_cv<uint8>(s, false); });
+  register_timed("float32/vw", run_vw<float>);
+  register_timed("float32/cv_maps_remap", [](benchmark::State& s) { run_cv<float>(s, true); });
+  register_timed("float32/cv_remap_only", [](benchmark::State& s) { run_cv<float>(s, false); });
+  return vw::bench::run_main(argc, argv, [] {}, [threads](vw::bench::RatioReporter const& rep) {
+    std::printf("\n%-40s %9s %9s %8s %8s   (%d threads)\n", "ratio = time(vw) / time(OpenCV)",
+                "vw_ms", "cv_ms", "median", "fastest", threads);
+    for (std::string t : {"uint8", "float32"})
+      for (std::string peer : {"cv_maps_remap", "cv_remap_only"})
+        if (auto const r = rep.ratio(t + "/vw", t + "/" + peer); r.ok())
+          std::printf("%-40s %9.1f %9.1f %8.3f %8.3f\n", (t + " vs " + peer).c_str(), r.num, r.den, r.median,
+                      r.fastest);
+    std::printf("goal: <= 1.2 against maps + remap (the map computation included on both sides)\n");
+  });
 }

@@ -18,10 +18,7 @@
 #include <vw/Camera/LinearPushbroomModel.h>
 #include <vw/Camera/OrbitingPushbroomModel.h>
 
-#include <opencv2/calib3d.hpp>
-#include <opencv2/core.hpp>
-#include <BenchRatio.h>
-#include <benchmark/benchmark.h>
+#include "CvProjectPoints.h"
 
 #include <algorithm>
 #include <cmath>
@@ -108,15 +105,7 @@ template <class Model> void p2v(benchmark::State& state, Model const& cam) {
     for (Vector2 const& p : inputs().pixels) benchmark::DoNotOptimize(cam.pixel_to_vector(p));
   state.SetItemsProcessed(state.iterations() * int64_t(inputs().pixels.size()));
 }
-void cv_project(benchmark::State& state) {
-  if (!vw::bench::agrees(state, kCheck)) return;
-  Inputs& in = inputs();
-  for (auto _ : state) {
-    cv::projectPoints(in.cv_points, in.rvec, in.tvec, in.K, cv::noArray(), in.cv_pixels);
-    benchmark::DoNotOptimize(in.cv_pixels.data());
-  }
-  state.SetItemsProcessed(state.iterations() * int64_t(in.cv_points.size()));
-}
+void cv_project(benchmark::State& state) { vw::bench::cv_project_benchmark(state, inputs(), kCheck); }
 
 } // namespace
 
@@ -125,21 +114,15 @@ int main(int argc, char** argv) {
   // Through the CameraModel interface, as users call it.
   CameraModel const& lin = in.linear;
   CameraModel const& orb = in.orbit;
-  auto reg = [](char const* name, auto fn) {
-    benchmark::RegisterBenchmark(name, fn)
-        ->UseRealTime()
-        ->Unit(benchmark::kMicrosecond)
-        ->ComputeStatistics("min", vw::bench::fastest_run);
-  };
-  reg("linear/point_to_pixel", [&](benchmark::State& s) { p2p(s, lin, in.linear_points); });
-  reg("linear/pixel_to_vector", [&](benchmark::State& s) { p2v(s, lin); });
-  reg("orbit/point_to_pixel", [&](benchmark::State& s) { p2p(s, orb, in.orbit_points); });
-  reg("orbit/pixel_to_vector", [&](benchmark::State& s) { p2v(s, orb); });
-  reg("cv/projectPoints", cv_project);
-  benchmark::Initialize(&argc, argv);
-  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
-  {  // the agreement check: all three image each point at the pixel it was built from
-    cv::projectPoints(in.cv_points, in.rvec, in.tvec, in.K, cv::noArray(), in.cv_pixels);
+  using vw::bench::register_timed;
+  auto const us = benchmark::kMicrosecond;
+  register_timed("linear/point_to_pixel", [&](benchmark::State& s) { p2p(s, lin, in.linear_points); }, us);
+  register_timed("linear/pixel_to_vector", [&](benchmark::State& s) { p2v(s, lin); }, us);
+  register_timed("orbit/point_to_pixel", [&](benchmark::State& s) { p2p(s, orb, in.orbit_points); }, us);
+  register_timed("orbit/pixel_to_vector", [&](benchmark::State& s) { p2v(s, orb); }, us);
+  register_timed("cv/projectPoints", cv_project, us);
+  auto prepare = [&] {  // the agreement check: all three image each point at the pixel it was built from
+    vw::bench::cv_project_points(in);
     double worst = 0;
     for (int i = 0; i < kPoints; ++i) {
       Vector2 const cvp(in.cv_pixels[i].x, in.cv_pixels[i].y);
@@ -147,22 +130,16 @@ int main(int argc, char** argv) {
                         norm_inf(orb.point_to_pixel(in.orbit_points[i]) - cvp)});
     }
     vw::bench::record_agreement(kCheck, worst, 1e-6);
-  }
-  vw::bench::RatioReporter rep;
-  benchmark::RunSpecifiedBenchmarks(&rep);
-  benchmark::Shutdown();
-
-  double const cv_t = rep.time("cv/projectPoints"), cv_min = rep.min_time("cv/projectPoints");
-  if (cv_t == 0) return vw::bench::agreement_exit_status();
-  std::printf("\n%-24s %14s %14s %9s %9s\n", "per 10000 points", "points/s", "fastest pts/s",
-              "median", "fastest");
-  std::printf("%-24s %14s %14s %9s %9s\n", "", "", "", "/ cv", "/ cv");
-  for (char const* name : {"linear/point_to_pixel", "linear/pixel_to_vector", "orbit/point_to_pixel",
-                           "orbit/pixel_to_vector", "cv/projectPoints"}) {
-    double const t = rep.time(name), m = rep.min_time(name);  // microseconds
-    if (t == 0) continue;
-    std::printf("%-24s %14.4g %14.4g %9.2f %9.2f\n", name, kPoints / (t * 1e-6), kPoints / (m * 1e-6),
-                t / cv_t, m / cv_min);
-  }
-  return vw::bench::agreement_exit_status();
+  };
+  return vw::bench::run_main(argc, argv, prepare, [](vw::bench::RatioReporter const& rep) {
+    if (rep.time("cv/projectPoints") == 0) return;
+    std::printf("\n%-24s %14s %14s %9s %9s\n", "per 10000 points", "points/s", "fastest pts/s",
+                "median", "fastest");
+    std::printf("%-24s %14s %14s %9s %9s\n", "", "", "", "/ cv", "/ cv");
+    for (char const* name : {"linear/point_to_pixel", "linear/pixel_to_vector", "orbit/point_to_pixel",
+                             "orbit/pixel_to_vector", "cv/projectPoints"})
+      if (auto const r = rep.ratio(name, "cv/projectPoints"); r.ok())  // microseconds
+        std::printf("%-24s %14.4g %14.4g %9.2f %9.2f\n", name, kPoints / (r.num * 1e-6),
+                    kPoints / (rep.min_time(name) * 1e-6), r.median, r.fastest);
+  });
 }

@@ -369,46 +369,34 @@ int main(int argc, char** argv) {
   };
   check_against_opencv();
   for (auto const& e : entries)
-    benchmark::RegisterBenchmark(e.name, [&e](benchmark::State& s) {
-      if (e.check && !vw::bench::agrees(s, e.check)) return;
-      e.fn(s);
-    })
-        ->UseRealTime()
-        ->Unit(benchmark::kMicrosecond)
-        ->ComputeStatistics("min", vw::bench::fastest_run);
-  benchmark::Initialize(&argc, argv);
-  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
-  vw::bench::RatioReporter rep;
-  benchmark::RunSpecifiedBenchmarks(&rep);
-  benchmark::Shutdown();
-
-  std::printf("\n%-34s %12s %12s %8s %8s\n", "ratio = time(vw) / time(OpenCV)", "vw Mpts/s",
-              "cv Mpts/s", "median", "fastest");
-  struct Row {
-    char const *what, *vw, *cv;
-  };
-  Row const rows[] = {
-      {"point_to_pixel, no distortion", "p2p_none/vw", "p2p_none/cv_projectPoints"},
-      {"  through CameraModel&", "p2p_none/vw_virtual", "p2p_none/cv_projectPoints"},
-      {"point_to_pixel, Tsai", "p2p_tsai/vw", "p2p_tsai/cv_projectPoints"},
-      {"  through CameraModel&", "p2p_tsai/vw_virtual", "p2p_tsai/cv_projectPoints"},
-      {"  generic virtual distortion", "p2p_tsai/vw_generic_distortion", "p2p_tsai/cv_projectPoints"},
-      {"point_to_pixel, Brown-Conrady*", "p2p_brown/vw", "p2p_tsai/cv_projectPoints"},
-      {"pixel_to_vector, no distortion", "p2v_none/vw", "p2v_none/cv_undistortPoints"},
-      {"pixel_to_vector, Tsai", "p2v_tsai/vw", "p2v_tsai/cv_undistortPoints"},
-      {"undistort 1280x960 (Mpixels/s)", "undistort/vw_camera_transform", "undistort/cv_undistort"},
-      {"  vs maps + remap", "undistort/vw_camera_transform", "undistort/cv_maps_and_remap"},
-      {"undistort map only (Mpixels/s)", "undistort_map/vw_models", "undistort_map/cv_initUndistortRectifyMap"},
-      {"  by map_pixel_row", "undistort_map/vw_map_pixel_row", "undistort_map/cv_initUndistortRectifyMap"},
-  };
-  for (Row const& r : rows) {
-    double const tx = rep.time(r.vw), ty = rep.time(r.cv);
-    if (tx == 0 || ty == 0) continue;
-    double const mx = rep.min_time(r.vw), my = rep.min_time(r.cv);
-    // times are in microseconds per kPoints points (or per image)
-    double const n = std::string(r.vw).starts_with("undistort") ? double(Inputs::kCols) * Inputs::kRows : kPoints;
-    std::printf("%-34s %12.1f %12.1f %8.3f %8.3f\n", r.what, n / tx, n / ty, tx / ty, mx / my);
-  }
-  std::printf("* OpenCV has no Brown-Conrady model: against cv::projectPoints with Tsai.\n");
-  return vw::bench::agreement_exit_status();
+    vw::bench::register_timed(e.name, vw::bench::checked(e.check ? e.check : "", e.fn), benchmark::kMicrosecond);
+  return vw::bench::run_main(argc, argv, [] {}, [](vw::bench::RatioReporter const& rep) {
+    std::printf("\n%-34s %12s %12s %8s %8s\n", "ratio = time(vw) / time(OpenCV)", "vw Mpts/s",
+                "cv Mpts/s", "median", "fastest");
+    struct Row {
+      char const *what, *vw, *cv;
+    };
+    Row const rows[] = {
+        {"point_to_pixel, no distortion", "p2p_none/vw", "p2p_none/cv_projectPoints"},
+        {"  through CameraModel&", "p2p_none/vw_virtual", "p2p_none/cv_projectPoints"},
+        {"point_to_pixel, Tsai", "p2p_tsai/vw", "p2p_tsai/cv_projectPoints"},
+        {"  through CameraModel&", "p2p_tsai/vw_virtual", "p2p_tsai/cv_projectPoints"},
+        {"  generic virtual distortion", "p2p_tsai/vw_generic_distortion", "p2p_tsai/cv_projectPoints"},
+        {"point_to_pixel, Brown-Conrady*", "p2p_brown/vw", "p2p_tsai/cv_projectPoints"},
+        {"pixel_to_vector, no distortion", "p2v_none/vw", "p2v_none/cv_undistortPoints"},
+        {"pixel_to_vector, Tsai", "p2v_tsai/vw", "p2v_tsai/cv_undistortPoints"},
+        {"undistort 1280x960 (Mpixels/s)", "undistort/vw_camera_transform", "undistort/cv_undistort"},
+        {"  vs maps + remap", "undistort/vw_camera_transform", "undistort/cv_maps_and_remap"},
+        {"undistort map only (Mpixels/s)", "undistort_map/vw_models", "undistort_map/cv_initUndistortRectifyMap"},
+        {"  by map_pixel_row", "undistort_map/vw_map_pixel_row", "undistort_map/cv_initUndistortRectifyMap"},
+    };
+    for (Row const& row : rows) {
+      auto const r = rep.ratio(row.vw, row.cv);
+      if (!r.ok()) continue;
+      // times are in microseconds per kPoints points (or per image)
+      double const n = std::string(row.vw).starts_with("undistort") ? double(Inputs::kCols) * Inputs::kRows : kPoints;
+      std::printf("%-34s %12.1f %12.1f %8.3f %8.3f\n", row.what, n / r.num, n / r.den, r.median, r.fastest);
+    }
+    std::printf("* OpenCV has no Brown-Conrady model: against cv::projectPoints with Tsai.\n");
+  });
 }

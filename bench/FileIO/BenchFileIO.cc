@@ -295,41 +295,32 @@ int main(int argc, char** argv) {
         std::string const name = c.name + "_" + op + "/" + side.name;
         int const threads = side.threads;
         std::string const key = c.name + "_" + op + (std::string(op) == "read" ? " vs cv::imread" : " vs cv::imwrite");
-        benchmark::RegisterBenchmark(name.c_str(), [fn, &c, threads, key](benchmark::State& s) {
-          if (!vw::bench::agrees(s, key)) return;
+        vw::bench::register_timed(name, vw::bench::checked(key, [fn, &c, threads](benchmark::State& s) {
           vw_settings().set_default_num_threads(threads);
           fn(s, c);
-        })
-            ->UseRealTime()
-            ->Unit(benchmark::kMillisecond)
-            ->ComputeStatistics("min", vw::bench::fastest_run);
+        }));
       }
-  benchmark::Initialize(&argc, argv);
-  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
-  image();
-  for (Codec const& c : cs) input_file(c);  // written before any timing
-  check_against_opencv(cs);
-  vw::bench::RatioReporter rep;
-  benchmark::RunSpecifiedBenchmarks(&rep);
-  benchmark::Shutdown();
-
-  std::printf("\n%-32s %9s %9s %8s %8s   %s\n", "ratio = vw / opencv", "vw_ms", "cv_ms", "median",
-              "fastest", "goal");
-  for (Codec const& c : cs)
-    for (char const* op : {"read", "write"})
-      for (char const* side : {"vw", "vw_1t"}) {
-        std::string const base = c.name + "_" + op;
-        std::string const ours = base + "/" + side;
-        double const tv = rep.time(ours), tc = rep.time(base + "/opencv");
-        if (tv == 0 || tc == 0) continue;
-        std::printf("%-32s %9.1f %9.1f %8.3f %8.3f   <= 1.05\n", ours.c_str(), tv, tc, tv / tc,
-                    rep.min_time(ours) / rep.min_time(base + "/opencv"));
-      }
+  auto prepare = [&cs] {
+    image();
+    for (Codec const& c : cs) input_file(c);  // written before any timing
+    check_against_opencv(cs);
+  };
+  return vw::bench::run_main(argc, argv, prepare, [&cs](vw::bench::RatioReporter const& rep) {
+    std::printf("\n%-32s %9s %9s %8s %8s   %s\n", "ratio = vw / opencv", "vw_ms", "cv_ms", "median",
+                "fastest", "goal");
+    for (Codec const& c : cs)
+      for (char const* op : {"read", "write"})
+        for (char const* side : {"vw", "vw_1t"}) {
+          std::string const base = c.name + "_" + op;
+          std::string const ours = base + "/" + side;
+          if (auto const r = rep.ratio(ours, base + "/opencv"); r.ok())
+            std::printf("%-32s %9.1f %9.1f %8.3f %8.3f   <= 1.05\n", ours.c_str(), r.num, r.den, r.median, r.fastest);
+        }
 #if !VW_BENCH_HAVE_TIFF
-  std::printf("(no TIFF driver in this build: the TIFF cases were left out)\n");
+    std::printf("(no TIFF driver in this build: the TIFF cases were left out)\n");
 #endif
-  std::error_code ec;
-  if (std::getenv("VW_BENCH_KEEP")) std::printf("files kept in %s\n", work_dir().c_str());
-  else fs::remove_all(work_dir(), ec);
-  return vw::bench::agreement_exit_status();
+    std::error_code ec;
+    if (std::getenv("VW_BENCH_KEEP")) std::printf("files kept in %s\n", work_dir().c_str());
+    else fs::remove_all(work_dir(), ec);
+  });
 }

@@ -301,70 +301,65 @@ int main(int argc, char** argv) {
   }
   static char reps[] = "--benchmark_repetitions=3";
   if (!reps_given) args.push_back(reps);
-  int n = int(args.size());
-  benchmark::Initialize(&n, args.data());
-  if (benchmark::ReportUnrecognizedArguments(n, args.data())) return 1;
-
-  fs::create_directories(g_dir);
-  double const input_gb = 3.0 * g_size * double(g_size) / 1e9;
-  double const free_gb = double(fs::space(g_dir).available) / 1e9;
-  std::printf("%dx%d RGB uint8 input: %.2f GB in %s (%.1f GB free)\n", g_size, g_size, input_gb,
-              g_dir.c_str(), free_gb);
-  if (!fs::exists(input_path())) {
-    if (free_gb < 3 * input_gb) {
-      std::printf("not enough free disk for the input and two outputs: try --size=20000\n");
-      return 1;
+  // Before the timings: the input file (generated once, in a child) and the cases there are.
+  auto prepare = []() -> bool {
+    fs::create_directories(g_dir);
+    double const input_gb = 3.0 * g_size * double(g_size) / 1e9;
+    double const free_gb = double(fs::space(g_dir).available) / 1e9;
+    std::printf("%dx%d RGB uint8 input: %.2f GB in %s (%.1f GB free)\n", g_size, g_size, input_gb,
+                g_dir.c_str(), free_gb);
+    if (!fs::exists(input_path())) {
+      if (free_gb < 3 * input_gb) {
+        std::printf("not enough free disk for the input and two outputs: try --size=20000\n");
+        return false;
+      }
+      ChildResult const g = in_child([] { return seconds_of([] { generate_input(input_path()); }); });
+      if (!g.ok) {
+        std::printf("generating the input failed: %s\n", g.message.c_str());
+        return false;
+      }
+      std::printf("generated %s in %.1f s\n", input_path().c_str(), g.seconds);
     }
-    ChildResult const g = in_child([] { return seconds_of([] { generate_input(input_path()); }); });
-    if (!g.ok) {
-      std::printf("generating the input failed: %s\n", g.message.c_str());
-      return 1;
-    }
-    std::printf("generated %s in %.1f s\n", input_path().c_str(), g.seconds);
-  }
 
-  struct Case { char const* name; double (*body)(); };
-  std::vector<Case> cases;
+    struct Case { char const* name; double (*body)(); };
+    std::vector<Case> cases;
 #if VW_BENCH_HAVE_STREAMING
-  cases.push_back({"vw_copy", vw_copy});
+    cases.push_back({"vw_copy", vw_copy});
 #endif
 #if VW_BENCH_HAVE_VIPS
-  cases.push_back({"vips_copy", vips_copy});
+    cases.push_back({"vips_copy", vips_copy});
 #endif
 #if VW_BENCH_HAVE_STREAMING
-  cases.push_back({"vw_linear", vw_linear});
+    cases.push_back({"vw_linear", vw_linear});
 #endif
 #if VW_BENCH_HAVE_VIPS
-  cases.push_back({"vips_linear", vips_linear});
+    cases.push_back({"vips_linear", vips_linear});
 #endif
 #if !VW_BENCH_HAVE_STREAMING
-  std::printf("(no DiskImageView / TIFF driver in this build: the vw cases were left out)\n");
+    std::printf("(no DiskImageView / TIFF driver in this build: the vw cases were left out)\n");
 #endif
-  for (Case const& c : cases) {
-    std::string const name = c.name;
-    benchmark::RegisterBenchmark(name.c_str(), [name, body = c.body](benchmark::State& s) { run(s, name, body); })
-        ->Iterations(1)
-        ->UseManualTime()
-        ->Unit(benchmark::kSecond)
-        ->ComputeStatistics("min", vw::bench::fastest_run);
-  }
-  vw::bench::RatioReporter rep;
-  benchmark::RunSpecifiedBenchmarks(&rep);
-  benchmark::Shutdown();
-
-  std::printf("\n%-26s %8s %8s %8s %8s %10s %10s   %s\n", "ratio = vw / vips", "vw_s", "vips_s",
-              "median", "fastest", "vw_RSS_MB", "vips_RSS", "goal");
-  for (std::string const op : {"copy", "linear"}) {
-    std::string const v = "vw_" + op + "/manual_time", p = "vips_" + op + "/manual_time";
-    double const tv = rep.time(v), tp = rep.time(p);
-    if (tv == 0 || tp == 0) continue;  // not run, or failed (its agreement check included)
-    std::printf("%-26s %8.2f %8.2f %8.3f %8.3f %10.0f %10.0f   time <= 1.2, vw RSS <= 512\n",
-                op.c_str(), tv, tp, tp > 0 ? tv / tp : 0.0,
-                rep.min_time(p) > 0 ? rep.min_time(v) / rep.min_time(p) : 0.0, g_peak_rss["vw_" + op],
-                g_peak_rss["vips_" + op]);
-  }
-  std::error_code ec;
-  for (char const* who : {"vw_copy", "vips_copy", "vw_linear", "vips_linear"}) fs::remove(output_path(who), ec);
-  if (!g_keep) fs::remove(input_path(), ec);
-  return vw::bench::agreement_exit_status();
+    for (Case const& c : cases) {
+      std::string const name = c.name;
+      benchmark::RegisterBenchmark(name.c_str(), [name, body = c.body](benchmark::State& s) { run(s, name, body); })
+          ->Iterations(1)
+          ->UseManualTime()  // (not register_timed: manual time, not real time)
+          ->Unit(benchmark::kSecond)
+          ->ComputeStatistics("min", vw::bench::fastest_run);
+    }
+    return true;
+  };
+  return vw::bench::run_main(int(args.size()), args.data(), prepare, [](vw::bench::RatioReporter const& rep) {
+    std::printf("\n%-26s %8s %8s %8s %8s %10s %10s   %s\n", "ratio = vw / vips", "vw_s", "vips_s",
+                "median", "fastest", "vw_RSS_MB", "vips_RSS", "goal");
+    for (std::string const op : {"copy", "linear"}) {
+      std::string const v = "vw_" + op + "/manual_time", p = "vips_" + op + "/manual_time";
+      auto const r = rep.ratio(v, p);
+      if (!r.ok()) continue;  // not run, or failed (its agreement check included)
+      std::printf("%-26s %8.2f %8.2f %8.3f %8.3f %10.0f %10.0f   time <= 1.2, vw RSS <= 512\n",
+                  op.c_str(), r.num, r.den, r.median, r.fastest, g_peak_rss["vw_" + op], g_peak_rss["vips_" + op]);
+    }
+    std::error_code ec;
+    for (char const* who : {"vw_copy", "vips_copy", "vw_linear", "vips_linear"}) fs::remove(output_path(who), ec);
+    if (!g_keep) fs::remove(input_path(), ec);
+  });
 }

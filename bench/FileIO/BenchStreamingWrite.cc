@@ -13,6 +13,7 @@
 #include <vw/Image/ImageView.h>
 #include <vw/Image/PixelTypes.h>
 
+#include <BenchRatio.h>
 #include <benchmark/benchmark.h>
 
 #include <chrono>
@@ -109,18 +110,16 @@ int main(int argc, char** argv) {
     else if (a.rfind("--dir=", 0) == 0) g_dir = a.substr(6);
     else args.push_back(argv[i]);
   }
-  int n = int(args.size());
-  benchmark::Initialize(&n, args.data());
-  if (benchmark::ReportUnrecognizedArguments(n, args.data())) return 1;
-  fs::create_directories(g_dir);
-  vw::vw_settings().set_default_num_threads(2);
-  benchmark::RegisterBenchmark("StreamingWrite/PNG", write_case, ".png")
-      ->Iterations(1)->UseManualTime()->Unit(benchmark::kSecond);
-  benchmark::RegisterBenchmark("StreamingWrite/JPEG", write_case, ".jpg")
-      ->Iterations(1)->UseManualTime()->Unit(benchmark::kSecond);
-  for (auto [name, ext] : {std::pair{"WholeImage/PNG", ".png"}, std::pair{"WholeImage/JPEG", ".jpg"}})
-    benchmark::RegisterBenchmark(name, whole_image_case, ext)->UseManualTime()->Unit(benchmark::kSecond);
-  benchmark::RunSpecifiedBenchmarks();
-  benchmark::Shutdown();
-  return 0;
+  auto prepare = [] {
+    fs::create_directories(g_dir);
+    vw::vw_settings().set_default_num_threads(2);
+    benchmark::RegisterBenchmark("StreamingWrite/PNG", write_case, ".png")
+        ->Iterations(1)->UseManualTime()->Unit(benchmark::kSecond);
+    benchmark::RegisterBenchmark("StreamingWrite/JPEG", write_case, ".jpg")
+        ->Iterations(1)->UseManualTime()->Unit(benchmark::kSecond);
+    for (auto [name, ext] : {std::pair{"WholeImage/PNG", ".png"}, std::pair{"WholeImage/JPEG", ".jpg"}})
+      benchmark::RegisterBenchmark(name, whole_image_case, ext)->UseManualTime()->Unit(benchmark::kSecond);
+  };
+  // No peer and no ratios: Google Benchmark's table, with the resident memory as counters.
+  return vw::bench::run_main(int(args.size()), args.data(), prepare, [](vw::bench::RatioReporter const&) {});
 }

@@ -15,17 +15,12 @@
 // eps log2(N) ||x||_2, 3e-3 here, i.e. 1.4e-6 ||x||_2; rfft against the first half of
 // cv::dft's complex output), the convolutions within 1e-5 (outputs ~0.5; the FFT route's
 // float32 rounding is ~1e-6). The spatial loop is a calibration, not a peer: not checked.
-#include <vw/Core/Settings.h>
 #include <vw/Core/ThreadPool.h>
 #include <vw/Image/FFT.h>
 #include <vw/Image/ImageView.h>
 #include <vw/Image/Rasterize.h>
 
-#include <opencv2/core.hpp>
-#include <opencv2/imgproc.hpp>
-
-#include <BenchRatio.h>
-#include <benchmark/benchmark.h>
+#include "BenchImage.h"  // with OpenCV: this program is built only with it
 
 #include <algorithm>
 #include <cmath>
@@ -52,10 +47,7 @@ ImageView<float> random_image(int32 cols, int32 rows, unsigned seed) {
 }
 cv::Mat as_mat(ImageView<float> const& im) { return cv::Mat(im.rows(), im.cols(), CV_32F, im.data()); }
 
-void set_threads(int n) {
-  vw_settings().set_default_num_threads(n);
-  cv::setNumThreads(n);
-}
+using vw::bench::set_threads;
 
 struct FftInputs {
   ImageView<float> image = random_image(kFftSize, kFftSize, 1);
@@ -205,62 +197,60 @@ std::string name_of(std::string const& what, int threads) { return what + "/" + 
 
 int main(int argc, char** argv) {
   for (int threads : {1, 2}) {
-    auto reg = [&](std::string const& name, auto fn) {
-      auto* b = benchmark::RegisterBenchmark(name_of(name, threads).c_str(), fn);
-      b->UseRealTime()->Unit(benchmark::kMillisecond)->ComputeStatistics("min", vw::bench::fastest_run);
-      return b;
+    // reg(name, check, fn, args...): fn(state, args...) as "name/<threads>t", after the
+    // agreement check `check` (none when empty).
+    auto reg = [threads](std::string const& name, std::string const& check, auto fn, auto... args) {
+      return vw::bench::register_timed(name_of(name, threads),
+                                       [body = vw::bench::checked(check, fn), args...](benchmark::State& s) {
+                                         body(s, args...);
+                                       });
     };
     std::string const kFft = "fft4096 fft vs cv::dft (/ ||x||_2)", kRfft = "fft4096 rfft vs cv::dft (/ ||x||_2)";
-    using vw::bench::agrees;
-    reg("fft4096/vw_fft", [threads, kFft](benchmark::State& s) { if (agrees(s, kFft)) fft_vw(s, threads); });
-    reg("fft4096/cv_dft_complex", [threads, kFft](benchmark::State& s) { if (agrees(s, kFft)) fft_cv(s, threads); });
-    reg("fft4096/vw_rfft", [threads, kRfft](benchmark::State& s) { if (agrees(s, kRfft)) rfft_vw(s, threads); });
-    reg("fft4096/cv_dft_packed", [threads, kRfft](benchmark::State& s) { if (agrees(s, kRfft)) rfft_cv(s, threads); });
+    reg("fft4096/vw_fft", kFft, fft_vw, threads);
+    reg("fft4096/cv_dft_complex", kFft, fft_cv, threads);
+    reg("fft4096/vw_rfft", kRfft, rfft_vw, threads);
+    reg("fft4096/cv_dft_packed", kRfft, rfft_cv, threads);
     for (int ki = 0; ki < 3; ++ki) {
       std::string const k = "conv2048_k" + std::to_string(kKernelSizes[ki]), key = k + " vs cv::filter2D";
-      reg(k + "/vw_fft", [threads, ki, key](benchmark::State& s) { if (agrees(s, key)) conv_vw(s, threads, ki, 0); });
-      reg(k + "/vw_fft_tiles256", [threads, ki, key](benchmark::State& s) { if (agrees(s, key)) conv_vw(s, threads, ki, 256); });
-      reg(k + "/cv_filter2D", [threads, ki, key](benchmark::State& s) { if (agrees(s, key)) conv_cv(s, threads, ki); });
-      reg(k + "/spatial_loop", [threads, ki](benchmark::State& s) { conv_spatial(s, threads, ki); })->Iterations(1);
+      reg(k + "/vw_fft", key, conv_vw, threads, ki, 0);
+      reg(k + "/vw_fft_tiles256", key, conv_vw, threads, ki, 256);
+      reg(k + "/cv_filter2D", key, conv_cv, threads, ki);
+      reg(k + "/spatial_loop", "", conv_spatial, threads, ki)->Iterations(1);
     }
   }
-  benchmark::Initialize(&argc, argv);
-  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
-  fft_inputs();
-  conv_inputs();
-  check_against_opencv();
-  vw::bench::RatioReporter rep;
-  benchmark::RunSpecifiedBenchmarks(&rep);
-  benchmark::Shutdown();
-
-  auto line = [&](std::string const& what, std::string const& x, std::string const& y) {
-    double const tx = rep.time(x), ty = rep.time(y), mx = rep.min_time(x), my = rep.min_time(y);
-    if (tx == 0 || ty == 0) return;
-    std::printf("%-46s %9.2f %9.2f %8.3f %8.3f\n", what.c_str(), tx, ty, tx / ty, mx / my);
+  auto prepare = [] {
+    fft_inputs();
+    conv_inputs();
+    check_against_opencv();
   };
-  std::printf("\n%-46s %9s %9s %8s %8s\n", "ratio = time(vw) / time(peer)", "vw_ms", "peer_ms", "median", "fastest");
-  for (int t : {1, 2}) {
-    std::string const T = "/" + std::to_string(t) + "t";
-    line("fft 4096^2 vs cv::dft complex" + T, "fft4096/vw_fft" + T, "fft4096/cv_dft_complex" + T);
-    line("rfft 4096^2 vs cv::dft packed" + T, "fft4096/vw_rfft" + T, "fft4096/cv_dft_packed" + T);
+  return vw::bench::run_main(argc, argv, prepare, [](vw::bench::RatioReporter const& rep) {
+    auto line = [&](std::string const& what, std::string const& x, std::string const& y) {
+      if (auto const r = rep.ratio(x, y); r.ok())
+        std::printf("%-46s %9.2f %9.2f %8.3f %8.3f\n", what.c_str(), r.num, r.den, r.median, r.fastest);
+    };
+    std::printf("\n%-46s %9s %9s %8s %8s\n", "ratio = time(vw) / time(peer)", "vw_ms", "peer_ms", "median", "fastest");
+    for (int t : {1, 2}) {
+      std::string const T = "/" + std::to_string(t) + "t";
+      line("fft 4096^2 vs cv::dft complex" + T, "fft4096/vw_fft" + T, "fft4096/cv_dft_complex" + T);
+      line("rfft 4096^2 vs cv::dft packed" + T, "fft4096/vw_rfft" + T, "fft4096/cv_dft_packed" + T);
+      for (int k : kKernelSizes) {
+        std::string const c = "conv2048_k" + std::to_string(k);
+        line(c + " fft vs cv::filter2D" + T, c + "/vw_fft" + T, c + "/cv_filter2D" + T);
+        line(c + " fft(256-row tiles) vs filter2D" + T, c + "/vw_fft_tiles256" + T, c + "/cv_filter2D" + T);
+        line(c + " fft vs spatial loop" + T, c + "/vw_fft" + T, c + "/spatial_loop" + T);
+      }
+    }
+    // Calibration of the cost model, single-threaded: the spatial loop's ns per tap per pixel
+    // and the FFT route's ns per cost unit (default tiles: 64K pixels = 32 rows of 2048).
+    std::printf("\ncalibration (1 thread)        ns/tap(spatial)  ns/unit(fft, default tiles)\n");
     for (int k : kKernelSizes) {
       std::string const c = "conv2048_k" + std::to_string(k);
-      line(c + " fft vs cv::filter2D" + T, c + "/vw_fft" + T, c + "/cv_filter2D" + T);
-      line(c + " fft(256-row tiles) vs filter2D" + T, c + "/vw_fft_tiles256" + T, c + "/cv_filter2D" + T);
-      line(c + " fft vs spatial loop" + T, c + "/vw_fft" + T, c + "/spatial_loop" + T);
+      double const spatial_ms = rep.min_time(c + "/spatial_loop/1t"), fft_ms = rep.min_time(c + "/vw_fft/1t");
+      double const taps = double(kConvSize) * kConvSize * k * k;
+      double const units = detail::fft_convolution_cost(k, k, kConvSize, 32) * (kConvSize / 32);
+      std::printf("k=%-3d                         %10.4f       %10.4f   (model says fft faster: %s)\n", k,
+                  spatial_ms * 1e6 / taps, fft_ms * 1e6 / units,
+                  fft_convolution_is_faster(k, k, kConvSize, 32) ? "yes" : "no");
     }
-  }
-  // Calibration of the cost model, single-threaded: the spatial loop's ns per tap per pixel
-  // and the FFT route's ns per cost unit (default tiles: 64K pixels = 32 rows of 2048).
-  std::printf("\ncalibration (1 thread)        ns/tap(spatial)  ns/unit(fft, default tiles)\n");
-  for (int k : kKernelSizes) {
-    std::string const c = "conv2048_k" + std::to_string(k);
-    double const spatial_ms = rep.min_time(c + "/spatial_loop/1t"), fft_ms = rep.min_time(c + "/vw_fft/1t");
-    double const taps = double(kConvSize) * kConvSize * k * k;
-    double const units = detail::fft_convolution_cost(k, k, kConvSize, 32) * (kConvSize / 32);
-    std::printf("k=%-3d                         %10.4f       %10.4f   (model says fft faster: %s)\n", k,
-                spatial_ms * 1e6 / taps, fft_ms * 1e6 / units,
-                fft_convolution_is_faster(k, k, kConvSize, 32) ? "yes" : "no");
-  }
-  return vw::bench::agreement_exit_status();
+  });
 }

@@ -10,17 +10,11 @@
 // must agree within 1e-5 (inputs in [0, 1], outputs up to ~5 for the random kernels; float32
 // sums of up to 625 taps in another order differ by ~1e-6, and OpenCV rounds its Gaussian
 // kernel to float), or both benchmarks of that filter fail.
-#include <vw/Core/Settings.h>
 #include <vw/Image/Filter.h>
 #include <vw/Image/ImageView.h>
 #include <vw/Image/PixelTypes.h>
 
-#if VW_BENCH_HAVE_OPENCV
-#include <opencv2/core.hpp>
-#include <opencv2/imgproc.hpp>
-#endif
-#include <BenchRatio.h>
-#include <benchmark/benchmark.h>
+#include "BenchImage.h"
 
 #include <algorithm>
 #include <cstdio>
@@ -65,12 +59,7 @@ Inputs& inputs() {
   return in;
 }
 
-void set_threads(int n) {
-  vw_settings().set_default_num_threads(n);
-#if VW_BENCH_HAVE_OPENCV
-  cv::setNumThreads(n);
-#endif
-}
+using vw::bench::set_threads;
 
 void gauss_gray_vw(benchmark::State& s, int t) {
   set_threads(t);
@@ -172,38 +161,25 @@ int main(int argc, char** argv) {
 #endif
   };
   for (auto const& e : entries)
-    for (int threads : {1, 2}) {
-      std::string const key = std::string(e.name).substr(0, std::string(e.name).find('/'));
-      BenchFn const fn = e.fn;
-      vw::bench::register_threaded(e.name, threads, [key, fn](benchmark::State& s, int t) {
+    for (int threads : {1, 2})
+      vw::bench::register_threaded(e.name, threads, vw::bench::checked(vw::bench::peer_check(e.name), e.fn));
+  auto prepare = [] {
+    inputs();  // allocate and fill before any timing
 #if VW_BENCH_HAVE_OPENCV
-        if (!vw::bench::agrees(s, key)) return;
+    check_against_opencv();
 #endif
-        fn(s, t);
-      });
-    }
-  benchmark::Initialize(&argc, argv);
-  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
-  inputs();  // allocate and fill before any timing
-#if VW_BENCH_HAVE_OPENCV
-  check_against_opencv();
-#endif
-  vw::bench::RatioReporter rep;
-  benchmark::RunSpecifiedBenchmarks(&rep);
-  benchmark::Shutdown();
-
-  std::printf("\n%-36s %9s %9s %8s %8s   %s\n", "ratio = time(vw) / time(OpenCV)", "vw_ms", "cv_ms", "median",
-              "fastest", "goal");
-  for (char const* what : {"gauss_gray", "gauss_rgb", "conv5", "sep7"})
-    for (int t : {1, 2}) {
-      char vw_name[64], cv_name[64], label[64];
-      std::snprintf(vw_name, sizeof vw_name, "%s/vw/%dt", what, t);
-      std::snprintf(cv_name, sizeof cv_name, "%s/cv/%dt", what, t);
-      std::snprintf(label, sizeof label, "%s/%dt", what, t);
-      double const tv = rep.time(vw_name), tc = rep.time(cv_name);
-      double const mv = rep.min_time(vw_name), mc = rep.min_time(cv_name);
-      if (tv == 0 || tc == 0) continue;
-      std::printf("%-36s %9.2f %9.2f %8.3f %8.3f   <= 1.0\n", label, tv, tc, tv / tc, mv / mc);
-    }
-  return vw::bench::agreement_exit_status();
+  };
+  return vw::bench::run_main(argc, argv, prepare, [](vw::bench::RatioReporter const& rep) {
+    std::printf("\n%-36s %9s %9s %8s %8s   %s\n", "ratio = time(vw) / time(OpenCV)", "vw_ms", "cv_ms", "median",
+                "fastest", "goal");
+    for (char const* what : {"gauss_gray", "gauss_rgb", "conv5", "sep7"})
+      for (int t : {1, 2}) {
+        char vw_name[64], cv_name[64], label[64];
+        std::snprintf(vw_name, sizeof vw_name, "%s/vw/%dt", what, t);
+        std::snprintf(cv_name, sizeof cv_name, "%s/cv/%dt", what, t);
+        std::snprintf(label, sizeof label, "%s/%dt", what, t);
+        if (auto const r = rep.ratio(vw_name, cv_name); r.ok())
+          std::printf("%-36s %9.2f %9.2f %8.3f %8.3f   <= 1.0\n", label, r.num, r.den, r.median, r.fastest);
+      }
+  });
 }

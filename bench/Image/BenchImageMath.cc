@@ -16,7 +16,6 @@
 // peers round in float or double, one or two ulps), c within 2e-6 against the fused loop
 // (vw's exp, sin, sqrt are within two ulps of std::), d within 1 grey level (OpenCV's
 // fixed-point weights round differently). e has no peer.
-#include <vw/Core/Settings.h>
 #include <vw/Core/ThreadPool.h>
 #include <vw/Image/Algorithms.h>
 #include <vw/Image/ImageMath.h>
@@ -27,12 +26,7 @@
 #define VW_BENCH_HAVE_MANIPULATION 1
 #endif
 
-#if VW_BENCH_HAVE_OPENCV
-#include <opencv2/core.hpp>
-#include <opencv2/imgproc.hpp>
-#endif
-#include <BenchRatio.h>
-#include <benchmark/benchmark.h>
+#include "BenchImage.h"
 
 #include <algorithm>
 #include <cmath>
@@ -96,12 +90,7 @@ Inputs& inputs() {
   return in;
 }
 
-void set_threads(int n) {
-  vw_settings().set_default_num_threads(n);
-#if VW_BENCH_HAVE_OPENCV
-  cv::setNumThreads(n);
-#endif
-}
+using vw::bench::set_threads;
 
 // Runs body(first, count) over bands of whole rows, on the same pool the rasterizer uses.
 template <class F> void in_bands(int threads, F body) {
@@ -474,49 +463,40 @@ int main(int argc, char** argv) {
   for (auto const& e : entries)
     for (int threads : {1, 2}) {
       if (!e.threaded && threads == 2) continue;
-      char const letter[2] = {e.name[0], 0};
-      BenchFn const fn = e.fn;
-      bool const checked = letter[0] != 'e';
-      auto* b = vw::bench::register_threaded(e.name, threads, [fn, checked, key = std::string(letter)](benchmark::State& s, int t) {
-        if (checked && !vw::bench::agrees(s, key)) return;
-        fn(s, t);
-      });
+      std::string const key = e.name[0] == 'e' ? "" : std::string(1, e.name[0]);  // e has no peer
+      auto* b = vw::bench::register_threaded(e.name, threads, vw::bench::checked(key, e.fn));
       if (e.cold) b->Iterations(3);
       if (e.name[0] == 'e') b->Unit(benchmark::kMicrosecond);
     }
-  benchmark::Initialize(&argc, argv);
-  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
-  inputs();  // allocate and fill before any timing
-  check_against_peers();
-  vw::bench::RatioReporter rep;
-  benchmark::RunSpecifiedBenchmarks(&rep);
-  benchmark::Shutdown();
-
-  auto line = [&](char const* what, std::string const& x, std::string const& y, char const* goal) {
-    double const tx = rep.time(x), ty = rep.time(y), mx = rep.min_time(x), my = rep.min_time(y);
-    if (tx == 0 || ty == 0) return;
-    std::printf("%-44s %9.3f %9.3f %8.3f %8.3f   %s\n", what, tx, ty, ty / tx, my / mx, goal);
+  auto prepare = [] {
+    inputs();  // allocate and fill before any timing
+    check_against_peers();
   };
-  std::printf("\n%-44s %9s %9s %8s %8s   %s\n", "ratio = time(peer) / time(vw)", "vw_ms", "peer_ms",
-              "median", "fastest", "goal");
-  for (int t : {1, 2}) {
-    std::string const T = "/" + std::to_string(t) + "t";
-    std::string const tag = " (" + std::to_string(t) + "t)";
-    line(("a vw vs raw fused" + tag).c_str(), "a/vw" + T, "a/raw" + T, ">= 0.9");
-    line(("a vw vs cv subtract+scaleAdd" + tag).c_str(), "a/vw" + T, "a/cv_composed" + T, ">= 2");
-    line(("a vw vs cv addWeighted" + tag).c_str(), "a/vw" + T, "a/cv_addWeighted" + T, "");
-    line(("b vw vs raw fused" + tag).c_str(), "b/vw" + T, "b/raw" + T, ">= 0.9");
-    line(("b vw vs cv composed" + tag).c_str(), "b/vw" + T, "b/cv_composed" + T, ">= 2");
-    line(("b cold: vw vs cv composed" + tag).c_str(), "b/vw_cold" + T, "b/cv_cold" + T, "");
-    line(("c vw vs raw fused" + tag).c_str(), "c/vw" + T, "c/raw" + T, "");
-    line(("d vw weighted_rgb_to_gray vs cv cvtColor" + tag).c_str(), "d/vw" + T, "d/cv_cvtColor" + T, ">= 1.0");
-  }
-  line("c vw thread speed-up: 1t time / 2t time", "c/vw/2t", "c/vw/1t", ">= 1.7");
-  line("c raw thread speed-up: 1t time / 2t time", "c/raw/2t", "c/raw/1t", "");
-  double const crop = rep.time("e/crop_256/1t"), full = rep.time("e/full_copy_4096/1t");
-  if (crop > 0 && full > 0)
-    std::printf("e 256x256 crop / full 4096x4096 copy: %.5f (pixel ratio %.5f); building "
-                "crop+transpose+flip views: %.1f ns\n",
-                crop / full, 1.0 / 256, rep.time("e/build_views/1t") * 1000.0);
-  return vw::bench::agreement_exit_status();
+  return vw::bench::run_main(argc, argv, prepare, [](vw::bench::RatioReporter const& rep) {
+    auto line = [&](char const* what, std::string const& x, std::string const& y, char const* goal) {
+      if (auto const r = rep.ratio(y, x); r.ok())  // peer / vw
+        std::printf("%-44s %9.3f %9.3f %8.3f %8.3f   %s\n", what, r.den, r.num, r.median, r.fastest, goal);
+    };
+    std::printf("\n%-44s %9s %9s %8s %8s   %s\n", "ratio = time(peer) / time(vw)", "vw_ms", "peer_ms",
+                "median", "fastest", "goal");
+    for (int t : {1, 2}) {
+      std::string const T = "/" + std::to_string(t) + "t";
+      std::string const tag = " (" + std::to_string(t) + "t)";
+      line(("a vw vs raw fused" + tag).c_str(), "a/vw" + T, "a/raw" + T, ">= 0.9");
+      line(("a vw vs cv subtract+scaleAdd" + tag).c_str(), "a/vw" + T, "a/cv_composed" + T, ">= 2");
+      line(("a vw vs cv addWeighted" + tag).c_str(), "a/vw" + T, "a/cv_addWeighted" + T, "");
+      line(("b vw vs raw fused" + tag).c_str(), "b/vw" + T, "b/raw" + T, ">= 0.9");
+      line(("b vw vs cv composed" + tag).c_str(), "b/vw" + T, "b/cv_composed" + T, ">= 2");
+      line(("b cold: vw vs cv composed" + tag).c_str(), "b/vw_cold" + T, "b/cv_cold" + T, "");
+      line(("c vw vs raw fused" + tag).c_str(), "c/vw" + T, "c/raw" + T, "");
+      line(("d vw weighted_rgb_to_gray vs cv cvtColor" + tag).c_str(), "d/vw" + T, "d/cv_cvtColor" + T, ">= 1.0");
+    }
+    line("c vw thread speed-up: 1t time / 2t time", "c/vw/2t", "c/vw/1t", ">= 1.7");
+    line("c raw thread speed-up: 1t time / 2t time", "c/raw/2t", "c/raw/1t", "");
+    double const crop = rep.time("e/crop_256/1t"), full = rep.time("e/full_copy_4096/1t");
+    if (crop > 0 && full > 0)
+      std::printf("e 256x256 crop / full 4096x4096 copy: %.5f (pixel ratio %.5f); building "
+                  "crop+transpose+flip views: %.1f ns\n",
+                  crop / full, 1.0 / 256, rep.time("e/build_views/1t") * 1000.0);
+  });
 }

@@ -14,7 +14,6 @@
 // up to 1/64 per axis, on a texture of up to ~34 levels per pixel: ~1.1), bicubic within 2
 // (its fixed-point weight tables as well), the chain (blurred after the warp) within 1, or
 // that pair's benchmarks fail. Measured: 0.87, 0.95, 0.06.
-#include <vw/Core/Settings.h>
 #include <vw/Image/ImageMath.h>
 #include <vw/Image/ImageView.h>
 #include <vw/Image/Manipulation.h>
@@ -25,12 +24,7 @@
 #define VW_BENCH_HAVE_FILTER 1
 #endif
 
-#if VW_BENCH_HAVE_OPENCV
-#include <opencv2/core.hpp>
-#include <opencv2/imgproc.hpp>
-#endif
-#include <BenchRatio.h>
-#include <benchmark/benchmark.h>
+#include "BenchImage.h"
 
 #include <algorithm>
 #include <cmath>
@@ -202,46 +196,31 @@ int main(int argc, char** argv) {
 #endif
   };
   for (auto const& e : entries)
-    for (int threads : {1, 2}) {
-      std::string const key = std::string(e.name).substr(0, std::string(e.name).find('/'));
-      BenchFn const fn = e.fn;
-      vw::bench::register_threaded(e.name, threads, [key, fn](benchmark::State& s, int t) {
+    for (int threads : {1, 2})
+      vw::bench::register_threaded(e.name, threads, vw::bench::checked(vw::bench::peer_check(e.name), e.fn));
+  auto prepare = [] {
+    inputs();
 #if VW_BENCH_HAVE_OPENCV
-        if (!vw::bench::agrees(s, key)) return;
+    check_against_opencv();
 #endif
-        fn(s, t);
-      });
-    }
-  benchmark::Initialize(&argc, argv);
-  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
-  inputs();
-#if VW_BENCH_HAVE_OPENCV
-  check_against_opencv();
-#endif
-  vw::bench::RatioReporter rep;
-  benchmark::RunSpecifiedBenchmarks(&rep);
-  benchmark::Shutdown();
-
-  auto line = [&](char const* what, std::string const& x, std::string const& y, char const* goal) {
-    double const tx = rep.time(x), ty = rep.time(y), mx = rep.min_time(x), my = rep.min_time(y);
-    if (tx == 0 || ty == 0) return;
-    std::printf("%-40s %9.2f %9.2f %8.3f %8.3f   %s\n", what, tx, ty, tx / ty, mx / my, goal);
   };
-  std::printf("\n%-40s %9s %9s %8s %8s   %s\n", "ratio = time(vw) / time(OpenCV)", "vw_ms", "cv_ms", "median",
-              "fastest", "goal");
-  // (Names built with snprintf: GCC 12 warns falsely (-Wrestrict) on string temporaries.)
-  for (int t : {1, 2}) {
-    struct Row { char const *what, *vw, *cv, *goal; };
-    Row const rows[] = {{"homography bilinear", "h_bilinear/vw", "h_bilinear/cv_warpPerspective", "<= 1.2"},
-                        {"homography bicubic", "h_bicubic/vw", "h_bicubic/cv_warpPerspective", "<= 1.2"},
-                        {"fused chain", "f_chain/vw_fused", "f_chain/cv_step_by_step", "< 1 (report)"}};
-    for (Row const& r : rows) {
-      char what[64], vw_name[64], cv_name[64];
-      std::snprintf(what, sizeof what, "%s/%dt", r.what, t);
-      std::snprintf(vw_name, sizeof vw_name, "%s/%dt", r.vw, t);
-      std::snprintf(cv_name, sizeof cv_name, "%s/%dt", r.cv, t);
-      line(what, vw_name, cv_name, r.goal);
+  return vw::bench::run_main(argc, argv, prepare, [](vw::bench::RatioReporter const& rep) {
+    std::printf("\n%-40s %9s %9s %8s %8s   %s\n", "ratio = time(vw) / time(OpenCV)", "vw_ms", "cv_ms", "median",
+                "fastest", "goal");
+    // (Names built with snprintf: GCC 12 warns falsely (-Wrestrict) on string temporaries.)
+    for (int t : {1, 2}) {
+      struct Row { char const *what, *vw, *cv, *goal; };
+      Row const rows[] = {{"homography bilinear", "h_bilinear/vw", "h_bilinear/cv_warpPerspective", "<= 1.2"},
+                          {"homography bicubic", "h_bicubic/vw", "h_bicubic/cv_warpPerspective", "<= 1.2"},
+                          {"fused chain", "f_chain/vw_fused", "f_chain/cv_step_by_step", "< 1 (report)"}};
+      for (Row const& row : rows) {
+        char what[64], vw_name[64], cv_name[64];
+        std::snprintf(what, sizeof what, "%s/%dt", row.what, t);
+        std::snprintf(vw_name, sizeof vw_name, "%s/%dt", row.vw, t);
+        std::snprintf(cv_name, sizeof cv_name, "%s/%dt", row.cv, t);
+        if (auto const r = rep.ratio(vw_name, cv_name); r.ok())
+          std::printf("%-40s %9.2f %9.2f %8.3f %8.3f   %s\n", what, r.num, r.den, r.median, r.fastest, row.goal);
+      }
     }
-  }
-  return vw::bench::agreement_exit_status();
+  });
 }

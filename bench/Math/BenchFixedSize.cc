@@ -162,30 +162,19 @@ int main(int argc, char** argv) {
   check_against_eigen();
   for (int k = 0; k < 5; ++k) {
     std::string const key = std::string(ops[k]) + " vw vs Eigen";
-    for (bool ours : {true, false}) {
-      auto* fn = ours ? vw_fns[k] : eigen_fns[k];
+    for (bool ours : {true, false})
       benchmark::RegisterBenchmark((std::string(ours ? "vw/" : "eigen/") + ops[k]).c_str(),
-                                   [fn, key](benchmark::State& s) {
-                                     if (vw::bench::agrees(s, key)) fn(s);
-                                   })
-          ->ComputeStatistics("min", vw::bench::fastest_run);
+                                   vw::bench::checked(key, ours ? vw_fns[k] : eigen_fns[k]))
+          ->ComputeStatistics("min", vw::bench::fastest_run);  // CPU time, in ns: not register_timed
+  }
+  return vw::bench::run_main(argc, argv, [] {}, [&ops](vw::bench::RatioReporter const& rep) {
+    std::printf("\n%-10s %12s %12s %7s %12s %12s %9s   (ns per %zu operations)\n", "op",
+                "vw_ns", "eigen_ns", "ratio", "vw_min_ns", "eigen_min_ns", "min_ratio", kCount);
+    for (char const* op : ops) {
+      const std::string vn = std::string("vw/") + op, en = std::string("eigen/") + op;
+      if (auto const r = rep.ratio(vn, en); r.ok())
+        std::printf("%-10s %12.1f %12.1f %7.3f %12.1f %12.1f %9.3f\n", op, r.num, r.den, r.median,
+                    rep.min_time(vn), rep.min_time(en), r.fastest);
     }
-  }
-  benchmark::Initialize(&argc, argv);
-  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
-  vw::bench::RatioReporter reporter;
-  benchmark::RunSpecifiedBenchmarks(&reporter);
-  benchmark::Shutdown();
-
-  std::printf("\n%-10s %12s %12s %7s %12s %12s %9s   (ns per %zu operations)\n", "op",
-              "vw_ns", "eigen_ns", "ratio", "vw_min_ns", "eigen_min_ns", "min_ratio", kCount);
-  for (char const* op : ops) {
-    const std::string vn = std::string("vw/") + op, en = std::string("eigen/") + op;
-    const double v = reporter.time(vn), e = reporter.time(en);
-    const double vmin = reporter.min_time(vn), emin = reporter.min_time(en);
-    if (v == 0 || e == 0) continue;
-    std::printf("%-10s %12.1f %12.1f %7.3f %12.1f %12.1f %9.3f\n", op, v, e, v / e, vmin, emin,
-                vmin / emin);
-  }
-  return vw::bench::agreement_exit_status();
+  });
 }

@@ -93,22 +93,15 @@ int main(int argc, char** argv) {
     bench::register_threaded("fused", t, fused);
     bench::register_threaded("via_copy", t, via_copy);
   }
-  benchmark::Initialize(&argc, argv);
-  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
-  bench::RatioReporter reporter;
-  benchmark::RunSpecifiedBenchmarks(&reporter);
-  benchmark::Shutdown();
-
-  std::printf("\n%-34s %9s %9s %8s %9s  %s\n", "ratio = time(ours) / time(fused)", "ours_ms", "fused_ms",
-              "median", "min", "want");
-  for (int t : {1, 2})
-    for (char const* ours : {"vw_add", "vw_assign", "via_copy"}) {
-      std::string const num = bench::threads_name(ours, t), den = bench::threads_name("fused", t);
-      double const n = reporter.time(num), d = reporter.time(den);
-      if (n == 0 || d == 0) continue;
-      std::printf("%-34s %9.2f %9.2f %8.3f %9.3f  %s\n", num.c_str(), n, d, n / d,
-                  reporter.min_time(num) / reporter.min_time(den),
-                  std::string(ours) == "via_copy" ? "(a copy's cost)" : "<= 1.05");
-    }
-  return 0;
+  return bench::run_main(argc, argv, [] {}, [](bench::RatioReporter const& rep) {
+    std::printf("\n%-34s %9s %9s %8s %9s  %s\n", "ratio = time(ours) / time(fused)", "ours_ms", "fused_ms",
+                "median", "min", "want");
+    for (int t : {1, 2})
+      for (char const* ours : {"vw_add", "vw_assign", "via_copy"}) {
+        std::string const num = bench::threads_name(ours, t);
+        if (auto const r = rep.ratio(num, bench::threads_name("fused", t)); r.ok())
+          std::printf("%-34s %9.2f %9.2f %8.3f %9.3f  %s\n", num.c_str(), r.num, r.den, r.median, r.fastest,
+                      std::string(ours) == "via_copy" ? "(a copy's cost)" : "<= 1.05");
+      }
+  });
 }

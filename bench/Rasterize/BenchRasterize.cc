@@ -143,48 +143,43 @@ void copy(benchmark::State& state) {
 int main(int argc, char** argv) {
   input(0);
   input(1);
-  for (int t : {1, 2}) benchmark::RegisterBenchmark("direct", direct)->Arg(t)->UseRealTime()->ComputeStatistics("min", vw::bench::fastest_run);
-  for (int t : {1, 2}) benchmark::RegisterBenchmark("block", block)->Arg(t)->UseRealTime()->ComputeStatistics("min", vw::bench::fastest_run);
-  benchmark::RegisterBenchmark("block_bands", block_bands)->Arg(1)->UseRealTime()->ComputeStatistics("min", vw::bench::fastest_run);
-  benchmark::RegisterBenchmark("ref", ref)->Arg(1)->UseRealTime()->ComputeStatistics("min", vw::bench::fastest_run);
-  benchmark::RegisterBenchmark("ref_block", ref_block)->Arg(1)->UseRealTime()->ComputeStatistics("min", vw::bench::fastest_run);
-  benchmark::RegisterBenchmark("cache_hit", cache_hit)->Arg(1)->UseRealTime()->ComputeStatistics("min", vw::bench::fastest_run);
-  benchmark::RegisterBenchmark("cache_hit_bands", cache_hit_bands)->Arg(1)->UseRealTime()->ComputeStatistics("min", vw::bench::fastest_run);
-  benchmark::RegisterBenchmark("cache_hit_block", cache_hit_block)->Arg(1)->UseRealTime()->ComputeStatistics("min", vw::bench::fastest_run);
-  benchmark::RegisterBenchmark("copy", copy)->Arg(1)->UseRealTime()->ComputeStatistics("min", vw::bench::fastest_run);
-  benchmark::Initialize(&argc, argv);
-  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
-  vw::bench::RatioReporter reporter;
-  benchmark::RunSpecifiedBenchmarks(&reporter);
-  benchmark::Shutdown();
-
-  struct Ratio {
-    char const* what;
-    char const* num;
-    char const* den;
-    char const* want;
+  // Times in ns (Google Benchmark's default unit); the argument is the thread count.
+  auto reg = [](char const* name, void (*fn)(benchmark::State&), int threads) {
+    vw::bench::register_timed(name, fn, benchmark::kNanosecond)->Arg(threads);
   };
-  Ratio const ratios[] = {
-      {"speed-up 1 -> 2 threads", "direct/1", "direct/2", ">= 1.7"},
-      {"speed-up 1 -> 2 threads, blocks", "block/1", "block/2", ">= 1.7"},
-      {"block 256x256 / row bands (1 thr)", "block/1", "direct/1", "~1"},
-      {"block 256x256 / row bands (2 thr)", "block/2", "direct/2", "~1"},
-      {"tiles 4096x16 / row bands", "block_bands/1", "direct/1", "~1"},
-      {"ImageViewRef / direct (1 thr)", "ref/1", "direct/1", "~1"},
-      {"ImageViewRef / direct, blocks", "ref_block/1", "block/1", "~1"},
-      {"block_cache hit (hint) / plain copy", "cache_hit/1", "copy/1", "~1"},
-      {"block_cache hit in bands / copy", "cache_hit_bands/1", "copy/1", "small"},
-      {"block_cache hit aligned / copy", "cache_hit_block/1", "copy/1", "~1"},
-      {"block_cache hit / compute", "cache_hit/1", "direct/1", "<< 1"},
-  };
-  std::printf("\n%-36s %10s %10s %8s %10s  %s\n", "ratio (real time)", "num_ms", "den_ms", "median",
-              "min_ratio", "want");
-  for (Ratio const& r : ratios) {
-    double const n = reporter.time(r.num), d = reporter.time(r.den);
-    if (n == 0 || d == 0) continue;
-    double const nmin = reporter.min_time(r.num), dmin = reporter.min_time(r.den);
-    std::printf("%-36s %10.2f %10.2f %8.3f %10.3f  %s\n", r.what, n * 1e-6, d * 1e-6, n / d,
-                nmin / dmin, r.want);
-  }
-  return 0;
+  for (int t : {1, 2}) reg("direct", direct, t);
+  for (int t : {1, 2}) reg("block", block, t);
+  struct Single { char const* name; void (*fn)(benchmark::State&); };
+  Single const singles[] = {{"block_bands", block_bands}, {"ref", ref}, {"ref_block", ref_block},
+                            {"cache_hit", cache_hit},     {"cache_hit_bands", cache_hit_bands},
+                            {"cache_hit_block", cache_hit_block}, {"copy", copy}};
+  for (Single const& one : singles) reg(one.name, one.fn, 1);  // at one thread
+  return vw::bench::run_main(argc, argv, [] {}, [](vw::bench::RatioReporter const& rep) {
+    struct Ratio {
+      char const* what;
+      char const* num;
+      char const* den;
+      char const* want;
+    };
+    Ratio const ratios[] = {
+        {"speed-up 1 -> 2 threads", "direct/1", "direct/2", ">= 1.7"},
+        {"speed-up 1 -> 2 threads, blocks", "block/1", "block/2", ">= 1.7"},
+        {"block 256x256 / row bands (1 thr)", "block/1", "direct/1", "~1"},
+        {"block 256x256 / row bands (2 thr)", "block/2", "direct/2", "~1"},
+        {"tiles 4096x16 / row bands", "block_bands/1", "direct/1", "~1"},
+        {"ImageViewRef / direct (1 thr)", "ref/1", "direct/1", "~1"},
+        {"ImageViewRef / direct, blocks", "ref_block/1", "block/1", "~1"},
+        {"block_cache hit (hint) / plain copy", "cache_hit/1", "copy/1", "~1"},
+        {"block_cache hit in bands / copy", "cache_hit_bands/1", "copy/1", "small"},
+        {"block_cache hit aligned / copy", "cache_hit_block/1", "copy/1", "~1"},
+        {"block_cache hit / compute", "cache_hit/1", "direct/1", "<< 1"},
+    };
+    std::printf("\n%-36s %10s %10s %8s %10s  %s\n", "ratio (real time)", "num_ms", "den_ms", "median",
+                "min_ratio", "want");
+    for (Ratio const& r : ratios) {
+      if (auto const q = rep.ratio(r.num, r.den); q.ok())  // times in ns
+        std::printf("%-36s %10.2f %10.2f %8.3f %10.3f  %s\n", r.what, q.num * 1e-6, q.den * 1e-6, q.median,
+                    q.fastest, r.want);
+    }
+  });
 }
