@@ -232,12 +232,12 @@ void open_jpeg(JpegOwner& r, InputSource const& in, RowSink const* sink) {
 } // namespace
 
 DiskImageResourceJPEG::DiskImageResourceJPEG(std::string const& filename)
-    : DiskImageResource(filename) {
+    : RowStreamResource(filename) {
   read_header();
 }
 
 DiskImageResourceJPEG::DiskImageResourceJPEG(MemorySource const& source)
-    : DiskImageResource(source.name()), m_memory(source) {
+    : RowStreamResource(source) {
   read_header();
 }
 
@@ -253,7 +253,7 @@ void DiskImageResourceJPEG::read_header() {
 
 DiskImageResourceJPEG::DiskImageResourceJPEG(std::string const& filename, ImageFormat const& format,
                                              ImageWriteOptions const& options)
-    : DiskImageResource(filename) {
+    : RowStreamResource(filename) {
   if (format.cols <= 0 || format.rows <= 0 || format.cols > JPEG_MAX_DIMENSION ||
       format.rows > JPEG_MAX_DIMENSION)
     vw_throw(ArgumentErr() << "JPEG file \"" << filename << "\": cannot create a " << format.cols
@@ -402,18 +402,8 @@ struct DiskImageResourceJPEG::Encoder {
 
 DiskImageResourceJPEG::~DiskImageResourceJPEG() = default;
 
-Vector2i DiskImageResourceJPEG::block_write_size() const { return Vector2i(cols(), std::min(rows(), stream_rows)); }
-
 void DiskImageResourceJPEG::write(ImageBuffer const& src, BBox2i const& bbox) {
-  int32 const expected = m_encoder ? m_encoder->next_row : 0;
-  if (bbox.min()(0) != 0 || bbox.width() != cols() || bbox.height() <= 0 || bbox.max()(1) > rows() ||
-      (bbox.min()(1) != expected && bbox.min()(1) != 0))
-    vw_throw(ArgumentErr() << "JPEG file \"" << m_filename << "\": rows are written whole and in order, "
-                           << "top to bottom (next row " << expected << ", not " << bbox.min()(1) << ")");
-  if (src.cols() != bbox.width() || src.rows() != bbox.height() || src.planes() != planes())
-    vw_throw(ArgumentErr() << "JPEG file \"" << m_filename << "\": source is " << src.cols() << "x"
-                           << src.rows() << "x" << src.planes() << " for a " << bbox.width() << "x"
-                           << bbox.height() << " region");
+  check_band("JPEG", src, bbox, m_encoder ? m_encoder->next_row : 0);
   int const components = num_channels(pixel_format());
   bool const direct = src.format.pixel_format == pixel_format() && src.format.channel_type == VW_CHANNEL_UINT8 &&
                      src.cstride == std::ptrdiff_t(components);
@@ -434,20 +424,6 @@ void DiskImageResourceJPEG::write(ImageBuffer const& src, BBox2i const& bbox) {
   jpeg_destroy_compress(&done->w.st.c);
   done->w.st.c_created = false;
   done->out.commit();
-}
-
-std::unique_ptr<DiskImageResource> DiskImageResourceJPEG::construct_open(std::string const& filename) {
-  return std::make_unique<DiskImageResourceJPEG>(filename);
-}
-
-std::unique_ptr<DiskImageResource> DiskImageResourceJPEG::construct_open_memory(MemorySource const& source) {
-  return std::make_unique<DiskImageResourceJPEG>(source);
-}
-
-std::unique_ptr<DiskImageResource> DiskImageResourceJPEG::construct_create(std::string const& filename,
-                                                                           ImageFormat const& format,
-                                                                           ImageWriteOptions const& options) {
-  return std::make_unique<DiskImageResourceJPEG>(filename, format, options);
 }
 
 } // namespace vw

@@ -6,16 +6,14 @@
 #ifndef VW_FILEIO_DISKIMAGERESOURCEJPEG_H
 #define VW_FILEIO_DISKIMAGERESOURCEJPEG_H
 
-#include <vw/FileIO/DiskImageResource.h>
-#include <vw/FileIO/MemorySource.h>
+#include <vw/FileIO/DriverResource.h>
 
 #include <memory>
-#include <optional>
 #include <string>
 
 namespace vw {
 
-class DiskImageResourceJPEG : public DiskImageResource {
+class DiskImageResourceJPEG : public detail::RowStreamResource<DiskImageResourceJPEG> {
 public:
   /// The largest image, in pixels, a JPEG header may declare.
   static constexpr uint64 max_pixels = uint64(1) << 31;
@@ -38,27 +36,16 @@ public:
   /// Encodes src as rows bbox of the image: bbox spans whole rows, and the writes come top
   /// to bottom (a write at row 0 starts the file anew). The file appears once the last row
   /// is written, complete, or not at all.
+  /// (block_write_size(): bands of stream_rows rows, as RowStreamResource says.)
   void write(ImageBuffer const& src, BBox2i const& bbox) override;
-  /// Bands of stream_rows whole rows, taken in order: write_image streams into JPEG.
-  Vector2i block_write_size() const override;
-  bool sequential_writes() const override { return true; }
-  /// The rows of the bands write_image hands over.
-  static constexpr int32 stream_rows = 64;
 
   /// Quality 1 (smallest) .. 100 (best); default 95. ArgumentErr outside 1..100.
   void set_quality(int quality);
   int quality() const { return m_quality; }
 
-  static std::unique_ptr<DiskImageResource> construct_open(std::string const& filename);
-  static std::unique_ptr<DiskImageResource> construct_open_memory(MemorySource const& source);
-  static std::unique_ptr<DiskImageResource> construct_create(std::string const& filename,
-                                                             ImageFormat const& format,
-                                                             ImageWriteOptions const& options = {});
-
 private:
   void read_header();
   struct Encoder;
-  std::optional<MemorySource> m_memory;  // the bytes read from, when not a file
   int m_quality = 95;
   std::unique_ptr<Encoder> m_encoder;  // between the first band's write and the last's
 };

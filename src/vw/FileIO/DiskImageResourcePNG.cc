@@ -204,12 +204,12 @@ void open_png(PngReader& r, InputSource const& in, RowSink const* sink, std::siz
 
 } // namespace
 
-DiskImageResourcePNG::DiskImageResourcePNG(std::string const& filename) : DiskImageResource(filename) {
+DiskImageResourcePNG::DiskImageResourcePNG(std::string const& filename) : RowStreamResource(filename) {
   read_header();
 }
 
 DiskImageResourcePNG::DiskImageResourcePNG(MemorySource const& source)
-    : DiskImageResource(source.name()), m_memory(source) {
+    : RowStreamResource(source) {
   read_header();
 }
 
@@ -229,7 +229,7 @@ void DiskImageResourcePNG::read_header() {
 
 DiskImageResourcePNG::DiskImageResourcePNG(std::string const& filename, ImageFormat const& format,
                                            ImageWriteOptions const& options)
-    : DiskImageResource(filename) {
+    : RowStreamResource(filename) {
   if (format.cols <= 0 || format.rows <= 0 ||
       uint64(format.cols) * uint64(format.rows) > max_pixels)
     vw_throw(ArgumentErr() << "PNG file \"" << filename << "\": cannot create a " << format.cols
@@ -372,18 +372,8 @@ struct DiskImageResourcePNG::Encoder {
 
 DiskImageResourcePNG::~DiskImageResourcePNG() = default;
 
-Vector2i DiskImageResourcePNG::block_write_size() const { return Vector2i(cols(), std::min(rows(), stream_rows)); }
-
 void DiskImageResourcePNG::write(ImageBuffer const& src, BBox2i const& bbox) {
-  int32 const expected = m_encoder ? m_encoder->next_row : 0;
-  if (bbox.min()(0) != 0 || bbox.width() != cols() || bbox.height() <= 0 || bbox.max()(1) > rows() ||
-      (bbox.min()(1) != expected && bbox.min()(1) != 0))
-    vw_throw(ArgumentErr() << "PNG file \"" << m_filename << "\": rows are written whole and in order, "
-                           << "top to bottom (next row " << expected << ", not " << bbox.min()(1) << ")");
-  if (src.cols() != bbox.width() || src.rows() != bbox.height() || src.planes() != planes())
-    vw_throw(ArgumentErr() << "PNG file \"" << m_filename << "\": source is " << src.cols() << "x"
-                           << src.rows() << "x" << src.planes() << " for a " << bbox.width() << "x"
-                           << bbox.height() << " region");
+  check_band("PNG", src, bbox, m_encoder ? m_encoder->next_row : 0);
   std::size_t const px = channel_size(channel_type()) * std::size_t(num_channels(pixel_format()));
   detail::RowBandSource source(src, m_format, packed_as(src, m_format, px), kBandRows, write_conversion(src));
   if (bbox.min()(1) == 0) {
@@ -410,20 +400,6 @@ void DiskImageResourcePNG::write(ImageBuffer const& src, BBox2i const& bbox) {
   std::unique_ptr<Encoder> const done = std::move(m_encoder);
   png_destroy_write_struct(&done->st.png, done->st.info ? &done->st.info : nullptr);
   done->out.commit();
-}
-
-std::unique_ptr<DiskImageResource> DiskImageResourcePNG::construct_open(std::string const& filename) {
-  return std::make_unique<DiskImageResourcePNG>(filename);
-}
-
-std::unique_ptr<DiskImageResource> DiskImageResourcePNG::construct_open_memory(MemorySource const& source) {
-  return std::make_unique<DiskImageResourcePNG>(source);
-}
-
-std::unique_ptr<DiskImageResource> DiskImageResourcePNG::construct_create(std::string const& filename,
-                                                                          ImageFormat const& format,
-                                                                          ImageWriteOptions const& options) {
-  return std::make_unique<DiskImageResourcePNG>(filename, format, options);
 }
 
 } // namespace vw

@@ -5,16 +5,14 @@
 #ifndef VW_FILEIO_DISKIMAGERESOURCEPNG_H
 #define VW_FILEIO_DISKIMAGERESOURCEPNG_H
 
-#include <vw/FileIO/DiskImageResource.h>
-#include <vw/FileIO/MemorySource.h>
+#include <vw/FileIO/DriverResource.h>
 
 #include <memory>
-#include <optional>
 #include <string>
 
 namespace vw {
 
-class DiskImageResourcePNG : public DiskImageResource {
+class DiskImageResourcePNG : public detail::RowStreamResource<DiskImageResourcePNG> {
 public:
   /// The largest image, in pixels, a PNG header may declare.
   static constexpr uint64 max_pixels = uint64(1) << 31;
@@ -36,27 +34,16 @@ public:
   /// Encodes src as rows bbox of the image: bbox spans whole rows, and the writes come top
   /// to bottom (a write at row 0 starts the file anew). The file appears once the last row
   /// is written, complete, or not at all.
+  /// (block_write_size(): bands of stream_rows rows, as RowStreamResource says.)
   void write(ImageBuffer const& src, BBox2i const& bbox) override;
-  /// Bands of stream_rows whole rows, taken in order: write_image streams into PNG.
-  Vector2i block_write_size() const override;
-  bool sequential_writes() const override { return true; }
-  /// The rows of the bands write_image hands over.
-  static constexpr int32 stream_rows = 64;
 
   /// zlib level 0 (none) .. 9 (smallest); default 6.
   void set_compression_level(int level);
   int compression_level() const { return m_compression_level; }
 
-  static std::unique_ptr<DiskImageResource> construct_open(std::string const& filename);
-  static std::unique_ptr<DiskImageResource> construct_open_memory(MemorySource const& source);
-  static std::unique_ptr<DiskImageResource> construct_create(std::string const& filename,
-                                                             ImageFormat const& format,
-                                                             ImageWriteOptions const& options = {});
-
 private:
   void read_header();
   struct Encoder;
-  std::optional<MemorySource> m_memory;  // the bytes read from, when not a file
   int m_compression_level = 6;
   std::unique_ptr<Encoder> m_encoder;  // between the first band's write and the last's
 };

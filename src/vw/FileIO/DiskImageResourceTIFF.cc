@@ -175,20 +175,20 @@ void copy_pixels(ImageBuffer const& dst, ImageBuffer const& src, ConvertOptions 
 } // namespace tiff
 
 DiskImageResourceTIFF::DiskImageResourceTIFF(std::string const& filename)
-    : DiskImageResource(filename), m_reader(std::make_unique<tiff::Reader>(filename)) {
+    : DriverResource(filename), m_reader(std::make_unique<tiff::Reader>(filename)) {
   m_format = m_reader->format();
   m_nodata_read = m_reader->nodata();
 }
 
 DiskImageResourceTIFF::DiskImageResourceTIFF(MemorySource const& source)
-    : DiskImageResource(source.name()), m_reader(std::make_unique<tiff::Reader>(source)) {
+    : DriverResource(source.name()), m_reader(std::make_unique<tiff::Reader>(source)) {
   m_format = m_reader->format();
   m_nodata_read = m_reader->nodata();
 }
 
 DiskImageResourceTIFF::DiskImageResourceTIFF(std::string const& filename, ImageFormat const& format,
                                              ImageWriteOptions const& options)
-    : DiskImageResource(filename), m_writer(std::make_unique<tiff::Writer>(filename, format, options)) {
+    : DriverResource(filename), m_writer(std::make_unique<tiff::Writer>(filename, format, options)) {
   m_format = m_writer->format();
 }
 
@@ -245,20 +245,6 @@ void DiskImageResourceTIFF::set_geotiff_tags(GeoTIFFTags const& tags) {
   if (!m_writer)
     vw_throw(ArgumentErr() << "TIFF file \"" << m_filename << "\": set_geotiff_tags on a file opened for reading");
   m_writer->set_geotiff_tags(tags);
-}
-
-std::unique_ptr<DiskImageResource> DiskImageResourceTIFF::construct_open_memory(MemorySource const& source) {
-  return std::make_unique<DiskImageResourceTIFF>(source);
-}
-
-std::unique_ptr<DiskImageResource> DiskImageResourceTIFF::construct_open(std::string const& filename) {
-  return std::make_unique<DiskImageResourceTIFF>(filename);
-}
-
-std::unique_ptr<DiskImageResource> DiskImageResourceTIFF::construct_create(std::string const& filename,
-                                                                           ImageFormat const& format,
-                                                                           ImageWriteOptions const& options) {
-  return std::make_unique<DiskImageResourceTIFF>(filename, format, options);
 }
 
 } // namespace vw

@@ -29,6 +29,7 @@
 #define VW_FILEIO_DISKIMAGERESOURCETIFF_H
 
 #include <vw/FileIO/DiskImageResource.h>
+#include <vw/FileIO/DriverResource.h>
 #include <vw/FileIO/MemorySource.h>
 
 #include <memory>
@@ -59,7 +60,7 @@ struct GeoTIFFTags {
   bool operator==(GeoTIFFTags const&) const = default;
 };
 
-class DiskImageResourceTIFF : public DiskImageResource {
+class DiskImageResourceTIFF : public detail::DriverResource<DiskImageResourceTIFF> {
 public:
   /// The largest image, in pixels, a TIFF header may declare.
   static constexpr uint64 max_pixels = uint64(1) << 40;
@@ -110,12 +111,6 @@ public:
   /// Tags to write with a new file (ArgumentErr after the first write(), on a resource
   /// opened for reading, or for a malformed GeoKey directory).
   void set_geotiff_tags(GeoTIFFTags const& tags);
-
-  static std::unique_ptr<DiskImageResource> construct_open(std::string const& filename);
-  static std::unique_ptr<DiskImageResource> construct_open_memory(MemorySource const& source);
-  static std::unique_ptr<DiskImageResource> construct_create(std::string const& filename,
-                                                             ImageFormat const& format,
-                                                             ImageWriteOptions const& options = {});
 
 private:
   std::unique_ptr<tiff::Reader> m_reader;  // one of the two is set
