@@ -5,6 +5,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cstddef>
 #include <filesystem>
 #include <string>
 
@@ -33,6 +35,17 @@ public:
 
 private:
   std::string m_prefix;
+};
+
+/// A ScratchDirTest of a fixed prefix, for a suite that needs nothing more:
+/// `using PNGTest = NamedScratchDirTest<"png">;`
+template <std::size_t N> struct ScratchPrefix {
+  char text[N];
+  constexpr ScratchPrefix(char const (&s)[N]) { std::copy_n(s, N, text); }
+};
+template <ScratchPrefix Prefix> class NamedScratchDirTest : public ScratchDirTest {
+protected:
+  NamedScratchDirTest() : ScratchDirTest(Prefix.text) {}
 };
 
 #endif // VW_FILEIO_TESTS_SCRATCHDIRTEST_H

@@ -24,10 +24,7 @@ namespace fs = std::filesystem;
 
 namespace {
 
-class JPEGTest : public ScratchDirTest {
-protected:
-  JPEGTest() : ScratchDirTest("jpeg") {}
-};
+using JPEGTest = NamedScratchDirTest<"jpeg">;
 
 ImageView<PixelRGB<uint8>> rgb_gradient(int cols, int rows) {
   ImageView<PixelRGB<uint8>> img(cols, rows);
@@ -57,6 +54,13 @@ void put_bytes(std::string const& file, std::vector<char> const& bytes) {
   out.write(bytes.data(), std::streamsize(bytes.size()));
 }
 
+// Writes img, 8-bit of pixel format pf, to file through a DiskImageResourceJPEG at `quality`.
+template <class ViewT> void write_jpeg(std::string const& file, ViewT const& img, PixelFormatEnum pf, int quality) {
+  DiskImageResourceJPEG res(file, ImageFormat{img.cols(), img.rows(), 1, pf, VW_CHANNEL_UINT8});
+  res.set_quality(quality);
+  write_image(res, img);
+}
+
 void expect_ioerr_naming(std::string const& file) {
   ImageView<PixelRGB<uint8>> back;
   try {
@@ -78,12 +82,7 @@ TEST_F(JPEGTest, RegistryKnowsJPEG) {
 
 TEST_F(JPEGTest, RoundTripRGBQuality100) {
   ImageView<PixelRGB<uint8>> img = rgb_gradient(48, 40);
-  ImageFormat f{48, 40, 1, VW_PIXEL_RGB, VW_CHANNEL_UINT8};
-  {
-    DiskImageResourceJPEG res(path("rgb.jpg"), f);
-    res.set_quality(100);
-    write_image(res, img);
-  }
+  write_jpeg(path("rgb.jpg"), img, VW_PIXEL_RGB, 100);
   auto res = DiskImageResource::open(path("rgb.jpg"));
   EXPECT_EQ(res->pixel_format(), VW_PIXEL_RGB);
   EXPECT_EQ(res->channel_type(), VW_CHANNEL_UINT8);
@@ -103,12 +102,7 @@ TEST_F(JPEGTest, RoundTripGrayQuality100) {
   ImageView<PixelGray<uint8>> img(37, 23);
   for (int y = 0; y < 23; ++y)
     for (int x = 0; x < 37; ++x) img(x, y) = PixelGray<uint8>(uint8(20 + 3 * x + 2 * y));
-  ImageFormat f{37, 23, 1, VW_PIXEL_GRAY, VW_CHANNEL_UINT8};
-  {
-    DiskImageResourceJPEG res(path("g.JPEG"), f);
-    res.set_quality(100);
-    write_image(res, img);
-  }
+  write_jpeg(path("g.JPEG"), img, VW_PIXEL_GRAY, 100);
   auto res = DiskImageResource::open(path("g.JPEG"));
   EXPECT_EQ(res->pixel_format(), VW_PIXEL_GRAY);
   ImageView<PixelGray<uint8>> back;
@@ -127,11 +121,7 @@ TEST_F(JPEGTest, QualitySetting) {
     EXPECT_EQ(res.quality(), 95);
     write_image(res, img);
   }
-  {
-    DiskImageResourceJPEG res(path("q50.jpg"), f);
-    res.set_quality(50);
-    write_image(res, img);
-  }
+  write_jpeg(path("q50.jpg"), img, VW_PIXEL_RGB, 50);
   EXPECT_LT(fs::file_size(path("q50.jpg")), fs::file_size(path("q95.jpg")));
   DiskImageResourceJPEG res(path("x.jpg"), f);
   EXPECT_THROW(res.set_quality(0), ArgumentErr);

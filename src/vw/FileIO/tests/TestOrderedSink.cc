@@ -64,10 +64,7 @@ std::vector<char> file_bytes(std::string const& file) {
   return std::vector<char>((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
 }
 
-class OrderedSinkTest : public ScratchDirTest {
-protected:
-  OrderedSinkTest() : ScratchDirTest("sink") {}
-};
+using OrderedSinkTest = NamedScratchDirTest<"sink">;
 
 // Resident memory: the current size and the peak since reset_peak() (Linux /proc).
 long status_kb(char const* key) {

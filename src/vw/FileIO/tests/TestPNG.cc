@@ -25,10 +25,7 @@ namespace fs = std::filesystem;
 
 namespace {
 
-class PNGTest : public ScratchDirTest {
-protected:
-  PNGTest() : ScratchDirTest("png") {}
-};
+using PNGTest = NamedScratchDirTest<"png">;
 
 template <class P> ImageView<P> noise_image(int cols, int rows, unsigned seed) {
   using T = PixelChannelType_t<P>;
@@ -60,9 +57,20 @@ template <class P> void expect_round_trip(std::string const& file) {
     for (int x = 0; x < 37; ++x) ASSERT_EQ(back(x, y), img(x, y)) << x << "," << y;
 }
 
-// A palette PNG written directly with libpng; returns false on a libpng error.
-bool write_palette_png_c(std::FILE* fp, png_bytepp rows, int w, int h, png_colorp palette,
-                         int npal, png_bytep trans, int ntrans) {
+// A PNG written directly with libpng: rows (already packed for bit_depth and color_type; none:
+// the file ends after its header chunks), a palette, tRNS entries for it or a transparent
+// colour. Returns false on a libpng error.
+struct RawPng {
+  png_bytepp rows;
+  png_uint_32 w, h;
+  int bit_depth = 8, color_type = PNG_COLOR_TYPE_GRAY, interlace = PNG_INTERLACE_NONE;
+  png_colorp palette = nullptr;
+  int npal = 0;
+  png_bytep trans = nullptr;  // palette transparency, ntrans entries
+  int ntrans = 0;
+  png_color_16p trans_color = nullptr;
+};
+bool write_png_c(std::FILE* fp, RawPng const& p) {
   png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, nullptr, nullptr, nullptr);
   if (!png) return false;
   png_infop info = png_create_info_struct(png);
@@ -71,55 +79,37 @@ bool write_palette_png_c(std::FILE* fp, png_bytepp rows, int w, int h, png_color
     return false;
   }
   png_init_io(png, fp);
-  png_set_IHDR(png, info, w, h, 8, PNG_COLOR_TYPE_PALETTE, PNG_INTERLACE_NONE,
-               PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
-  png_set_PLTE(png, info, palette, npal);
-  if (ntrans > 0) png_set_tRNS(png, info, trans, ntrans, nullptr);
+  png_set_IHDR(png, info, p.w, p.h, p.bit_depth, p.color_type, p.interlace, PNG_COMPRESSION_TYPE_DEFAULT,
+               PNG_FILTER_TYPE_DEFAULT);
+  if (p.palette) png_set_PLTE(png, info, p.palette, p.npal);
+  if (p.ntrans > 0) png_set_tRNS(png, info, p.trans, p.ntrans, nullptr);
+  if (p.trans_color) png_set_tRNS(png, info, nullptr, 0, p.trans_color);
   png_write_info(png, info);
-  if (rows) {
-    png_write_image(png, rows);
+  if (p.rows) {
+    png_write_image(png, p.rows);
     png_write_end(png, nullptr);
   }
   png_destroy_write_struct(&png, &info);
   return true;
 }
 
+// An 8-bit palette PNG.
+bool write_palette_png_c(std::FILE* fp, png_bytepp rows, int w, int h, png_colorp palette,
+                         int npal, png_bytep trans, int ntrans) {
+  return write_png_c(fp, {rows, png_uint_32(w), png_uint_32(h), 8, PNG_COLOR_TYPE_PALETTE, PNG_INTERLACE_NONE,
+                          palette, npal, trans, ntrans});
+}
+
 // A PNG holding only a signature and an IHDR declaring w x h 8-bit gray.
 bool write_header_only_png_c(std::FILE* fp, png_uint_32 w, png_uint_32 h) {
-  png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, nullptr, nullptr, nullptr);
-  if (!png) return false;
-  png_infop info = png_create_info_struct(png);
-  if (!info || setjmp(png_jmpbuf(png))) {
-    png_destroy_write_struct(&png, info ? &info : nullptr);
-    return false;
-  }
-  png_init_io(png, fp);
-  png_set_IHDR(png, info, w, h, 8, PNG_COLOR_TYPE_GRAY, PNG_INTERLACE_NONE,
-               PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
-  png_write_info(png, info);
-  png_destroy_write_struct(&png, &info);
-  return true;
+  return write_png_c(fp, {nullptr, w, h});
 }
 
 // Any PNG written directly with libpng: rows already packed for bit_depth and color_type.
 bool write_raw_png_c(std::FILE* fp, png_bytepp rows, int w, int h, int bit_depth, int color_type,
                      int interlace, png_color_16p trans_color) {
-  png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, nullptr, nullptr, nullptr);
-  if (!png) return false;
-  png_infop info = png_create_info_struct(png);
-  if (!info || setjmp(png_jmpbuf(png))) {
-    png_destroy_write_struct(&png, info ? &info : nullptr);
-    return false;
-  }
-  png_init_io(png, fp);
-  png_set_IHDR(png, info, w, h, bit_depth, color_type, interlace, PNG_COMPRESSION_TYPE_DEFAULT,
-               PNG_FILTER_TYPE_DEFAULT);
-  if (trans_color) png_set_tRNS(png, info, nullptr, 0, trans_color);
-  png_write_info(png, info);
-  png_write_image(png, rows);
-  png_write_end(png, nullptr);
-  png_destroy_write_struct(&png, &info);
-  return true;
+  return write_png_c(fp, {rows, png_uint_32(w), png_uint_32(h), bit_depth, color_type, interlace, nullptr, 0,
+                          nullptr, 0, trans_color});
 }
 
 std::vector<char> slurp(std::string const& file) {

@@ -9,6 +9,8 @@
 #include <vw/FileIO.h>
 #include <vw/Core/Exception.h>
 
+#include "ChannelValue.h"
+
 #include <gtest/gtest.h>
 #include <gdal.h>
 
@@ -121,24 +123,7 @@ std::optional<Pixels> gdal_reference(std::string const& file) {
 
 // Channel value i of raw data of type t.
 double value_at(std::vector<unsigned char> const& raw, ChannelTypeEnum t, std::size_t i) {
-  auto get = [&](auto zero) {
-    decltype(zero) x;
-    std::memcpy(&x, raw.data() + i * sizeof(x), sizeof(x));
-    return double(x);
-  };
-  switch (t) {
-    case VW_CHANNEL_INT8: return get(int8());
-    case VW_CHANNEL_UINT8: return get(uint8());
-    case VW_CHANNEL_INT16: return get(int16());
-    case VW_CHANNEL_UINT16: return get(uint16());
-    case VW_CHANNEL_INT32: return get(int32());
-    case VW_CHANNEL_UINT32: return get(uint32());
-    case VW_CHANNEL_INT64: return get(int64());
-    case VW_CHANNEL_UINT64: return get(uint64());
-    case VW_CHANNEL_FLOAT32: return get(float());
-    case VW_CHANNEL_FLOAT64: return get(double());
-    default: return 0;
-  }
+  return channel_value(raw.data() + i * channel_size(t), t);
 }
 
 // The whole of resource in its own format.
@@ -244,32 +229,31 @@ void compare_gdal_driver_with_native(std::vector<std::string> const& files, std:
   }
 }
 
+// Every real file of the extensions `exts` (at least 20), read by our driver and by GDAL's:
+// the same pixels, in all but two files at most (those GDAL cannot read).
+void expect_native_matches_gdal(char const* what, std::vector<std::string> const& exts) {
+  GDALAllRegister();
+  auto const files = real_files(exts);
+  ASSERT_GE(files.size(), 20u);
+  std::size_t compared = 0;
+  double const worst = compare_native_with_gdal(files, &compared);
+  std::printf("%s: %zu of %zu files compared with GDAL, largest difference %g\n", what, compared, files.size(), worst);
+  EXPECT_EQ(worst, 0);
+  EXPECT_GE(compared, files.size() - 2);
+}
+
 } // namespace
 
 TEST(RealFiles, PNGMatchesGDALExactly) {
   if (!have_test_data()) GTEST_SKIP() << "no real images in " << VW_TEST_DATA_DIR << " (run the setup script)";
-  GDALAllRegister();
-  auto const files = real_files({".png"});
-  ASSERT_GE(files.size(), 20u);
-  std::size_t compared = 0;
-  double const worst = compare_native_with_gdal(files, &compared);
-  std::printf("PNG: %zu of %zu files compared with GDAL, largest difference %g\n", compared, files.size(), worst);
-  EXPECT_EQ(worst, 0);
-  EXPECT_GE(compared, files.size() - 2);
+  expect_native_matches_gdal("PNG", {".png"});
 }
 
 // GDAL's JPEG driver decodes with the same system libjpeg-turbo (libjpeg.so.62) as ours,
 // with the same defaults (integer slow DCT, fancy upsampling), so the pixels are identical.
 TEST(RealFiles, JPEGMatchesGDALExactly) {
   if (!have_test_data()) GTEST_SKIP() << "no real images in " << VW_TEST_DATA_DIR << " (run the setup script)";
-  GDALAllRegister();
-  auto const files = real_files({".jpg", ".jpeg"});
-  ASSERT_GE(files.size(), 20u);
-  std::size_t compared = 0;
-  double const worst = compare_native_with_gdal(files, &compared);
-  std::printf("JPEG: %zu of %zu files compared with GDAL, largest difference %g\n", compared, files.size(), worst);
-  EXPECT_EQ(worst, 0);
-  EXPECT_GE(compared, files.size() - 2);
+  expect_native_matches_gdal("JPEG", {".jpg", ".jpeg"});
 }
 
 TEST(RealFiles, GDALDriverMatchesNativeDrivers) {

@@ -8,6 +8,7 @@
 
 #include <gtest/gtest.h>
 
+#include "ChannelValue.h"
 #include "ScratchDirTest.h"
 #define TIFF_DISABLE_DEPRECATED  // libtiff's int32 etc. would clash with vw's
 #include <tiffio.h>
@@ -47,10 +48,7 @@ fs::path make_temp_dir(std::string const& tag) {
   return dir;
 }
 
-class TIFFTest : public ScratchDirTest {
-protected:
-  TIFFTest() : ScratchDirTest("tiff") {}
-};
+using TIFFTest = NamedScratchDirTest<"tiff">;
 
 // An owned image of any format, contiguous (ImageBuffer::contiguous layout).
 struct Raw {
@@ -69,24 +67,19 @@ Raw noise(ImageFormat const& f, unsigned seed) {
   return r;
 }
 
+// Options for a tiled file of w x h tiles.
+ImageWriteOptions tiled_options(int32 w, int32 h) {
+  ImageWriteOptions opt;
+  opt.tiled = true;
+  opt.block_size = Vector2i(w, h);
+  return opt;
+}
+
 // One channel value of a buffer as a double.
 double value_at(ImageBuffer const& b, int32 x, int32 y, int32 p, int32 c) {
   auto const* q = static_cast<unsigned char const*>(b.data) + x * b.cstride + y * b.rstride + p * b.pstride +
                   c * std::ptrdiff_t(channel_size(b.format.channel_type));
-  auto get = [q](auto v) { std::memcpy(&v, q, sizeof v); return double(v); };
-  switch (b.format.channel_type) {
-    case VW_CHANNEL_INT8: return get(int8());
-    case VW_CHANNEL_UINT8: return get(uint8());
-    case VW_CHANNEL_INT16: return get(int16());
-    case VW_CHANNEL_UINT16: return get(uint16());
-    case VW_CHANNEL_INT32: return get(int32());
-    case VW_CHANNEL_UINT32: return get(uint32());
-    case VW_CHANNEL_INT64: return get(int64());
-    case VW_CHANNEL_UINT64: return get(uint64());
-    case VW_CHANNEL_FLOAT32: return get(float32());
-    case VW_CHANNEL_FLOAT64: return get(float64());
-    default: return 0;
-  }
+  return channel_value(q, b.format.channel_type);
 }
 
 // Writes src through res the way write_image streams: one write() per block of
@@ -326,9 +319,7 @@ TEST_F(TIFFTest, ReadImageWriteImageThroughTheRegistry) {
 TEST_F(TIFFTest, PartialReadsDecodeOnlyWhatTheyNeedAndMatch) {
   ImageFormat f{100, 70, 1, VW_PIXEL_RGB, VW_CHANNEL_UINT16};
   Raw src = noise(f, 3);
-  ImageWriteOptions opt;
-  opt.tiled = true;
-  opt.block_size = Vector2i(32, 16);
+  ImageWriteOptions opt = tiled_options(32, 16);
   opt.compression = "deflate";
   auto w = DiskImageResource::create(path("t.tif"), f, opt);
   write_blocks(*w, src.buffer(), 1);
@@ -554,9 +545,7 @@ TEST_F(TIFFTest, BigTIFFForcedOnASmallImage) {
   ImageFormat f{50, 40, 1, VW_PIXEL_RGBA, VW_CHANNEL_UINT8};
   Raw src = noise(f, 9);
   for (bool big : {false, true}) {
-    ImageWriteOptions opt;
-    opt.tiled = true;
-    opt.block_size = Vector2i(16, 16);
+    ImageWriteOptions opt = tiled_options(16, 16);
     opt.compression = "lzw";
     DiskImageResourceTIFF res(path("b.tif"), f, opt);
     res.set_bigtiff(big);
@@ -645,9 +634,7 @@ TEST_F(TIFFTest, BadOptionsAreArgumentErrNamingTheFile) {
 TEST_F(TIFFTest, FileAppearsOnlyWhenCompleteAndFlushed) {
   ImageFormat f{40, 40, 1, VW_PIXEL_GRAY, VW_CHANNEL_UINT16};
   Raw src = noise(f, 5);
-  ImageWriteOptions opt;
-  opt.tiled = true;
-  opt.block_size = Vector2i(16, 16);
+  ImageWriteOptions opt = tiled_options(16, 16);
   {
     auto res = DiskImageResource::create(path("c.tif"), f, opt);
     EXPECT_EQ(res->block_write_size(), Vector2i(16, 16));
@@ -790,9 +777,7 @@ TEST_F(TIFFTest, LyingHeadersAreIOErrBeforeAllocating) {
 TEST_F(TIFFTest, BrokenTileOffsetIsIOErr) {
   ImageFormat f{64, 64, 1, VW_PIXEL_GRAY, VW_CHANNEL_UINT8};
   Raw src = noise(f, 8);
-  ImageWriteOptions opt;
-  opt.tiled = true;
-  opt.block_size = Vector2i(32, 32);
+  ImageWriteOptions opt = tiled_options(32, 32);
   auto w = DiskImageResource::create(path("t.tif"), f, opt);
   write_blocks(*w, src.buffer(), 3);
   // Point tile 3's offset past the end of the file: find the TileOffsets array through the
