@@ -81,14 +81,19 @@ TEST(Cache, GeneratesLazilyOnFirstAccess) {
   EXPECT_EQ(h.generator().id, 7);
 }
 
-TEST(Cache, EvictsTheLeastRecentlyUsed) {
-  vw::Cache cache(10);
+// A cache of 10 bytes and three generators of 4 bytes each, a and b generated (in that
+// order), c not yet: generating c must evict one of the first two.
+struct CacheOfThreeBlocks : ::testing::Test {
+  vw::Cache cache{10};
   BlockGenerator ga{1, 4}, gb{2, 4}, gc{3, 4};
-  auto a = cache.insert(ga);
-  auto b = cache.insert(gb);
-  auto c = cache.insert(gc);
-  a.get();
-  b.get();
+  vw::Cache::Handle<BlockGenerator> a = cache.insert(ga), b = cache.insert(gb), c = cache.insert(gc);
+  CacheOfThreeBlocks() {
+    a.get();
+    b.get();
+  }
+};
+
+TEST_F(CacheOfThreeBlocks, EvictsTheLeastRecentlyUsed) {
   EXPECT_EQ(cache.size(), 8u);
   c.get();  // 12 > 10: a, the least recently used, goes
   EXPECT_FALSE(a.valid());
@@ -106,14 +111,7 @@ TEST(Cache, EvictsTheLeastRecentlyUsed) {
   EXPECT_EQ(cache.misses(), 4u);
 }
 
-TEST(Cache, AccessChangesTheEvictionOrder) {
-  vw::Cache cache(10);
-  BlockGenerator ga{1, 4}, gb{2, 4}, gc{3, 4};
-  auto a = cache.insert(ga);
-  auto b = cache.insert(gb);
-  auto c = cache.insert(gc);
-  a.get();
-  b.get();
+TEST_F(CacheOfThreeBlocks, AccessChangesTheEvictionOrder) {
   a->tag();  // a is now more recent than b
   c.get();
   EXPECT_TRUE(a.valid());
