@@ -191,8 +191,6 @@ void check_against_opencv() {
   }
 }
 
-std::string name_of(std::string const& what, int threads) { return what + "/" + std::to_string(threads) + "t"; }
-
 } // namespace
 
 int main(int argc, char** argv) {
@@ -200,7 +198,7 @@ int main(int argc, char** argv) {
     // reg(name, check, fn, args...): fn(state, args...) as "name/<threads>t", after the
     // agreement check `check` (none when empty).
     auto reg = [threads](std::string const& name, std::string const& check, auto fn, auto... args) {
-      return vw::bench::register_timed(name_of(name, threads),
+      return vw::bench::register_timed(vw::bench::threads_name(name.c_str(), threads),
                                        [body = vw::bench::checked(check, fn), args...](benchmark::State& s) {
                                          body(s, args...);
                                        });
@@ -230,7 +228,9 @@ int main(int argc, char** argv) {
     };
     std::printf("\n%-46s %9s %9s %8s %8s\n", "ratio = time(vw) / time(peer)", "vw_ms", "peer_ms", "median", "fastest");
     for (int t : {1, 2}) {
-      std::string const T = "/" + std::to_string(t) + "t";
+      char suffix[8];  // "/1t" (snprintf: GCC 12 warns falsely (-Wrestrict) on "/" + std::to_string(t))
+      std::snprintf(suffix, sizeof suffix, "/%dt", t);
+      std::string const T = suffix;
       line("fft 4096^2 vs cv::dft complex" + T, "fft4096/vw_fft" + T, "fft4096/cv_dft_complex" + T);
       line("rfft 4096^2 vs cv::dft packed" + T, "fft4096/vw_rfft" + T, "fft4096/cv_dft_packed" + T);
       for (int k : kKernelSizes) {

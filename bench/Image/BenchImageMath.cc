@@ -237,6 +237,17 @@ void c_raw(benchmark::State& s, int threads) {
   finish(s, 3);
 }
 
+// Times out = make() into a 256x256 destination allocated once, at one thread (the e cases).
+template <class PixelT, class Make> void copy_256(benchmark::State& s, Make make) {
+  ImageView<PixelT> out(256, 256);
+  set_threads(1);
+  for (auto _ : s) {
+    out = make();
+    benchmark::ClobberMemory();
+  }
+  s.SetItemsProcessed(int64_t(s.iterations()) * 256 * 256);
+}
+
 // ---- d: RGB<uint8> -> gray ------------------------------------------------------------
 #if VW_BENCH_HAVE_MANIPULATION
 struct RgbInputs {
@@ -287,24 +298,10 @@ void e_manip_views(benchmark::State& s, int) {
   }
 }
 void e_manip_crop_256(benchmark::State& s, int) {
-  auto& in = inputs();
-  ImageView<float> out(256, 256);
-  set_threads(1);
-  for (auto _ : s) {
-    out = crop(in.a, 1000, 2000, 256, 256);
-    benchmark::ClobberMemory();
-  }
-  s.SetItemsProcessed(int64_t(s.iterations()) * 256 * 256);
+  copy_256<float>(s, [&in = inputs()] { return crop(in.a, 1000, 2000, 256, 256); });
 }
 void e_manip_channel_crop_256(benchmark::State& s, int) {
-  auto& in = rgb_inputs();
-  ImageView<uint8> out(256, 256);
-  set_threads(1);
-  for (auto _ : s) {
-    out = select_channel(crop(in.rgb, 1000, 2000, 256, 256), 1);
-    benchmark::ClobberMemory();
-  }
-  s.SetItemsProcessed(int64_t(s.iterations()) * 256 * 256);
+  copy_256<uint8>(s, [&in = rgb_inputs()] { return select_channel(crop(in.rgb, 1000, 2000, 256, 256), 1); });
 }
 #endif
 
@@ -328,34 +325,13 @@ void e_build_views(benchmark::State& s, int) {
   }
 }
 void e_crop_256(benchmark::State& s, int) {
-  auto& in = inputs();
-  ImageView<float> out(256, 256);
-  set_threads(1);
-  for (auto _ : s) {
-    out = crop_of(in.a, 1000, 2000, 256, 256);
-    benchmark::ClobberMemory();
-  }
-  s.SetItemsProcessed(int64_t(s.iterations()) * 256 * 256);
+  copy_256<float>(s, [&in = inputs()] { return crop_of(in.a, 1000, 2000, 256, 256); });
 }
 void e_transposed_crop_256(benchmark::State& s, int) {
-  auto& in = inputs();
-  ImageView<float> out(256, 256);
-  set_threads(1);
-  for (auto _ : s) {
-    out = flip_of(transpose_of(crop_of(in.a, 1000, 2000, 256, 256)));
-    benchmark::ClobberMemory();
-  }
-  s.SetItemsProcessed(int64_t(s.iterations()) * 256 * 256);
+  copy_256<float>(s, [&in = inputs()] { return flip_of(transpose_of(crop_of(in.a, 1000, 2000, 256, 256))); });
 }
 void e_math_on_crop_256(benchmark::State& s, int) {
-  auto& in = inputs();
-  ImageView<float> out(256, 256);
-  set_threads(1);
-  for (auto _ : s) {
-    out = crop_of(in.a, 1000, 2000, 256, 256) * 2.0f + crop_of(in.b, 0, 0, 256, 256);
-    benchmark::ClobberMemory();
-  }
-  s.SetItemsProcessed(int64_t(s.iterations()) * 256 * 256);
+  copy_256<float>(s, [&in = inputs()] { return crop_of(in.a, 1000, 2000, 256, 256) * 2.0f + crop_of(in.b, 0, 0, 256, 256); });
 }
 void e_full_copy(benchmark::State& s, int) {
   auto& in = inputs();
@@ -479,17 +455,26 @@ int main(int argc, char** argv) {
     };
     std::printf("\n%-44s %9s %9s %8s %8s   %s\n", "ratio = time(peer) / time(vw)", "vw_ms", "peer_ms",
                 "median", "fastest", "goal");
+    // (Names built with snprintf: GCC 12 warns falsely (-Wrestrict) on "/" + std::to_string(t).)
     for (int t : {1, 2}) {
-      std::string const T = "/" + std::to_string(t) + "t";
-      std::string const tag = " (" + std::to_string(t) + "t)";
-      line(("a vw vs raw fused" + tag).c_str(), "a/vw" + T, "a/raw" + T, ">= 0.9");
-      line(("a vw vs cv subtract+scaleAdd" + tag).c_str(), "a/vw" + T, "a/cv_composed" + T, ">= 2");
-      line(("a vw vs cv addWeighted" + tag).c_str(), "a/vw" + T, "a/cv_addWeighted" + T, "");
-      line(("b vw vs raw fused" + tag).c_str(), "b/vw" + T, "b/raw" + T, ">= 0.9");
-      line(("b vw vs cv composed" + tag).c_str(), "b/vw" + T, "b/cv_composed" + T, ">= 2");
-      line(("b cold: vw vs cv composed" + tag).c_str(), "b/vw_cold" + T, "b/cv_cold" + T, "");
-      line(("c vw vs raw fused" + tag).c_str(), "c/vw" + T, "c/raw" + T, "");
-      line(("d vw weighted_rgb_to_gray vs cv cvtColor" + tag).c_str(), "d/vw" + T, "d/cv_cvtColor" + T, ">= 1.0");
+      auto at = [t](char const* name) {  // "a/vw" -> "a/vw/1t"
+        char b[64];
+        std::snprintf(b, sizeof b, "%s/%dt", name, t);
+        return std::string(b);
+      };
+      auto tagged = [t](char const* what) {  // "a vw vs raw fused" -> "a vw vs raw fused (1t)"
+        char b[96];
+        std::snprintf(b, sizeof b, "%s (%dt)", what, t);
+        return std::string(b);
+      };
+      line(tagged("a vw vs raw fused").c_str(), at("a/vw"), at("a/raw"), ">= 0.9");
+      line(tagged("a vw vs cv subtract+scaleAdd").c_str(), at("a/vw"), at("a/cv_composed"), ">= 2");
+      line(tagged("a vw vs cv addWeighted").c_str(), at("a/vw"), at("a/cv_addWeighted"), "");
+      line(tagged("b vw vs raw fused").c_str(), at("b/vw"), at("b/raw"), ">= 0.9");
+      line(tagged("b vw vs cv composed").c_str(), at("b/vw"), at("b/cv_composed"), ">= 2");
+      line(tagged("b cold: vw vs cv composed").c_str(), at("b/vw_cold"), at("b/cv_cold"), "");
+      line(tagged("c vw vs raw fused").c_str(), at("c/vw"), at("c/raw"), "");
+      line(tagged("d vw weighted_rgb_to_gray vs cv cvtColor").c_str(), at("d/vw"), at("d/cv_cvtColor"), ">= 1.0");
     }
     line("c vw thread speed-up: 1t time / 2t time", "c/vw/2t", "c/vw/1t", ">= 1.7");
     line("c raw thread speed-up: 1t time / 2t time", "c/raw/2t", "c/raw/1t", "");
