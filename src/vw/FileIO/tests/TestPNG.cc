@@ -93,23 +93,18 @@ bool write_png_c(std::FILE* fp, RawPng const& p) {
   return true;
 }
 
-// An 8-bit palette PNG.
-bool write_palette_png_c(std::FILE* fp, png_bytepp rows, int w, int h, png_colorp palette,
-                         int npal, png_bytep trans, int ntrans) {
-  return write_png_c(fp, {rows, png_uint_32(w), png_uint_32(h), 8, PNG_COLOR_TYPE_PALETTE, PNG_INTERLACE_NONE,
-                          palette, npal, trans, ntrans});
+// write_png_c into a new file; false if it cannot be created.
+bool write_png_file(std::string const& file, RawPng const& p) {
+  std::FILE* fp = std::fopen(file.c_str(), "wb");
+  if (!fp) return false;
+  bool const ok = write_png_c(fp, p);
+  std::fclose(fp);
+  return ok;
 }
 
-// A PNG holding only a signature and an IHDR declaring w x h 8-bit gray.
-bool write_header_only_png_c(std::FILE* fp, png_uint_32 w, png_uint_32 h) {
-  return write_png_c(fp, {nullptr, w, h});
-}
-
-// Any PNG written directly with libpng: rows already packed for bit_depth and color_type.
-bool write_raw_png_c(std::FILE* fp, png_bytepp rows, int w, int h, int bit_depth, int color_type,
-                     int interlace, png_color_16p trans_color) {
-  return write_png_c(fp, {rows, png_uint_32(w), png_uint_32(h), bit_depth, color_type, interlace, nullptr, 0,
-                          nullptr, 0, trans_color});
+// An 8-bit palette PNG of 3x2 pixels.
+RawPng palette_png(png_bytepp rows, png_colorp palette, int npal, png_bytep trans, int ntrans) {
+  return {rows, 3, 2, 8, PNG_COLOR_TYPE_PALETTE, PNG_INTERLACE_NONE, palette, npal, trans, ntrans};
 }
 
 std::vector<char> slurp(std::string const& file) {
@@ -196,12 +191,7 @@ TEST_F(PNGTest, PaletteExpandsToRGBAndRGBA) {
   png_color palette[3] = {{255, 0, 0}, {0, 255, 0}, {0, 0, 255}};
   png_byte idx[2][3] = {{0, 1, 2}, {2, 1, 0}};
   png_bytep rows[2] = {idx[0], idx[1]};
-  {
-    std::FILE* fp = std::fopen(path("pal.png").c_str(), "wb");
-    ASSERT_NE(fp, nullptr);
-    ASSERT_TRUE(write_palette_png_c(fp, rows, 3, 2, palette, 3, nullptr, 0));
-    std::fclose(fp);
-  }
+  ASSERT_TRUE(write_png_file(path("pal.png"), palette_png(rows, palette, 3, nullptr, 0)));
   auto res = DiskImageResource::open(path("pal.png"));
   EXPECT_EQ(res->pixel_format(), VW_PIXEL_RGB);
   EXPECT_EQ(res->channel_type(), VW_CHANNEL_UINT8);
@@ -212,12 +202,7 @@ TEST_F(PNGTest, PaletteExpandsToRGBAndRGBA) {
   EXPECT_EQ(rgb(0, 1), PixelRGB<uint8>(0, 0, 255));
 
   png_byte trans[3] = {255, 128, 0};
-  {
-    std::FILE* fp = std::fopen(path("palt.png").c_str(), "wb");
-    ASSERT_NE(fp, nullptr);
-    ASSERT_TRUE(write_palette_png_c(fp, rows, 3, 2, palette, 3, trans, 3));
-    std::fclose(fp);
-  }
+  ASSERT_TRUE(write_png_file(path("palt.png"), palette_png(rows, palette, 3, trans, 3)));
   auto rest = DiskImageResource::open(path("palt.png"));
   EXPECT_EQ(rest->pixel_format(), VW_PIXEL_RGBA);
   ImageView<PixelRGBA<uint8>> rgba;
@@ -273,12 +258,7 @@ TEST_F(PNGTest, GarbageIsIOErr) {
 }
 
 TEST_F(PNGTest, AbsurdHeaderIsIOErrBeforeAllocating) {
-  {
-    std::FILE* fp = std::fopen(path("huge.png").c_str(), "wb");
-    ASSERT_NE(fp, nullptr);
-    ASSERT_TRUE(write_header_only_png_c(fp, 100000, 100000));
-    std::fclose(fp);
-  }
+  ASSERT_TRUE(write_png_file(path("huge.png"), {nullptr, 100000, 100000}));  // only a header
   EXPECT_THROW(DiskImageResource::open(path("huge.png")), IOErr);
   ImageView<PixelGray<uint8>> back;
   EXPECT_THROW(read_image(back, path("huge.png")), IOErr);
@@ -329,12 +309,8 @@ void write_raw(std::string const& file, std::vector<std::vector<png_byte>>& data
                png_color_16p trans = nullptr) {
   std::vector<png_bytep> rows;
   for (auto& r : data) rows.push_back(r.data());
-  std::FILE* fp = std::fopen(file.c_str(), "wb");
-  ASSERT_NE(fp, nullptr);
-  bool const ok = write_raw_png_c(fp, rows.data(), w, int(rows.size()), bit_depth, color_type,
-                                  interlace, trans);
-  std::fclose(fp);
-  ASSERT_TRUE(ok);
+  ASSERT_TRUE(write_png_file(file, {rows.data(), png_uint_32(w), png_uint_32(rows.size()), bit_depth, color_type,
+                                     interlace, nullptr, 0, nullptr, 0, trans}));
 }
 } // namespace
 
