@@ -1,6 +1,6 @@
 // Fuzz target of an image file driver: any bytes, as a file of the extension
-// VW_FUZZ_EXTENSION (".png", ".jpg": set per target in fuzz/<format>.cmake), opened through
-// DiskImageResource::open (from memory where the driver can, FuzzInputFile.h) and read
+// VW_FUZZ_EXTENSION (".png", ".exr", ".img": set per target in fuzz/<format>.cmake), opened through
+// DiskImageResource::open from memory (FuzzInputFile.h: no temporary file) and read
 // whole, either decode or give a vw::Exception; anything else (a crash, another exception, a
 // sanitizer report) is a finding. Images over 4096x4096
 // are only opened, not read. The decoded pixels then go through the masked, multi-channel

@@ -1,6 +1,7 @@
-// For the fuzz targets of file drivers: the input bytes opened in memory (MemorySource) by
-// the drivers that read from memory, else saved as a file with the extension the driver is
-// registered for, one file per process, removed at exit.
+// For the fuzz targets: the input bytes opened in memory (MemorySource) by the image drivers
+// (PNG, JPEG, TIFF, OpenEXR, PDS), and for the readers that take only a file name (the
+// camera model files) saved as a file with their extension, one file per process, removed
+// at exit.
 #ifndef VW_FUZZ_FUZZINPUTFILE_H
 #define VW_FUZZ_FUZZINPUTFILE_H
 
@@ -32,12 +33,9 @@ inline std::string const& write_input_file(uint8_t const* data, std::size_t size
   return name;
 }
 
-/// The input as a resource of the driver for extension: from memory (no file) where the
-/// driver reads from memory, else from the file above.
+/// The input as a resource of the driver for extension, from memory (no file).
 inline DiskImageResourcePtr open_input(uint8_t const* data, std::size_t size, std::string const& extension) {
-  if (extension == ".png" || extension == ".jpg" || extension == ".tif")
-    return DiskImageResource::open(MemorySource(data, size, "fuzz_input" + extension));
-  return DiskImageResource::open(write_input_file(data, size, extension.c_str()));
+  return DiskImageResource::open(MemorySource(data, size, "fuzz_input" + extension));
 }
 
 } // namespace vw::fuzz

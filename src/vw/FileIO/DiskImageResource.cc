@@ -134,6 +134,9 @@ DiskImageResourcePtr DiskImageResource::open(MemorySource const& source) {
   if (ext == ".png") return DiskImageResourcePNG::construct_open_memory(source);
   if (ext == ".jpg" || ext == ".jpeg") return DiskImageResourceJPEG::construct_open_memory(source);
   if (ext == ".tif" || ext == ".tiff") return DiskImageResourceTIFF::construct_open_memory(source);
+  if (ext == ".exr") return DiskImageResourceOpenEXR::construct_open_memory(source);
+  // PDS only: GDAL's formats behind ".img" are not read from memory (docs/fileio.md).
+  if (ext == ".img" || ext == ".lbl") return DiskImageResourcePDS::construct_open_memory(source);
   vw_throw(IOErr() << "\"" << source.name() << "\": file type \"" << (ext.size() > 1 ? ext : std::string("(no extension)"))
                    << "\" cannot be read from memory");
 }

@@ -119,8 +119,9 @@ public:
 
   /// The driver registered for filename's extension opens it / creates it.
   static DiskImageResourcePtr open(std::string const& filename);
-  /// The driver of source.name()'s extension opens the bytes in memory: PNG, JPEG and TIFF
-  /// read from memory (IOErr naming the source for any other type).
+  /// The driver of source.name()'s extension opens the bytes in memory: PNG, JPEG, TIFF,
+  /// OpenEXR and PDS (.img, .lbl; never GDAL) read from memory (IOErr naming the source for
+  /// any other type).
   static DiskImageResourcePtr open(MemorySource const& source);
   static DiskImageResourcePtr create(std::string const& filename, ImageFormat const& format,
                                      ImageWriteOptions const& options = {});

@@ -3,7 +3,8 @@
 // OpenEXR allocate more than the file could justify (a data window of 10^9 x 10^9 pixels, a
 // tile of 2^31 x 2^31, more chunk offsets than the file has bytes). Imf reports errors as
 // exceptions (Iex::BaseExc, a std::exception); every call into it is wrapped, and its
-// messages become IOErr naming the file.
+// messages become IOErr naming the file. Bytes in memory take the same walk and reach Imf
+// through MemoryIStream.
 #include <vw/FileIO/DiskImageResourceOpenEXR.h>
 #include <vw/FileIO/MemorySource.h>
 #include <vw/FileIO/detail/ScopeFail.h>
@@ -30,6 +31,7 @@
 #include <cstdio>
 #include <cstring>
 #include <mutex>
+#include <optional>
 #include <utility>
 #include <sys/stat.h>
 
@@ -323,13 +325,17 @@ void check_part(ExrPart const& p, bool tiled, bool deep, std::string const& file
                            std::to_string(DiskImageResourceOpenEXR::max_chunk_bytes) + " bytes");
 }
 
-ExrFileInfo check_exr_file(std::string const& filename) {
-  FilePtr const file = InputSource{filename}.open("OpenEXR");
+// The headers of the file, or of the bytes in memory, named `filename` in messages.
+ExrFileInfo check_exr_file(std::string const& filename, MemorySource const* memory) {
+  FilePtr const file = InputSource{filename, memory}.open("OpenEXR");
   std::FILE* const fp = file.get();
-  struct stat st;
-  if (::fstat(::fileno(fp), &st) != 0 || !S_ISREG(st.st_mode))
-    bad_file(filename, "not a regular file");
-  HeaderReader in(fp, uint64(st.st_size), filename);
+  uint64 size = memory ? uint64(memory->size()) : 0;
+  if (!memory) {
+    struct stat st;
+    if (::fstat(::fileno(fp), &st) != 0 || !S_ISREG(st.st_mode)) bad_file(filename, "not a regular file");
+    size = uint64(st.st_size);
+  }
+  HeaderReader in(fp, size, filename);
   unsigned char magic[8];
   if (in.left() < 8) bad_file(filename, "not an OpenEXR file (too short)");
   in.bytes(magic, 8);
@@ -431,6 +437,37 @@ private:
   std::string m_error;
 };
 
+// Imf::IStream over bytes in memory, failing as OpenEXR's own file stream (StdIFStream over
+// an ifstream) does, with the same messages: a short read throws "Early end of file" and
+// leaves the stream failed, so that later reads throw and seeks do nothing until clear().
+class MemoryIStream : public Imf::IStream {
+public:
+  explicit MemoryIStream(MemorySource const& m)
+      : Imf::IStream(m.name().c_str()), m_data(reinterpret_cast<char const*>(m.data())), m_size(m.size()) {}
+  bool read(char c[], int n) override {
+    if (m_failed) throw Iex::InputExc("Unexpected end of file.");
+    uint64_t const avail = m_pos < m_size ? m_size - m_pos : 0;
+    uint64_t const got = n > 0 ? std::min<uint64_t>(avail, uint64_t(n)) : 0;
+    if (got) std::memcpy(c, m_data + m_pos, std::size_t(got));
+    m_pos += got;
+    if (n > 0 && got < uint64_t(n)) {
+      m_failed = true;
+      THROW(Iex::InputExc, "Early end of file: read " << got << " out of " << n << " requested bytes.");
+    }
+    return true;
+  }
+  uint64_t tellg() override { return m_failed ? uint64_t(-1) : m_pos; }
+  void seekg(uint64_t pos) override {
+    if (!m_failed) m_pos = pos;
+  }
+  void clear() override { m_failed = false; }
+
+private:
+  char const* m_data;
+  uint64_t m_size, m_pos = 0;
+  bool m_failed = false;
+};
+
 // Pixel (0, 0) of `data` at file coordinates `origin`, the channels of a pixel interleaved in
 // the order of `names` (4 bytes each, or 2 for HALF).
 void add_slices(Imf::FrameBuffer& fb, std::vector<std::string> const& names, Imf::PixelType type,
@@ -449,6 +486,7 @@ void add_slices(Imf::FrameBuffer& fb, std::vector<std::string> const& names, Imf
 struct DiskImageResourceOpenEXR::Reader {
   // One open Imf file object; read() borrows one for its whole call.
   struct Handle {
+    std::unique_ptr<MemoryIStream> stream;  // reading from memory; outlives the file objects
     std::unique_ptr<Imf::InputFile> scanline;
     std::unique_ptr<Imf::TiledInputFile> tiled;
     Imf::Header const& header() const { return scanline ? scanline->header() : tiled->header(); }
@@ -456,6 +494,7 @@ struct DiskImageResourceOpenEXR::Reader {
   static constexpr std::size_t max_idle = 4;
 
   std::string filename;
+  std::optional<MemorySource> memory;  // the bytes read from, when not a file
   bool tiled = false;
   Imf::PixelType type = Imf::FLOAT;  // of the decoded buffer
   Imath::Box2i window;
@@ -465,14 +504,21 @@ struct DiskImageResourceOpenEXR::Reader {
   mutable std::vector<std::unique_ptr<Handle>> idle;
 
   std::unique_ptr<Handle> open(int* part_count = nullptr) const {
-    ExrFileInfo const info = check_exr_file(filename);
+    ExrFileInfo const info = check_exr_file(filename, memory ? &*memory : nullptr);
     if (part_count) *part_count = int(info.parts.size());
     auto h = std::make_unique<Handle>();
     try {
-      if (info.tiled)
+      if (memory) {
+        h->stream = std::make_unique<MemoryIStream>(*memory);
+        if (info.tiled)
+          h->tiled = std::make_unique<Imf::TiledInputFile>(*h->stream, Imf::globalThreadCount());
+        else
+          h->scanline = std::make_unique<Imf::InputFile>(*h->stream, Imf::globalThreadCount());
+      } else if (info.tiled) {
         h->tiled = std::make_unique<Imf::TiledInputFile>(filename.c_str(), Imf::globalThreadCount());
-      else
+      } else {
         h->scanline = std::make_unique<Imf::InputFile>(filename.c_str(), Imf::globalThreadCount());
+      }
     } catch (std::exception const& e) {
       bad_file(filename, e.what());
     }
@@ -512,8 +558,19 @@ struct DiskImageResourceOpenEXR::Reader {
 
 DiskImageResourceOpenEXR::DiskImageResourceOpenEXR(std::string const& filename)
     : DiskImageResource(filename), m_reader(std::make_unique<Reader>()) {
+  m_reader->filename = filename;
+  open_reader();
+}
+
+DiskImageResourceOpenEXR::DiskImageResourceOpenEXR(MemorySource const& source)
+    : DiskImageResource(source.name()), m_reader(std::make_unique<Reader>()) {
+  m_reader->filename = source.name();
+  m_reader->memory = source;
+  open_reader();
+}
+
+void DiskImageResourceOpenEXR::open_reader() {
   Reader& r = *m_reader;
-  r.filename = filename;
   auto h = r.open(&m_part_count);
   Imf::Header const& hd = h->header();
   r.tiled = m_tiled = bool(h->tiled);
@@ -843,6 +900,10 @@ void DiskImageResourceOpenEXR::flush() {
 
 std::unique_ptr<DiskImageResource> DiskImageResourceOpenEXR::construct_open(std::string const& filename) {
   return std::make_unique<DiskImageResourceOpenEXR>(filename);
+}
+
+std::unique_ptr<DiskImageResource> DiskImageResourceOpenEXR::construct_open_memory(MemorySource const& source) {
+  return std::make_unique<DiskImageResourceOpenEXR>(source);
 }
 
 std::unique_ptr<DiskImageResource> DiskImageResourceOpenEXR::construct_create(std::string const& filename,

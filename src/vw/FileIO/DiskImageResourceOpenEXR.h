@@ -13,7 +13,8 @@
 // scanline chunks or tiles that bbox touches, and may be called from several threads at once:
 // each call borrows an Imf file object from a small pool of this resource (opening one if none
 // is idle). Decoding uses OpenEXR's global thread pool as the caller configured it
-// (Imf::setGlobalThreadCount; this driver never changes it).
+// (Imf::setGlobalThreadCount; this driver never changes it). A file's bytes in memory
+// (MemorySource) read the same way, with the same checks and messages naming the source.
 //
 // Writing. Gray ("Y"), gray+alpha ("Y","A"), RGB, RGBA, and scalar images: one plane as "Y",
 // several planes as channels "C0", "C1", ... (zero-padded to sort in plane order, so they read
@@ -57,6 +58,9 @@ public:
   /// Opens an existing OpenEXR file and checks its header (IOErr if it is not a readable
   /// OpenEXR file of a supported kind).
   explicit DiskImageResourceOpenEXR(std::string const& filename);
+  /// The same from an OpenEXR file's bytes in memory (kept by the resource, or borrowed as
+  /// the MemorySource says), with the same checks; messages name source.name().
+  explicit DiskImageResourceOpenEXR(MemorySource const& source);
   /// Prepares a new file (see the layout above). ArgumentErr for a size, pixel format,
   /// compression or block size it cannot take. Nothing is written until write().
   DiskImageResourceOpenEXR(std::string const& filename, ImageFormat const& format,
@@ -88,6 +92,7 @@ public:
   int part_count() const { return m_part_count; }
 
   static std::unique_ptr<DiskImageResource> construct_open(std::string const& filename);
+  static std::unique_ptr<DiskImageResource> construct_open_memory(MemorySource const& source);
   static std::unique_ptr<DiskImageResource> construct_create(std::string const& filename,
                                                              ImageFormat const& format,
                                                              ImageWriteOptions const& options = {});
@@ -96,6 +101,7 @@ private:
   struct Reader;
   struct Writer;
 
+  void open_reader();
   void check_read_region(BBox2i const& bbox) const;
   void start_writing();
   void finish_writing();

@@ -2,8 +2,10 @@
 // checks that the whole image the IMAGE object describes lies inside that file before
 // anything is allocated. Reads pread the needed lines into a packed native buffer, swap
 // bytes when the file's order is not the host's, and convert() into the caller's buffer.
+// From memory (MemorySource) the same code reads the bytes in place of the descriptor.
 #include <vw/FileIO/DiskImageResourcePDS.h>
 #include <vw/FileIO/UniqueFd.h>
+#include <vw/FileIO/MemorySource.h>
 #include <vw/FileIO/detail/AtomicFile.h>
 #include <vw/Core/Exception.h>
 
@@ -43,7 +45,15 @@ detail::UniqueFd open_readonly(std::string const& file) {
   return detail::UniqueFd(fd);
 }
 
-int64 file_size(int fd, std::string const& file) {
+// The bytes read: a descriptor's file, or a MemorySource when `memory` is set.
+struct Bytes {
+  int fd = -1;
+  MemorySource const* memory = nullptr;
+};
+
+int64 file_size(Bytes in, std::string const& file) {
+  if (in.memory) return int64(in.memory->size());
+  int const fd = in.fd;
   struct stat st;
   if (::fstat(fd, &st) != 0) fail(file, std::strerror(errno));
   if (!S_ISREG(st.st_mode)) fail(file, "not a regular file");
@@ -51,7 +61,15 @@ int64 file_size(int fd, std::string const& file) {
 }
 
 // Reads exactly len bytes at offset; IOErr on a short read.
-void pread_all(int fd, std::string const& file, void* out, std::size_t len, uint64 offset) {
+void pread_all(Bytes in, std::string const& file, void* out, std::size_t len, uint64 offset) {
+  if (in.memory) {  // the same failure as a file's: the end is met at max(offset, size)
+    uint64 const size = in.memory->size();
+    if (offset > size || len > size - offset)
+      fail(file, "unexpected end of file at byte " + std::to_string(std::max(offset, size)));
+    if (len) std::memcpy(out, in.memory->data() + offset, len);
+    return;
+  }
+  int const fd = in.fd;
   auto* p = static_cast<unsigned char*>(out);
   while (len > 0) {
     ssize_t const n = ::pread(fd, p, len, off_t(offset));
@@ -64,23 +82,23 @@ void pread_all(int fd, std::string const& file, void* out, std::size_t len, uint
   }
 }
 
-std::string read_head(int fd, std::string const& file, int64 size, std::size_t limit) {
+std::string read_head(Bytes in, std::string const& file, int64 size, std::size_t limit) {
   std::string head(std::size_t(std::min<int64>(size, int64(limit))), '\0');
-  if (!head.empty()) pread_all(fd, file, head.data(), head.size(), 0);
+  if (!head.empty()) pread_all(in, file, head.data(), head.size(), 0);
   return head;
 }
 
 // The label at the start of the file: most labels fit in the first 64 KB; only when the
 // parse fails within them are up to max_label_bytes read.
-PDSLabel read_label(int fd, std::string const& file, int64 size) {
+PDSLabel read_label(Bytes in, std::string const& file, int64 size) {
   constexpr std::size_t first = std::size_t(64) << 10;
-  std::string head = read_head(fd, file, size, first);
+  std::string head = read_head(in, file, size, first);
   try {
     return PDSLabel(head, file);
   } catch (IOErr const&) {
     if (size <= int64(first)) throw;
   }
-  return PDSLabel(read_head(fd, file, size, PDSLabel::max_label_bytes), file);
+  return PDSLabel(read_head(in, file, size, PDSLabel::max_label_bytes), file);
 }
 
 // An attached label starts with its version keyword (or the SFDU wrapper some files have).
@@ -172,20 +190,29 @@ DiskImageResourcePDS::DiskImageResourcePDS(std::string const& filename) : DiskIm
   read_image_object();
 }
 
+DiskImageResourcePDS::DiskImageResourcePDS(MemorySource const& source)
+    : DiskImageResource(source.name()), m_memory(source) {
+  open_label(source.name());
+  read_image_object();
+}
+
 DiskImageResourcePDS::~DiskImageResourcePDS() = default;
 
 // Parses the label (in the file, or beside it) and opens the data file ^IMAGE names.
 void DiskImageResourcePDS::open_label(std::string const& filename) {
-  detail::UniqueFd fd = open_readonly(filename);
-  int64 const size = file_size(fd.get(), filename);
-  std::string const head = read_head(fd.get(), filename, size, 64);
+  MemorySource const* const memory = m_memory ? &*m_memory : nullptr;
+  detail::UniqueFd fd = memory ? detail::UniqueFd() : open_readonly(filename);
+  int64 const size = file_size({fd.get(), memory}, filename);
+  std::string const head = read_head({fd.get(), memory}, filename, size, 64);
   fs::path const path(filename);
   bool const is_lbl = upper(path.extension().string()) == ".LBL";
   bool detached_sibling = false;
   if (is_lbl || starts_like_label(head)) {
     m_label_filename = filename;
     m_fd = std::move(fd);
-    m_label = read_label(m_fd.get(), m_label_filename, size);
+    m_label = read_label({m_fd.get(), memory}, m_label_filename, size);
+  } else if (memory) {  // bytes in memory have no folder, so no .lbl beside them
+    fail(filename, "no PDS label (the file does not start with PDS_VERSION_ID and has no .lbl beside it)");
   } else {
     fd.reset();
     std::optional<std::string> lbl;
@@ -203,7 +230,7 @@ void DiskImageResourcePDS::open_label(std::string const& filename) {
     m_label_filename = *lbl;
     detached_sibling = true;
     detail::UniqueFd const lfd = open_readonly(m_label_filename);
-    m_label = read_label(lfd.get(), m_label_filename, file_size(lfd.get(), m_label_filename));
+    m_label = read_label({lfd.get()}, m_label_filename, file_size({lfd.get()}, m_label_filename));
   }
 
   // ^IMAGE: a record number, n <BYTES>, "file", or ("file", record / n <BYTES>).
@@ -250,7 +277,12 @@ void DiskImageResourcePDS::open_label(std::string const& filename) {
 
   // The data file: named by the pointer (beside the label), else the .img we were asked to
   // open (for a sibling label), else the label's own file.
-  if (!data_name.empty()) {
+  if (!data_name.empty() && memory) {
+    // A label in memory reaches no other file; a pointer naming the source itself is fine.
+    if (upper(data_name) != upper(path.filename().string()))
+      fail(m_label_filename, key + " names the file \"" + data_name + "\", which a label in memory cannot reach");
+    m_data_filename = filename;
+  } else if (!data_name.empty()) {
     // Pointers name files relative to the label's folder.
     if (fs::path(data_name).is_absolute())
       fail(m_label_filename, key + " names the absolute path \"" + data_name + "\"");
@@ -261,8 +293,8 @@ void DiskImageResourcePDS::open_label(std::string const& filename) {
     m_data_filename = detached_sibling ? filename : m_label_filename;
   }
   if (m_fd && m_data_filename != m_label_filename) m_fd.reset();
-  if (!m_fd) m_fd = open_readonly(m_data_filename);
-  int64 const data_size = file_size(m_fd.get(), m_data_filename);
+  if (!m_fd && !memory) m_fd = open_readonly(m_data_filename);
+  int64 const data_size = file_size({m_fd.get(), memory}, m_data_filename);
 
   bool const attached = m_data_filename == m_label_filename;
   if (attached && m_label.has("LABEL_RECORDS") && m_label.has("RECORD_BYTES")) {
@@ -323,7 +355,7 @@ void DiskImageResourcePDS::read_image_object() {
   u128 const record = u128(uint64(m_prefix + m_suffix)) +
                       pixels * (m_storage == BandStorage::BandSequential ? 1 : u128(uint64(m_bands)));
   u128 const total = records * record;
-  int64 const data_size = file_size(m_fd.get(), m_data_filename);
+  int64 const data_size = file_size(Bytes{m_fd.get(), m_memory ? &*m_memory : nullptr}, m_data_filename);
   if (u128(m_offset) + total > u128(uint64(data_size)))
     fail(m_data_filename, "the IMAGE object (LINES = " + std::to_string(lines) + ", LINE_SAMPLES = " +
                               std::to_string(samples) + ", BANDS = " + std::to_string(m_bands) +
@@ -369,16 +401,17 @@ void DiskImageResourcePDS::read_rows(unsigned char* out, BBox2i const& bbox) con
                       band_line * (m_storage == BandStorage::BandSequential ? 1 : uint64(m_bands));
   // Reads `count` rows of `len` bytes, `stride` apart from `first`, to out rows of len bytes:
   // as one span when the gaps are small, row by row otherwise.
+  Bytes const in{m_fd.get(), m_memory ? &*m_memory : nullptr};
   auto fetch = [&](uint64 first, uint64 stride, std::size_t count, std::size_t len, unsigned char* dst) {
     uint64 const span = stride * (count - 1) + len;
     if (stride == len) {
-      pread_all(m_fd.get(), m_data_filename, dst, std::size_t(span), first);
+      pread_all(in, m_data_filename, dst, std::size_t(span), first);
     } else if (span <= 2 * uint64(len) * count + 65536) {
       std::vector<unsigned char> tmp(static_cast<std::size_t>(span));
-      pread_all(m_fd.get(), m_data_filename, tmp.data(), tmp.size(), first);
+      pread_all(in, m_data_filename, tmp.data(), tmp.size(), first);
       for (std::size_t r = 0; r < count; ++r) std::memcpy(dst + r * len, tmp.data() + r * stride, len);
     } else {
-      for (std::size_t r = 0; r < count; ++r) pread_all(m_fd.get(), m_data_filename, dst + r * len, len, first + r * stride);
+      for (std::size_t r = 0; r < count; ++r) pread_all(in, m_data_filename, dst + r * len, len, first + r * stride);
     }
   };
   uint64 const x0 = uint64(bbox.min()(0)), y0 = uint64(bbox.min()(1));
@@ -402,7 +435,7 @@ void DiskImageResourcePDS::read_rows(unsigned char* out, BBox2i const& bbox) con
 }
 
 void DiskImageResourcePDS::read(ImageBuffer const& dst, BBox2i const& bbox) const {
-  if (!m_fd) vw_throw(ArgumentErr() << "PDS file \"" << m_filename << "\": not open for reading");
+  if (!m_fd && !m_memory) vw_throw(ArgumentErr() << "PDS file \"" << m_filename << "\": not open for reading");
   if (bbox.min()(0) < 0 || bbox.min()(1) < 0 || bbox.max()(0) > cols() || bbox.max()(1) > rows() ||
       bbox.width() < 0 || bbox.height() < 0)
     vw_throw(ArgumentErr() << "PDS file \"" << m_filename << "\": read region outside the "
@@ -570,7 +603,7 @@ bool DiskImageResourcePDS::has_label(std::string const& filename) {
   }
   try {
     detail::UniqueFd const fd = open_readonly(filename);
-    return starts_like_label(read_head(fd.get(), filename, file_size(fd.get(), filename), 64));
+    return starts_like_label(read_head({fd.get()}, filename, file_size({fd.get()}, filename), 64));
   } catch (Exception const&) {
     return false;
   }
@@ -578,6 +611,10 @@ bool DiskImageResourcePDS::has_label(std::string const& filename) {
 
 std::unique_ptr<DiskImageResource> DiskImageResourcePDS::construct_open(std::string const& filename) {
   return std::make_unique<DiskImageResourcePDS>(filename);
+}
+
+std::unique_ptr<DiskImageResource> DiskImageResourcePDS::construct_open_memory(MemorySource const& source) {
+  return std::make_unique<DiskImageResourcePDS>(source);
 }
 
 std::unique_ptr<DiskImageResource> DiskImageResourcePDS::construct_create(std::string const& filename,

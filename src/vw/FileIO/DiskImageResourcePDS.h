@@ -15,10 +15,15 @@
 //
 // Writes attached-label BAND_SEQUENTIAL files (LSB by default, MSB on request), one band per
 // channel and plane, atomically; writes go in bands of full-width rows, in any order.
+//
+// From memory (DiskImageResourcePDS(MemorySource)): an attached label and its image in the
+// bytes, with the same checks and messages (naming the source). A .lbl in memory may point
+// only at itself (^IMAGE = ("<its own name>", record)): it has no folder to find another file in.
 #ifndef VW_FILEIO_DISKIMAGERESOURCEPDS_H
 #define VW_FILEIO_DISKIMAGERESOURCEPDS_H
 
 #include <vw/FileIO/DiskImageResource.h>
+#include <vw/FileIO/MemorySource.h>
 #include <vw/FileIO/PDSLabel.h>
 #include <vw/FileIO/UniqueFd.h>
 
@@ -39,6 +44,9 @@ public:
   /// Opens a PDS image (.img with its label inside or beside it, or a .lbl) and checks the
   /// label against the data file's size. IOErr naming the file and the key on any problem.
   explicit DiskImageResourcePDS(std::string const& filename);
+  /// The same from a PDS file's bytes in memory (kept by the resource, or borrowed as the
+  /// MemorySource says), named source.name(); the label must be in the bytes.
+  explicit DiskImageResourcePDS(MemorySource const& source);
   /// Prepares a new PDS file holding format.planes * channels bands of format's channel
   /// type. Nothing is visible at filename until every row has been written.
   DiskImageResourcePDS(std::string const& filename, ImageFormat const& format,
@@ -49,7 +57,8 @@ public:
   Vector2i native_block_size() const override;
   Vector2i block_write_size() const override { return native_block_size(); }
 
-  /// Reads just the lines of bbox (pread: several threads may read at once).
+  /// Reads just the lines of bbox (pread, or copies from memory: several threads may read at
+  /// once).
   void read(ImageBuffer const& dst, BBox2i const& bbox) const override;
   /// bbox must span whole rows not written before; the file is committed once all rows are.
   void write(ImageBuffer const& src, BBox2i const& bbox) override;
@@ -77,6 +86,7 @@ public:
   static bool has_label(std::string const& filename);
 
   static std::unique_ptr<DiskImageResource> construct_open(std::string const& filename);
+  static std::unique_ptr<DiskImageResource> construct_open_memory(MemorySource const& source);
   static std::unique_ptr<DiskImageResource> construct_create(std::string const& filename,
                                                              ImageFormat const& format,
                                                              ImageWriteOptions const& options = {});
@@ -91,6 +101,7 @@ private:
   PDSLabel m_label;
   std::string m_label_filename, m_data_filename;
   detail::UniqueFd m_fd;
+  std::optional<MemorySource> m_memory;  // the bytes read from, when not a file
   uint64 m_offset = 0;
   BandStorage m_storage = BandStorage::BandSequential;
   int32 m_bands = 1;

@@ -1,7 +1,7 @@
-// MemorySource: the PNG, JPEG and TIFF drivers read a file's bytes from memory as they read
-// the file: the same format and pixels, and for bad bytes the same exception type and message
-// (with the source's name where the file's would be). Inputs: files written here, their
-// truncations and corruptions, and the fuzz corpus seeds.
+// MemorySource: the PNG, JPEG, TIFF, OpenEXR and PDS drivers read a file's bytes from memory
+// as they read the file: the same format and pixels, and for bad bytes the same exception
+// type and message (with the source's name where the file's would be). Inputs: files written
+// here, their truncations and corruptions, the fuzz corpus seeds, and blender-data's EXRs.
 #include <vw/FileIO.h>
 #include <vw/FileIO/MemorySource.h>
 #include <vw/Core/Exception.h>
@@ -10,6 +10,7 @@
 
 #include "ScratchDirTest.h"
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
@@ -93,8 +94,18 @@ TEST_F(MemorySourceTest, WrittenFilesTheirTruncationsAndCorruptionsReadAsFromDis
   write_image(path("a.png"), img);
   write_image(path("a.tif"), img);
   write_image(path("a.jpg"), rgb);
-  for (std::string ext : {".png", ".tif", ".jpg"}) {
-    std::string const file = path("a" + ext);
+  write_image(path("a.exr"), img);
+  write_image(path("a.img"), img);
+  {  // tiled, and PIZ: the other paths of the OpenEXR reader
+    ImageWriteOptions o;
+    o.tiled = true;
+    o.block_size = Vector2i(16, 8);
+    o.compression = "piz";
+    write_image(path("t.exr"), img, o);
+  }
+  for (std::string ext : {".png", ".tif", ".jpg", ".exr", ".img", "t.exr"}) {
+    std::string const file = path(ext == "t.exr" ? ext : "a" + ext);
+    if (ext == "t.exr") ext = ".exr";
     std::vector<unsigned char> const whole = file_bytes(file);
     expect_same(file, "bytes" + ext);
     {  // the pixels are the image's
@@ -123,15 +134,87 @@ TEST_F(MemorySourceTest, WrittenFilesTheirTruncationsAndCorruptionsReadAsFromDis
 TEST_F(MemorySourceTest, FuzzCorpusSeedsReadAsFromDisk) {
   fs::path const corpus = fs::path(VW_TEST_SOURCE_DIR) / ".." / ".." / ".." / ".." / "fuzz" / "corpus";
   if (!fs::is_directory(corpus)) GTEST_SKIP() << "no " << corpus;
-  int files = 0;
-  for (auto [sub, ext] : {std::pair{"png", ".png"}, std::pair{"jpeg", ".jpg"}, std::pair{"tiff", ".tif"}})
+  int files = 0, unlabelled = 0;
+  for (auto [sub, ext] : {std::pair{"png", ".png"}, std::pair{"jpeg", ".jpg"}, std::pair{"tiff", ".tif"},
+                          std::pair{"openexr", ".exr"}, std::pair{"pds", ".img"}})
     for (auto const& e : fs::directory_iterator(corpus / sub)) {
       std::string const copy = path(e.path().stem().string() + ext);
       fs::copy_file(e.path(), copy, fs::copy_options::overwrite_existing);
-      expect_same(copy, "seed" + std::string(ext));
       ++files;
+      if (std::string(ext) == ".img" && !DiskImageResourcePDS::has_label(copy)) {
+        // A file without a PDS label may go to GDAL; from memory it is PDS's IOErr.
+        ++unlabelled;
+        EXPECT_THROW(DiskImageResource::open(MemorySource(file_bytes(copy), "seed.img")), IOErr) << copy;
+        continue;
+      }
+      expect_same(copy, "seed" + std::string(ext));
     }
-  EXPECT_GT(files, 10);
+  EXPECT_GT(files, 30);
+  EXPECT_EQ(unlabelled, 1);  // the HDF4 seed
+}
+
+// blender-data's EXRs (real files from other software): the same pixels from memory.
+TEST_F(MemorySourceTest, RealOpenEXRFilesReadAsFromDisk) {
+  fs::path const data = fs::path(VW_TEST_DATA_DIR) / "blender";
+  if (!fs::is_directory(data)) GTEST_SKIP() << "no " << data << " (scripts/setup.sh fetches blender-data)";
+  std::vector<fs::path> all;
+  for (auto const& e : fs::recursive_directory_iterator(data))
+    if (e.path().extension() == ".exr") all.push_back(e.path());
+  std::sort(all.begin(), all.end());
+  ASSERT_GE(all.size(), 4u);
+  for (std::size_t i = 0; i < all.size(); i += all.size() / 4) {  // four, across both folders
+    expect_same(all[i].string(), all[i].filename().string());
+    std::vector<unsigned char> const whole = file_bytes(all[i].string());
+    put_bytes(path("cut.exr"), std::vector<unsigned char>(whole.begin(), whole.begin() + std::ptrdiff_t(whole.size() * 2 / 3)));
+    expect_same(path("cut.exr"), "cut.exr");
+  }
+}
+
+TEST_F(MemorySourceTest, PDSLabelsInMemoryReachOnlyTheirOwnBytes) {
+  ImageView<int16> g(6, 3);
+  for (int32 y = 0; y < 3; ++y)
+    for (int32 x = 0; x < 6; ++x) g(x, y) = int16(x * 100 - y * 1000);
+  write_image(path("g.img"), g);
+  std::vector<unsigned char> bytes = file_bytes(path("g.img"));
+  ImageView<int16> back;
+  read_image(back, *DiskImageResource::open(MemorySource(bytes, "g.img")));
+  ASSERT_EQ(back.cols(), 6);
+  EXPECT_EQ(back(5, 2), 500 - 2000);
+  // A detached label (a .lbl naming another file) cannot be read from memory.
+  std::string const label = "PDS_VERSION_ID = PDS3\r\nRECORD_BYTES = 12\r\n^IMAGE = (\"DATA.IMG\", 1)\r\n"
+                            "OBJECT = IMAGE\r\nLINES = 3\r\nLINE_SAMPLES = 6\r\nSAMPLE_TYPE = LSB_INTEGER\r\n"
+                            "SAMPLE_BITS = 16\r\nEND_OBJECT = IMAGE\r\nEND\r\n";
+  try {
+    DiskImageResource::open(MemorySource(std::vector<unsigned char>(label.begin(), label.end()), "mem.lbl"));
+    ADD_FAILURE() << "no error";
+  } catch (IOErr const& e) {
+    EXPECT_NE(std::string(e.what()).find("\"mem.lbl\""), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("cannot reach"), std::string::npos) << e.what();
+  }
+  // The same label naming itself reads the pixels after it: ^IMAGE = ("MEM.LBL", 2 <BYTES>)
+  // is a byte offset past the label, so the pixels are appended at a known place.
+  std::string self = label;
+  self.replace(self.find("(\"DATA.IMG\", 1)"), std::string("(\"DATA.IMG\", 1)").size(), "(\"MEM.LBL\", 257 <BYTES>)");
+  self.resize(256, ' ');
+  std::vector<unsigned char> with_pixels(self.begin(), self.end());
+  for (int32 y = 0; y < 3; ++y)
+    for (int32 x = 0; x < 6; ++x) {
+      uint16 const v = uint16(g(x, y));
+      with_pixels.push_back(uint8(v & 0xff));
+      with_pixels.push_back(uint8(v >> 8));
+    }
+  ImageView<int16> self_back;
+  read_image(self_back, *DiskImageResource::open(MemorySource(with_pixels, "mem.lbl")));
+  ASSERT_EQ(self_back.rows(), 3);
+  EXPECT_EQ(self_back(1, 1), g(1, 1));
+  EXPECT_EQ(self_back(5, 2), g(5, 2));
+  // Bytes with no label: the file's message (no folder, so no .lbl beside them).
+  try {
+    DiskImageResource::open(MemorySource(std::vector<unsigned char>(64, 7), "nolabel.img"));
+    ADD_FAILURE() << "no error";
+  } catch (IOErr const& e) {
+    EXPECT_NE(std::string(e.what()).find("\"nolabel.img\": no PDS label"), std::string::npos) << e.what();
+  }
 }
 
 TEST_F(MemorySourceTest, BorrowedBytesAndUnsupportedTypes) {
@@ -144,13 +227,14 @@ TEST_F(MemorySourceTest, BorrowedBytesAndUnsupportedTypes) {
   read_image(back, *DiskImageResource::open(MemorySource(bytes.data(), bytes.size(), "borrowed.png")));
   EXPECT_EQ(back(4, 3), 34);
   try {
-    DiskImageResource::open(MemorySource(bytes, "x.exr"));
+    DiskImageResource::open(MemorySource(bytes, "x.bmp"));  // a GDAL format
     ADD_FAILURE() << "no error";
   } catch (IOErr const& e) {
-    EXPECT_NE(std::string(e.what()).find("x.exr"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("cannot be read from memory"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("x.bmp"), std::string::npos) << e.what();
   }
   // Garbage and emptiness are IOErr naming the source, as for files.
-  for (std::string name : {"e.png", "e.jpg", "e.tif"}) {
+  for (std::string name : {"e.png", "e.jpg", "e.tif", "e.exr", "e.img", "e.lbl"}) {
     EXPECT_THROW(DiskImageResource::open(MemorySource(std::vector<unsigned char>{}, name)), IOErr) << name;
     try {
       DiskImageResource::open(MemorySource(std::vector<unsigned char>(100, 0x42), name));
