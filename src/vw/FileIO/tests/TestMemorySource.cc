@@ -16,6 +16,7 @@
 #include <iterator>
 #include <random>
 #include <string>
+#include <thread>
 #include <typeinfo>
 #include <vector>
 
@@ -167,6 +168,10 @@ TEST_F(MemorySourceTest, RealOpenEXRFilesReadAsFromDisk) {
     std::vector<unsigned char> const whole = file_bytes(all[i].string());
     put_bytes(path("cut.exr"), std::vector<unsigned char>(whole.begin(), whole.begin() + std::ptrdiff_t(whole.size() * 2 / 3)));
     expect_same(path("cut.exr"), "cut.exr");
+    // The cut is found by Imf's reads through the memory stream, not by the header walk.
+    Outcome const cut = outcome([&] { return DiskImageResource::open(MemorySource(file_bytes(path("cut.exr")), "cut.exr")); });
+    EXPECT_GT(cut.format.cols, 0) << cut.error;
+    EXPECT_NE(cut.error.find("\"cut.exr\""), std::string::npos) << cut.error;
   }
 }
 
@@ -242,5 +247,30 @@ TEST_F(MemorySourceTest, BorrowedBytesAndUnsupportedTypes) {
     } catch (IOErr const& e) {
       EXPECT_NE(std::string(e.what()).find(name), std::string::npos) << e.what();
     }
+  }
+}
+
+// Concurrent reads of one resource over memory (OpenEXR borrows a stream per read, PDS
+// copies from the shared bytes) give the pixels of one whole read.
+TEST_F(MemorySourceTest, ConcurrentReadsFromMemory) {
+  ImageView<float> img(64, 96);
+  for (int32 y = 0; y < img.rows(); ++y)
+    for (int32 x = 0; x < img.cols(); ++x) img(x, y) = float(x + 1000 * y);
+  write_image(path("c.exr"), img);
+  write_image(path("c.img"), img);
+  for (std::string name : {"c.exr", "c.img"}) {
+    auto res = DiskImageResource::open(MemorySource(file_bytes(path(name)), name));
+    std::vector<std::vector<float>> parts(8, std::vector<float>(64 * 12));
+    std::vector<std::thread> threads;
+    for (int i = 0; i < 8; ++i)
+      threads.emplace_back([&, i] {
+        ImageFormat f = res->format();
+        f.rows = 12;
+        res->read(ImageBuffer::contiguous(parts[std::size_t(i)].data(), f), BBox2i(0, 12 * i, 64, 12));
+      });
+    for (auto& t : threads) t.join();
+    for (int i = 0; i < 8; ++i)
+      for (int32 y = 0; y < 12; ++y)
+        for (int32 x = 0; x < 64; x += 9) EXPECT_EQ(parts[std::size_t(i)][std::size_t(y * 64 + x)], img(x, 12 * i + y)) << name;
   }
 }
