@@ -10,6 +10,7 @@
 #include "ScratchDirTest.h"
 #include <gdal.h>
 #include <cpl_string.h>
+#include <cpl_vsi.h>
 #include <ogr_srs_api.h>
 
 #include <atomic>
@@ -17,6 +18,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <random>
 #include <string>
 #include <thread>
@@ -279,6 +281,27 @@ TEST_F(GDALTest, ImgWithoutPDSLabelGoesToGDAL) {
   ASSERT_EQ(im.cols(), 7);
   for (int y = 0; y < 5; ++y)
     for (int x = 0; x < 7; ++x) EXPECT_EQ(im(x, y).v(), fixture_value(x, y, 0, GDT_UInt16));
+
+  // From memory an .img is PDS's only (docs/fileio.md); GDAL reads the bytes as a /vsimem/ file.
+  std::ifstream in(path("erdas.img"), std::ios::binary);
+  std::vector<unsigned char> bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  try {
+    DiskImageResource::open(MemorySource(bytes, "erdas.img"));
+    ADD_FAILURE() << "an unlabelled .img opened from memory";
+  } catch (IOErr const& e) {
+    EXPECT_NE(std::string(e.what()).find("\"erdas.img\": no PDS label"), std::string::npos) << e.what();
+  }
+  VSILFILE* mem = VSIFileFromMemBuffer("/vsimem/vw_test_erdas.img", bytes.data(), vsi_l_offset(bytes.size()), FALSE);
+  ASSERT_NE(mem, nullptr);
+  VSIFCloseL(mem);
+  {
+    ImageView<PixelGray<uint16>> viamem;
+    read_image(viamem, DiskImageResourceGDAL("/vsimem/vw_test_erdas.img"));
+    ASSERT_EQ(viamem.cols(), 7);
+    EXPECT_EQ(viamem(6, 4), im(6, 4));
+    EXPECT_EQ(viamem(3, 2), im(3, 2));
+  }
+  VSIUnlink("/vsimem/vw_test_erdas.img");
 
   write_image(path("pds.img"), ImageView<PixelGray<uint8>>(3, 2));
   EXPECT_NE(dynamic_cast<DiskImageResourcePDS*>(DiskImageResource::open(path("pds.img")).get()), nullptr);
