@@ -1,7 +1,8 @@
 // MemorySource: the bytes of an image file held in memory, with a name that messages and
-// the choice of driver (by its extension) use in place of a file name. The PNG, JPEG and
-// TIFF drivers (and ExifData) read from one exactly as from a file, with the same checks and
-// the same exceptions; nothing is written to disk.
+// the choice of driver (by its extension) use in place of a file name. The PNG, JPEG, TIFF,
+// OpenEXR and PDS drivers (and ExifData) read from one exactly as from a file, with the same
+// checks and the same exceptions; nothing is written to disk. (PDS: an attached label only;
+// an unlabelled .img is never handed to GDAL from memory.)
 //
 //   MemorySource src(bytes, "upload.png");
 //   auto res = DiskImageResource::open(src);        // a DiskImageResourcePNG over the bytes
