@@ -52,20 +52,17 @@ inline void read_masked_paths(DiskImageResource const& res, ImageBuffer const& r
   convert(dst, raw, read);
   if (num_channels(f.pixel_format) == 1 && f.planes == 1 && channel_size(m.channel_type) == 4 &&
       m.channel_type == VW_CHANNEL_FLOAT32) {
-    std::size_t const px = channel_size(f.channel_type);
+    // The file's values as doubles, converted in one call (a call per pixel made tall
+    // images of a few hundred bytes take seconds under the sanitizers).
+    ImageFormat d = f;
+    d.channel_type = VW_CHANNEL_FLOAT64;
+    std::vector<double> values(std::size_t(f.cols) * std::size_t(f.rows));
+    convert(ImageBuffer::contiguous(values.data(), d), raw, false);
     for (int32 y = 0; y < f.rows; ++y)
       for (int32 x = 0; x < f.cols; ++x) {
         float valid;
         std::memcpy(&valid, masked.data() + (std::size_t(y) * f.cols + x) * 8 + 4, 4);
-        ImageFormat one = f;
-        one.cols = one.rows = 1;
-        double v;
-        ImageFormat d = one;
-        d.channel_type = VW_CHANNEL_FLOAT64;
-        convert(ImageBuffer::contiguous(&v, d),
-                ImageBuffer(static_cast<unsigned char*>(raw.data) + x * raw.cstride + y * raw.rstride, one,
-                            std::ptrdiff_t(px), raw.rstride, raw.pstride),
-                false);
+        double const v = values[std::size_t(y) * std::size_t(f.cols) + std::size_t(x)];
         bool const is_nodata = v == nodata || (std::isnan(v) && std::isnan(nodata));
         if ((valid != 0) == is_nodata) std::abort();
       }
