@@ -407,7 +407,8 @@ void map_pixel_row(PinholeModel const& from, PinholeModel const& to, std::int32_
   double const fu = to.m_focal(0), fv = to.m_focal(1), cu = to.m_offset(0), cv = to.m_offset(1);
   TsaiLensDistortion::Coefficients const k =
       to.m_kind == Kind::Tsai ? to.m_tsai : TsaiLensDistortion::Coefficients{};
-  // One loop per case, each without branches, so that it vectorizes.
+  // One loop per case, each without branches, so that it vectorizes (the concentric one: the
+  // other calls sqrt, which sets errno).
   auto run = [&](auto concentric_tag, double* __restrict out_x, double* __restrict out_y) {
     constexpr bool kConcentric = decltype(concentric_tag)::value;
     for (std::int32_t i = 0; i < n; ++i) {
@@ -430,8 +431,11 @@ void map_pixel_row(PinholeModel const& from, PinholeModel const& to, std::int32_
       double const xd = x * radial + k.p1 * xy2 + k.p2 * (r2 + 2 * x * x);
       double const yd = y_n * radial + k.p1 * (r2 + 2 * y_n * y_n) + k.p2 * xy2;
       bool const ok = (qz > 0) & (radial > 0) & (slope > 0);
-      out_x[i] = ok ? fu * xd + cu : nan;
-      out_y[i] = ok ? fv * yd + cv : nan;
+      // NaN added rather than selected: GCC (trapping math) does not if-convert a choice
+      // between computed values, and would not vectorize; x + 0 is x.
+      double const no_projection = ok ? 0.0 : nan;
+      out_x[i] = (fu * xd + cu) + no_projection;
+      out_y[i] = (fv * yd + cv) + no_projection;
     }
   };
   if (concentric) run(std::true_type(), sx, sy);

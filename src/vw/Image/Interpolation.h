@@ -145,6 +145,19 @@ public:
     vw::rasterize(m_extended.prerasterize(bbox), dest, bbox);
   }
 
+  /// The child pixels (child coordinates, after edge extension) that reading this view inside
+  /// `out` reads: at its pixels and at every real position out.min() <= (x, y) <= out.max() - 1
+  /// (the taps from floor(x) - pixel_buffer + 1 to floor(x) + pixel_buffer; nearest: the
+  /// pixels of out). Empty where the extension reads nothing (zero extension outside).
+  BBox2i source_bbox(BBox2i const& out) const {
+    if (out.empty()) return BBox2i();
+    constexpr bool nearest = std::is_same_v<InterpT, NearestPixelInterpolation>;
+    constexpr int32 lo = nearest ? 0 : InterpT::pixel_buffer - 1;  // taps before floor(x)
+    constexpr int32 hi = nearest ? 0 : InterpT::pixel_buffer;      // after, at x = max - 1
+    BBox2i const reach(out.min().x() - lo, out.min().y() - lo, out.width() + lo + hi, out.height() + lo + hi);
+    return m_extended.source_bbox(reach);
+  }
+
   /// Reads its child at other positions than the pixel it computes (Aliasing.h).
   MemoryReads reads_memory(MemoryLayout const& dest) const { return reads_elsewhere(view_reads_memory(m_child, dest)); }
   ViewT const& child() const { return m_child; }

@@ -154,10 +154,11 @@ public:
     double const Y = double(y);
     double const u0 = m(0, 1) * Y + m(0, 2), v0 = m(1, 1) * Y + m(1, 2), w0 = m(2, 1) * Y + m(2, 2);
     double const a = m(0, 0), b = m(1, 0), c = m(2, 0);
+    // Where w = 0, 1 / w is infinite and so is the position (or NaN: 0 * inf), never finite.
+    // No branch, so the loop vectorizes (GCC does not if-convert the division).
     for (int32 i = 0; i < n; ++i) {
       double const X = double(x0 + i);
-      double const w = c * X + w0;
-      double const iw = w != 0 ? 1.0 / w : std::numeric_limits<double>::quiet_NaN();
+      double const iw = 1.0 / (c * X + w0);
       sx[i] = (a * X + u0) * iw;
       sy[i] = (b * X + v0) * iw;
     }
@@ -186,7 +187,8 @@ public:
 private:
   Vector2 reverse_at(double x, double y) const {
     double sx, sy;
-    // The same arithmetic as reverse_row, so per-pixel reads equal rasterized pixels.
+    // The same arithmetic as reverse_row, so per-pixel reads equal rasterized pixels (at w = 0
+    // NaN where the row gives a position that is infinite or NaN: both a zero pixel).
     Matrix3x3 const& m = m_rev;
     double const u0 = m(0, 1) * y + m(0, 2), v0 = m(1, 1) * y + m(1, 2), w0 = m(2, 1) * y + m(2, 2);
     double const w = m(2, 0) * x + w0;

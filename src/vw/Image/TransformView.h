@@ -93,8 +93,23 @@ public:
   /// The pixels of bbox (anywhere in the output plane), computed now.
   prerasterize_type prerasterize(BBox2i const& bbox) const {
     ImageView<pixel_type> buffer = detail::scratch_image<pixel_type>(bbox.width(), bbox.height(), planes());
-    render(bbox, buffer, bbox.min().x(), bbox.min().y());
+    render(bbox, Out{buffer.data(), buffer.rstride(), buffer.pstride(), bbox.min().x(), bbox.min().y()});
     return prerasterize_type(std::move(buffer), bbox.min().x(), bbox.min().y(), m_cols, m_rows);
+  }
+  /// Writes the bbox region into dest: straight into its memory when its pixels are of this
+  /// type with unit column stride (an ImageView, a window of one: the rasterizer hands its
+  /// tiles so, see PrefersDirectRasterize below), which saves the copy out of a tile buffer
+  /// and that buffer's room in the cache; otherwise through prerasterize.
+  template <class DestT> void rasterize(DestT const& dest, BBox2i const& bbox) const {
+    detail::check_rasterize_sizes(planes(), bbox, dest.cols(), dest.rows(), dest.planes());
+    if constexpr (requires { dest.cstride(); dest.rstride(); dest.pstride(); } &&
+                  std::is_same_v<decltype(dest.data()), pixel_type*>) {
+      if (dest.cstride() == 1) {
+        render(bbox, Out{dest.data(), dest.rstride(), dest.pstride(), bbox.min().x(), bbox.min().y()});
+        return;
+      }
+    }
+    vw::rasterize(prerasterize(bbox), dest, bbox);
   }
 
   /// The input pixels (child coordinates, after edge extension) the pixels of `out` read;
@@ -121,6 +136,14 @@ private:
   using F = detail::InterpolationFloat_t<PixelChannelType_t<P>>;
   using FP = PixelChannelCast_t<P, F>;
   using Window = detail::SourceWindow<P>;
+  /// Where render writes: pixel (x, y, p) of the output plane at ptr[(x - ox) + (y - oy) * rs
+  /// + p * ps] (unit column stride).
+  struct Out {
+    P* ptr;
+    std::ptrdiff_t rs, ps;
+    int32 ox, oy;
+    P* at(int32 x, int32 y, int32 p) const { return ptr + (x - ox) + std::ptrdiff_t(y - oy) * rs + p * ps; }
+  };
   static constexpr bool kNearest = std::is_same_v<InterpT, NearestPixelInterpolation>;
   static constexpr bool kBicubic = std::is_same_v<InterpT, BicubicInterpolation>;
   static_assert(kNearest || kBicubic || std::is_same_v<InterpT, BilinearInterpolation>,
@@ -130,6 +153,11 @@ private:
   static constexpr int32 kAfter = kNearest ? 0 : kBicubic ? 2 : 1;
   /// Largest input region (pixels) a tile materializes; beyond it, reads are per pixel.
   static constexpr std::size_t kMaxSourcePixels = std::size_t(1) << 22;
+  /// Columns of the strips a tile is computed in. Under a rotation each output row crosses
+  /// rows of the input in proportion to its length; short rows keep the rows the next output
+  /// row reads again in the cache (measured, 12 degrees, float: a 256-wide tile 10-15% slower
+  /// in one piece than in strips of 64 or 128, and than full-width bands).
+  static constexpr int32 kStrip = 128;
 
   static FP to_float(P const& v) { return FP(pixel_channel_cast<F>(v)); }
 
@@ -204,6 +232,27 @@ private:
     }
   }
 
+  /// For m positions: whether all taps lie in [xlo, xhi) x [ylo, yhi), the first tap's
+  /// column and row relative to (x0, y0), and the fractions; outside positions get a
+  /// harmless stand-in. Branch-free on distinct arrays, so it vectorizes (not inlined: in
+  /// the row loop GCC 12 no longer vectorizes it).
+  [[gnu::noinline]] static void places(double const* __restrict sx, double const* __restrict sy, int32 m, double xlo, double xhi,
+                     double ylo, double yhi, int32 x0, int32 y0, int32* __restrict cx, int32* __restrict cy,
+                     F* __restrict fx, F* __restrict fy, unsigned char* __restrict inside) {
+    for (int32 k = 0; k < m; ++k) {
+      double const x = sx[k], y = sy[k];
+      bool const in = (x >= xlo) & (x < xhi) & (y >= ylo) & (y < yhi);
+      double const xs = in ? x : xlo, ys = in ? y : ylo;
+      double const xr = kNearest ? xs + 0.5 : xs, yr = kNearest ? ys + 0.5 : ys;
+      int32 const ix = int32(xr), iy = int32(yr);  // xr, yr >= 0: truncation is floor
+      cx[k] = ix - x0;
+      cy[k] = iy - y0;
+      fx[k] = F(xs - double(ix));
+      fy[k] = F(ys - double(iy));
+      inside[k] = in;
+    }
+  }
+
   /// One output row: n pixels at source positions sx, sy, into out.
   template <bool kUnit> void row_loop(double const* sx, double const* sy, int32 n, P* out, int32 p, Window const& win) const {
     if constexpr (kRowKernel) {
@@ -218,45 +267,58 @@ private:
     double const ylo = win.y0 + kBefore + off, yhi = win.y0 + win.h - kAfter + off;
     std::ptrdiff_t const cs = kUnit ? 1 : win.cs, rs = win.rs;
     P const* const base = win.ptr ? win.ptr + p * win.ps : nullptr;
-    for (int32 i = 0; i < n; ++i) {
-      double const x = sx[i], y = sy[i];
-      if (x >= xlo && x < xhi && y >= ylo && y < yhi) [[likely]] {
-        double const xr = kNearest ? x + 0.5 : x, yr = kNearest ? y + 0.5 : y;
-        int32 const ix = int32(xr), iy = int32(yr);
-        P const* const c = base + (ix - win.x0) * cs + (iy - win.y0) * rs;
-        auto tap = [c, cs, rs](int32 a, int32 b) -> P const& { return c[a * cs + b * rs]; };
-        out[i] = combine(F(x - double(ix)), F(y - double(iy)), tap);
-      } else {
-        out[i] = sample_edge(x, y, p, win);
+    int32 const x0 = win.x0, y0 = win.y0;
+    // In chunks: first the taps' places and the fractions of a chunk of positions (pure
+    // arithmetic on locals, which vectorizes; outside positions get a harmless stand-in),
+    // then the taps.
+    constexpr int32 kChunk = 128;
+    alignas(64) int32 cx[kChunk], cy[kChunk];
+    alignas(64) F fx[kChunk], fy[kChunk];
+    alignas(64) unsigned char inside[kChunk];
+    for (int32 i0 = 0; i0 < n; i0 += kChunk) {
+      int32 const m = std::min(kChunk, n - i0);
+      places(sx + i0, sy + i0, m, xlo, xhi, ylo, yhi, x0, y0, cx, cy, fx, fy, inside);
+      for (int32 k = 0; k < m; ++k) {
+        if (inside[k]) [[likely]] {
+          P const* const c = base + cx[k] * cs + cy[k] * rs;
+          auto tap = [c, cs, rs](int32 a, int32 b) -> P const& { return c[a * cs + b * rs]; };
+          out[i0 + k] = combine(fx[k], fy[k], tap);
+        } else {
+          out[i0 + k] = sample_edge(sx[i0 + k], sy[i0 + k], p, win);
+        }
       }
     }
   }
 
-  void run(BBox2i const& bbox, ImageView<P> const& dest, int32 ox, int32 oy, Window const& win) const {
-    int32 const w = bbox.width();
-    std::vector<double> sx(w), sy(w);
-    for (int32 y = bbox.min().y(); y < bbox.max().y(); ++y) {
-      m_func.reverse_row(bbox.min().x(), y, w, sx.data(), sy.data());
-      for (int32 p = 0; p < planes(); ++p) {
-        P* const out = &dest(bbox.min().x() - ox, y - oy, p);
-        if (win.cs == 1) row_loop<true>(sx.data(), sy.data(), w, out, p, win);
-        else row_loop<false>(sx.data(), sy.data(), w, out, p, win);
+  /// The pixels of bbox, in strips of at most kStrip columns, row after row in each.
+  void run(BBox2i const& bbox, Out const& dest, Window const& win) const {
+    int32 const sw = std::min(bbox.width(), kStrip);
+    std::vector<double> sx(sw), sy(sw);
+    for (int32 x0 = bbox.min().x(); x0 < bbox.max().x(); x0 += sw) {
+      int32 const w = std::min(sw, bbox.max().x() - x0);
+      for (int32 y = bbox.min().y(); y < bbox.max().y(); ++y) {
+        m_func.reverse_row(x0, y, w, sx.data(), sy.data());
+        for (int32 p = 0; p < planes(); ++p) {
+          P* const out = dest.at(x0, y, p);
+          if (win.cs == 1) row_loop<true>(sx.data(), sy.data(), w, out, p, win);
+          else row_loop<false>(sx.data(), sy.data(), w, out, p, win);
+        }
       }
     }
   }
 
-  /// Writes the pixels of bbox into dest, pixel (x, y) at dest(x - ox, y - oy).
-  void render(BBox2i const& bbox, ImageView<P> const& dest, int32 ox, int32 oy) const {
+  /// Writes the pixels of bbox into dest.
+  void render(BBox2i const& bbox, Out const& dest) const {
     if (bbox.empty()) return;
     if (m_child.cols() == 0 || m_child.rows() == 0) {  // zero extension of nothing
       for (int32 p = 0; p < planes(); ++p)
         for (int32 y = bbox.min().y(); y < bbox.max().y(); ++y)
-          std::fill_n(&dest(bbox.min().x() - ox, y - oy, p), bbox.width(), P{});
+          std::fill_n(dest.at(bbox.min().x(), y, p), bbox.width(), P{});
       return;
     }
     if constexpr (HasStrides_v<ViewT>) {
       BBox2i const all(0, 0, m_child.cols(), m_child.rows());
-      run(bbox, dest, ox, oy, Window(detail::memory_window(m_child, all), 0, 0));
+      run(bbox, dest, Window(detail::memory_window(m_child, all), 0, 0));
     } else {
       // The rasterizer hands this view the square tiles of its hint. A larger request (from a
       // caller that does not tile: a type-erased ref, a whole-image read) is cut into those
@@ -266,17 +328,17 @@ private:
         BlockGrid const grid(bbox.width(), bbox.height(), tile);
         for (std::size_t k = 0; k < grid.size(); ++k) {
           BBox2i const t = grid.bbox(k);
-          render(BBox2i(bbox.min().x() + t.min().x(), bbox.min().y() + t.min().y(), t.width(), t.height()), dest, ox, oy);
+          render(BBox2i(bbox.min().x() + t.min().x(), bbox.min().y() + t.min().y(), t.width(), t.height()), dest);
         }
         return;
       }
       BBox2i const need = source_bbox(bbox);
       if (need.empty() || double(need.width()) * double(need.height()) > double(kMaxSourcePixels)) {
-        run(bbox, dest, ox, oy, Window{});
+        run(bbox, dest, Window{});
         return;
       }
       BufferView<P> const src = make_buffer_view(m_child, need);
-      run(bbox, dest, ox, oy, Window(detail::memory_window(src.buffer(), BBox2i(0, 0, need.width(), need.height())),
+      run(bbox, dest, Window(detail::memory_window(src.buffer(), BBox2i(0, 0, need.width(), need.height())),
                                      need.min().x(), need.min().y()));
     }
   }
@@ -285,6 +347,10 @@ private:
   TransformT m_func;
   int32 m_cols, m_rows;
 };
+
+/// The rasterizer hands a transform the windows of a memory destination to write directly.
+template <class V, TransformFunctor T, InterpolationMode I, EdgeExtensionMode E>
+struct PrefersDirectRasterize<TransformView<V, T, I, E>> : std::true_type {};
 
 /// `image` warped by `func`: pixel (x, y) is image interpolated at func.reverse((x, y)).
 /// The output has the input's size unless cols and rows are given; crop it anywhere.

@@ -12,7 +12,7 @@
 //                                                                    ...), TransformView, DiskImageView,
 //                                                                    write_image: address the pixels directly
 //   PrefersDirectRasterize<V>  ImageViewRef, BlockRasterizeView,     rasterize: calls
-//                              DiskImageView, Bayer                  view.rasterize(window of dest, tile)
+//                              DiskImageView, Bayer, TransformView   view.rasterize(window of dest, tile)
 //   tile_hint (member)         TransformView, FFTConvolutionView,    rasterize: tile shape (TileHint.h;
 //                              BlockRasterizeView (squares)          default bands, strictest child wins)
 //   real_coordinates (member)  InterpolationView, ImageViewRef       ImageViewRef: forwards view(x, y) at

@@ -9,6 +9,8 @@
 
 #include <cmath>
 
+#include "ViewTestSupport.h"
+
 namespace {
 using namespace vw;
 
@@ -117,6 +119,48 @@ TEST(Interpolation, MixedCoordinateTypes) {
   EXPECT_FLOAT_EQ(interp(1.25f, 2), 1.25f + 20.0f);
   EXPECT_FLOAT_EQ(interp(1, 1.5, 0), 1 + 15.0f);
   EXPECT_EQ(interp(2, 3), 32.0f);  // two integers read the pixel
+}
+
+TEST(Interpolation, SourceBboxKnownAnswers) {
+  ImageView<float> const im = plane(10, 8, 1, 10, 0);
+  BBox2i const out(2, 2, 3, 3);
+  EXPECT_EQ(interpolate(im, NearestPixelInterpolation()).source_bbox(out), out);
+  EXPECT_EQ(interpolate(im, BilinearInterpolation()).source_bbox(out), BBox2i(2, 2, 4, 4));
+  EXPECT_EQ(interpolate(im, BicubicInterpolation()).source_bbox(out), BBox2i(1, 1, 6, 6));
+  // At the edges: the extension maps the reach back into the image, or reads nothing.
+  EXPECT_EQ(interpolate(im, BicubicInterpolation(), ConstantEdgeExtension()).source_bbox(BBox2i(8, 6, 2, 2)),
+            BBox2i(7, 5, 3, 3));
+  EXPECT_EQ(interpolate(im, BilinearInterpolation(), ZeroEdgeExtension()).source_bbox(BBox2i(12, 0, 3, 3)), BBox2i());
+  EXPECT_EQ(interpolate(im).source_bbox(BBox2i()), BBox2i());
+}
+
+// With every child pixel outside source_bbox(out) a NaN, the view reads the same values
+// inside out as without: at its pixels, through prerasterize (ViewTestSupport.h), and at real
+// positions up to out.max() - 1.
+template <class InterpT, class EdgeT> void check_source_bbox(InterpT, EdgeT) {
+  ImageView<float> im(11, 9);
+  for (int32 y = 0; y < 9; ++y)
+    for (int32 x = 0; x < 11; ++x) im(x, y) = float((x * 7 + y * 13) % 17);
+  auto make = [](auto const& c) { return interpolate(c, InterpT(), EdgeT()); };
+  for (BBox2i const& out : test::source_bbox_regions(11, 9)) {
+    test::expect_source_bbox_right(im, make, out, std::is_same_v<InterpT, NearestPixelInterpolation>);
+    BBox2i const said = make(im).source_bbox(out);
+    auto const all = make(im);
+    auto const restricted = make(test::restricted_to(im, said));
+    for (double y = out.min().y(); y <= out.max().y() - 1; y += 0.25)
+      for (double x = out.min().x(); x <= out.max().x() - 1; x += 0.25) {
+        float const want = all(x, y), got = restricted(x, y);
+        ASSERT_TRUE(got == want || (std::isnan(got) && std::isnan(want))) << out << " at " << x << "," << y;
+      }
+  }
+}
+
+TEST(Interpolation, SourceBboxHoldsWhatEveryReadInsideTheRegionReads) {
+  check_source_bbox(NearestPixelInterpolation(), ConstantEdgeExtension());
+  check_source_bbox(BilinearInterpolation(), ConstantEdgeExtension());
+  check_source_bbox(BilinearInterpolation(), ZeroEdgeExtension());
+  check_source_bbox(BicubicInterpolation(), ReflectEdgeExtension());
+  check_source_bbox(BicubicInterpolation(), PeriodicEdgeExtension());
 }
 
 } // namespace

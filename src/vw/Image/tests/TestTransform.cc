@@ -162,6 +162,43 @@ TEST(Transform, AsksForSquareTilesAndCutsLargerRequestsIntoThem) {
   }
 }
 
+TEST(Transform, WritesMemoryTilesDirectlyInStripsWithTheSamePixels) {
+  using T = decltype(transform(ImageView<float>(), HomographyTransform(homography())));
+  static_assert(PrefersDirectRasterize<T>::value, "the rasterizer hands a transform its destination's windows");
+  // 300 columns: tiles wider than a strip (128) are computed strip by strip. Every path (the
+  // rasterizer's direct tiles of any shape, a window of a larger image, a strided
+  // destination that takes the buffered path, one pixel at a time) gives the same pixels.
+  ImageView<float> im = noise(300, 140, 17);
+  auto check = [](auto const& t) {
+    ImageView<float> ref(300, 140);
+    for (int32 y = 0; y < 140; ++y)
+      for (int32 x = 0; x < 300; ++x) ref(x, y) = t(x, y);
+    for (Vector2i const tile : {Vector2i(0, 0), Vector2i(300, 7), Vector2i(129, 50), Vector2i(300, 140)}) {
+      ImageView<float> got(300, 140);
+      rasterize(t, got, {2, tile, nullptr});
+      EXPECT_EQ(max_abs_diff(got, ref), 0.0) << tile;
+    }
+    ImageView<float> big(320, 150);
+    std::fill(big.begin(), big.end(), -1.0f);
+    BBox2i const where(10, 5, 300, 140);
+    t.rasterize(detail::memory_window(big, where), BBox2i(0, 0, 300, 140));
+    EXPECT_EQ(max_abs_diff(crop(big, where), ref), 0.0);
+    for (int32 y = 0; y < 150; ++y)
+      for (int32 x = 0; x < 320; ++x)
+        if (!where.contains(Vector2i(x, y))) {
+          ASSERT_EQ(big(x, y), -1.0f) << "wrote outside the window at " << x << "," << y;
+        }
+    ImageView<float> wide(600, 140);
+    StridedView<float> const every_other(nullptr, wide.data(), 300, 140, 1, 2, 600, 600 * 140);
+    t.rasterize(every_other, BBox2i(0, 0, 300, 140));
+    for (int32 y = 0; y < 140; ++y)
+      for (int32 x = 0; x < 300; ++x) ASSERT_EQ(wide(2 * x, y), ref(x, y)) << x << "," << y;
+  };
+  check(transform(im, HomographyTransform(homography()), ReflectEdgeExtension(), BilinearInterpolation()));
+  check(transform(im, HomographyTransform(homography()), ZeroEdgeExtension(), BicubicInterpolation()));
+  check(rotate(im * 1.0f, 0.5, ConstantEdgeExtension(), NearestPixelInterpolation()));  // a lazy input
+}
+
 TEST(Transform, HorizonAndHugeSourceRegions) {
   ImageView<float> im = noise(40, 30, 13);
   // Reverse map w = 0.02 x + 1: zero at x = -50, where positions are infinite.
