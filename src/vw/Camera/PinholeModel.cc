@@ -377,35 +377,41 @@ void PinholeModel::pixel_to_ray_row(Vector2 const* pixels, Vector3* centers, Vec
 }
 
 namespace {
+/// Projects the image-frame point q of the destination pinhole: Tsai-distorted (k all zero:
+/// the same arithmetic, exact identity) into pixel (out_x, out_y), NaN where there is no
+/// projection. Branch-free, so that the row loops calling it vectorize.
+inline void project_tsai(double qx, double qy, double qz, TsaiLensDistortion::Coefficients const& k,
+                         double fu, double fv, double cu, double cv, double& out_x, double& out_y) {
+  double const inv_z = 1 / qz;
+  double const x = qx * inv_z, y_n = qy * inv_z;
+  double const r2 = x * x + y_n * y_n;
+  double const radial = 1 + r2 * (k.k1 + r2 * (k.k2 + r2 * k.k3));
+  double const slope = radial + 2 * r2 * (k.k1 + r2 * (2 * k.k2 + 3 * k.k3 * r2));
+  double const xy2 = 2 * x * y_n;
+  double const xd = x * radial + k.p1 * xy2 + k.p2 * (r2 + 2 * x * x);
+  double const yd = y_n * radial + k.p1 * (r2 + 2 * y_n * y_n) + k.p2 * xy2;
+  bool const ok = (qz > 0) & (radial > 0) & (slope > 0);
+  // NaN added rather than selected: GCC (trapping math) does not if-convert a choice
+  // between computed values, and would not vectorize; x + 0 is x.
+  double const no_projection = ok ? 0.0 : std::numeric_limits<double>::quiet_NaN();
+  out_x = (fu * xd + cu) + no_projection;
+  out_y = (fv * yd + cv) + no_projection;
+}
+
 /// The concentric pinhole-to-pinhole row map's loop: q = q0 + i dq in the destination's image
-/// frame, projected and Tsai-distorted (k all zero: the same arithmetic, exact identity); NaN
-/// where there is no projection. Compiled for AVX2 as well as the baseline and picked at load
-/// time (GCC's target_clones): IEEE +, *, / give the same bits in any vector width and
-/// -ffp-contract=off forbids fused multiply-adds, so the pixels do not depend on the CPU.
+/// frame, projected. Compiled for AVX2 as well as the baseline and picked at load time (GCC's
+/// target_clones): IEEE +, *, / give the same bits in any vector width and -ffp-contract=off
+/// forbids fused multiply-adds, so the pixels do not depend on the CPU.
 #if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) && defined(__linux__) && !defined(__SANITIZE_ADDRESS__)
 __attribute__((target_clones("avx2", "default")))
 #endif
 void concentric_row(double const* q0, double const* dq, TsaiLensDistortion::Coefficients const& k, double fu,
                     double fv, double cu, double cv, std::int32_t n, double* __restrict out_x,
                     double* __restrict out_y) {
-  double const nan = std::numeric_limits<double>::quiet_NaN();
   for (std::int32_t i = 0; i < n; ++i) {
     double const di = double(i);
-    double const qx = q0[0] + di * dq[0], qy = q0[1] + di * dq[1], qz = q0[2] + di * dq[2];
-    double const inv_z = 1 / qz;
-    double const x = qx * inv_z, y_n = qy * inv_z;
-    double const r2 = x * x + y_n * y_n;
-    double const radial = 1 + r2 * (k.k1 + r2 * (k.k2 + r2 * k.k3));
-    double const slope = radial + 2 * r2 * (k.k1 + r2 * (2 * k.k2 + 3 * k.k3 * r2));
-    double const xy2 = 2 * x * y_n;
-    double const xd = x * radial + k.p1 * xy2 + k.p2 * (r2 + 2 * x * x);
-    double const yd = y_n * radial + k.p1 * (r2 + 2 * y_n * y_n) + k.p2 * xy2;
-    bool const ok = (qz > 0) & (radial > 0) & (slope > 0);
-    // NaN added rather than selected: GCC (trapping math) does not if-convert a choice
-    // between computed values, and would not vectorize; x + 0 is x.
-    double const no_projection = ok ? 0.0 : nan;
-    out_x[i] = (fu * xd + cu) + no_projection;
-    out_y[i] = (fv * yd + cv) + no_projection;
+    project_tsai(q0[0] + di * dq[0], q0[1] + di * dq[1], q0[2] + di * dq[2], k, fu, fv, cu, cv,
+                 out_x[i], out_y[i]);
   }
 }
 } // namespace
@@ -413,7 +419,6 @@ void concentric_row(double const* q0, double const* dq, TsaiLensDistortion::Coef
 void map_pixel_row(PinholeModel const& from, PinholeModel const& to, std::int32_t x0,
                    std::int32_t y, std::int32_t n, double* sx, double* sy) {
   using Kind = PinholeModel::DistortionKind;
-  double const nan = std::numeric_limits<double>::quiet_NaN();
   // The general route, by the two models' row maps: a source with distortion needs its
   // iterative undistortion per pixel anyway, and a destination without the fast Tsai path
   // calls its distortion model per pixel.
@@ -441,42 +446,22 @@ void map_pixel_row(PinholeModel const& from, PinholeModel const& to, std::int32_
   double const fu = to.m_focal(0), fv = to.m_focal(1), cu = to.m_offset(0), cv = to.m_offset(1);
   TsaiLensDistortion::Coefficients const k =
       to.m_kind == Kind::Tsai ? to.m_tsai : TsaiLensDistortion::Coefficients{};
-  // One loop per case, each without branches, so that it vectorizes (the concentric one: the
-  // other calls sqrt, which sets errno).
-  auto run = [&](auto concentric_tag, double* __restrict out_x, double* __restrict out_y) {
-    constexpr bool kConcentric = decltype(concentric_tag)::value;
+  // The other case's loop (not cloned: it calls sqrt, which sets errno, so it does not
+  // vectorize anyway). The point one unit along the ray: q / |d| + T (C_from - C_to).
+  auto offset_row = [&](double* __restrict out_x, double* __restrict out_y) {
     for (std::int32_t i = 0; i < n; ++i) {
       double const di = double(i);
-      double qx = q0(0) + di * dq(0), qy = q0(1) + di * dq(1), qz = q0(2) + di * dq(2);
-      if constexpr (!kConcentric) {
-        double const dx = d0(0) + di * dd(0), dy = d0(1) + di * dd(1), dz = d0(2) + di * dd(2);
-        double const inv_len = 1 / std::sqrt(dx * dx + dy * dy + dz * dz);
-        qx = qx * inv_len + q_offset(0);
-        qy = qy * inv_len + q_offset(1);
-        qz = qz * inv_len + q_offset(2);
-      }
-      double const inv_z = 1 / qz;
-      double const x = qx * inv_z, y_n = qy * inv_z;
-      // Tsai (all-zero coefficients for no distortion: the same arithmetic, exact identity).
-      double const r2 = x * x + y_n * y_n;
-      double const radial = 1 + r2 * (k.k1 + r2 * (k.k2 + r2 * k.k3));
-      double const slope = radial + 2 * r2 * (k.k1 + r2 * (2 * k.k2 + 3 * k.k3 * r2));
-      double const xy2 = 2 * x * y_n;
-      double const xd = x * radial + k.p1 * xy2 + k.p2 * (r2 + 2 * x * x);
-      double const yd = y_n * radial + k.p1 * (r2 + 2 * y_n * y_n) + k.p2 * xy2;
-      bool const ok = (qz > 0) & (radial > 0) & (slope > 0);
-      // NaN added rather than selected: GCC (trapping math) does not if-convert a choice
-      // between computed values, and would not vectorize; x + 0 is x.
-      double const no_projection = ok ? 0.0 : nan;
-      out_x[i] = (fu * xd + cu) + no_projection;
-      out_y[i] = (fv * yd + cv) + no_projection;
+      double const dx = d0(0) + di * dd(0), dy = d0(1) + di * dd(1), dz = d0(2) + di * dd(2);
+      double const inv_len = 1 / std::sqrt(dx * dx + dy * dy + dz * dz);
+      project_tsai((q0(0) + di * dq(0)) * inv_len + q_offset(0), (q0(1) + di * dq(1)) * inv_len + q_offset(1),
+                   (q0(2) + di * dq(2)) * inv_len + q_offset(2), k, fu, fv, cu, cv, out_x[i], out_y[i]);
     }
   };
   if (concentric) {
     double const q0a[3] = {q0(0), q0(1), q0(2)}, dqa[3] = {dq(0), dq(1), dq(2)};
     concentric_row(q0a, dqa, k, fu, fv, cu, cv, n, sx, sy);
   } else {
-    run(std::false_type(), sx, sy);
+    offset_row(sx, sy);
   }
 }
 
