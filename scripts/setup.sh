@@ -19,6 +19,7 @@ packages=(
   liblapack-dev libopenblas-dev         # LAPACK on OpenBLAS (Math/LinearAlgebra)
   libfftw3-dev                          # FFTW3, float and double (Image/FFT)
   libhwy-dev                            # Google Highway: run-time SIMD dispatch of the row kernels
+  libnanoflann-dev                      # nanoflann: the KD-tree of the interest point matcher
   libpng-dev libjpeg62-turbo-dev        # PNG and JPEG files (FileIO)
   libtiff-dev libopenexr-dev libgdal-dev  # TIFF, OpenEXR, GDAL files (FileIO)
   libdeflate-dev                        # libdeflate: the TIFF writer's parallel deflate

@@ -17,5 +17,8 @@
 #if VW_HAVE_MODULE_CAMERA
 #include <vw/Camera.h>
 #endif
+#if VW_HAVE_MODULE_INTERESTPOINT
+#include <vw/InterestPoint.h>
+#endif
 
 #endif

@@ -1,0 +1,8 @@
+// Umbrella header of the InterestPoint module (guide chapter 11).
+#ifndef VW_INTERESTPOINT_H
+#define VW_INTERESTPOINT_H
+
+#include <vw/InterestPoint/Detector.h>
+#include <vw/InterestPoint/InterestData.h>
+
+#endif // VW_INTERESTPOINT_H
