@@ -1,0 +1,16 @@
+# InterestPoint benchmarks: one program per Bench*.cc, timed next to OpenCV's features2d
+# (SIFT, BFMatcher, FLANN) and calib3d (findHomography), the peers; none is built without it.
+find_package(OpenCV QUIET COMPONENTS core imgproc features2d flann calib3d)
+if(OpenCV_FOUND AND TARGET vwInterestPoint)
+  file(GLOB _vw_ip_benches CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/Bench*.cc")
+  foreach(source IN LISTS _vw_ip_benches)
+    get_filename_component(stem "${source}" NAME_WE)
+    string(REGEX REPLACE "^Bench" "" name "${stem}")
+    string(TOLOWER "${name}" name)
+    vw_add_benchmark(bench_ip_${name} ${source} LIBRARIES vwInterestPoint ${OpenCV_LIBS})
+    target_include_directories(bench_ip_${name} SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
+    target_compile_definitions(bench_ip_${name} PRIVATE VW_TEST_DATA_DIR="${VW_TEST_DATA_DIR}")
+  endforeach()
+else()
+  message(STATUS "OpenCV not found: the InterestPoint benchmarks (bench/InterestPoint) are not built")
+endif()
