@@ -7,6 +7,8 @@
 #include <iostream>
 #include <ostream>
 
+#include <unistd.h>
+
 namespace vw {
 
 // ---- ProgressCallback ---------------------------------------------------------------------
@@ -57,10 +59,11 @@ ProgressCallback const& ProgressCallback::dummy_instance() {
 
 TerminalProgressCallback::TerminalProgressCallback(std::string log_namespace, std::string prefix,
                                                    int level)
-    : m_namespace(std::move(log_namespace)), m_prefix(std::move(prefix)), m_level(level) {}
+    : m_namespace(std::move(log_namespace)), m_prefix(std::move(prefix)), m_level(level),
+      m_style(::isatty(STDERR_FILENO) ? Style::bar : Style::lines) {}
 
-TerminalProgressCallback::TerminalProgressCallback(std::ostream& stream, std::string prefix)
-    : m_prefix(std::move(prefix)), m_stream(&stream) {}
+TerminalProgressCallback::TerminalProgressCallback(std::ostream& stream, std::string prefix, Style style)
+    : m_prefix(std::move(prefix)), m_stream(&stream), m_style(style) {}
 
 std::ostream* TerminalProgressCallback::target() const {
   if (m_stream) return m_stream;
@@ -79,6 +82,10 @@ int percent_of(double fraction) {
 } // namespace
 
 void TerminalProgressCallback::draw(std::ostream& os, int percent) const {
+  if (m_style == Style::lines) {
+    os << m_prefix << percent << "%\n";
+    return;
+  }
   int const stars = percent * bar_width / 100;
   os << '\r' << m_prefix << '[' << std::string(static_cast<std::size_t>(stars), '*')
      << std::string(static_cast<std::size_t>(bar_width - stars), '.') << "] " << percent << '%';
@@ -86,9 +93,10 @@ void TerminalProgressCallback::draw(std::ostream& os, int percent) const {
 
 void TerminalProgressCallback::report_progress(double fraction) const {
   ProgressCallback::report_progress(fraction);
-  int const percent = percent_of(fraction);
+  int percent = percent_of(fraction);
+  if (m_style == Style::lines) percent -= percent % 10;  // a line per tenth
   std::scoped_lock lock(m_draw_mutex);
-  if (percent == m_last_percent) return;
+  if (percent == m_last_percent || (m_style == Style::lines && percent < m_last_percent)) return;
   m_last_percent = percent;
   if (std::ostream* os = target()) {
     draw(*os, percent);
@@ -99,8 +107,9 @@ void TerminalProgressCallback::report_progress(double fraction) const {
 void TerminalProgressCallback::report_aborted(std::string why) const {
   std::scoped_lock lock(m_draw_mutex);
   if (std::ostream* os = target()) {
-    draw(*os, std::max(0, m_last_percent));
-    *os << " Aborted" << (why.empty() ? "" : ": ") << why << '\n';
+    if (m_style == Style::bar) draw(*os, std::max(0, m_last_percent));
+    else *os << m_prefix;
+    *os << (m_style == Style::bar ? " Aborted" : "Aborted") << (why.empty() ? "" : ": ") << why << '\n';
     os->flush();
   }
   m_last_percent = -1;  // the line is closed; a new run starts a new one
@@ -111,7 +120,7 @@ void TerminalProgressCallback::report_finished() const {
   std::scoped_lock lock(m_draw_mutex);
   if (std::ostream* os = target()) {
     if (m_last_percent != 100) draw(*os, 100);
-    *os << '\n';
+    if (m_style == Style::bar) *os << '\n';
     os->flush();
   }
   m_last_percent = -1;

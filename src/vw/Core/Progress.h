@@ -59,17 +59,21 @@ private:
 
 /// Draws `<prefix>[*********...........] 45%` on one line, redrawn with a carriage return
 /// only when the integer percent changes; report_finished ends the line at 100%, and
-/// report_aborted ends it with "Aborted". The bar is 40 characters wide.
+/// report_aborted ends it with "Aborted". The bar is 40 characters wide. Where no one
+/// watches a terminal (stderr is a file or a pipe: a log, a batch job) it writes instead a
+/// line `<prefix>10%` at each tenth, which a log keeps readable.
 class TerminalProgressCallback : public ProgressCallback {
 public:
   static constexpr int bar_width = 40;
+  enum class Style { bar, lines };
 
   /// Draws on std::cerr, but only when the system log would show a message of `level` in
-  /// `log_namespace` on the console, so the tools' --quiet and --verbose govern it.
+  /// `log_namespace` on the console, so the tools' --quiet and --verbose govern it. A bar
+  /// when stderr is a terminal, otherwise lines.
   explicit TerminalProgressCallback(std::string log_namespace = "console", std::string prefix = "",
                                     int level = InfoMessage);
-  /// Always draws on `stream` (which must outlive the callback).
-  TerminalProgressCallback(std::ostream& stream, std::string prefix);
+  /// Always draws on `stream` (which must outlive the callback), in the given style.
+  TerminalProgressCallback(std::ostream& stream, std::string prefix, Style style = Style::bar);
 
   void report_progress(double fraction) const override;
   void report_aborted(std::string why = "") const override;
@@ -85,6 +89,7 @@ private:
   std::string m_prefix;
   int m_level = InfoMessage;
   std::ostream* m_stream = nullptr;  // nullptr: std::cerr, filtered by the log rules
+  Style m_style = Style::bar;
   mutable Mutex m_draw_mutex;        // guards m_last_percent and the drawing itself
   mutable int m_last_percent = -1;   // -1: nothing on the current line yet
 };

@@ -11,6 +11,8 @@
 #include <string>
 #include <vector>
 
+#include <unistd.h>
+
 namespace {
 
 std::string bar(std::string const& prefix, int stars, int percent) {
@@ -48,6 +50,20 @@ TEST(TerminalProgressCallback, RedrawsOnlyWhenThePercentChanges) {
   progress.report_progress(0.51);
   EXPECT_EQ(out.str(), bar("", 20, 50) + bar("", 20, 51));
   EXPECT_DOUBLE_EQ(progress.progress(), 0.51);
+}
+
+// Where stderr is not a terminal: a line per tenth, never a carriage return.
+TEST(TerminalProgressCallback, WritesALinePerTenthWithoutATerminal) {
+  std::ostringstream out;
+  vw::TerminalProgressCallback progress(out, "Finding: ", vw::TerminalProgressCallback::Style::lines);
+  for (int i = 0; i <= 1000; ++i) progress.report_progress(i / 1000.0 * 0.35);
+  EXPECT_EQ(out.str(), "Finding: 0%\nFinding: 10%\nFinding: 20%\nFinding: 30%\n");
+  progress.report_finished();
+  EXPECT_EQ(out.str(), "Finding: 0%\nFinding: 10%\nFinding: 20%\nFinding: 30%\nFinding: 100%\n");
+  out.str("");
+  progress.report_progress(0.42);
+  progress.report_aborted("stopped");
+  EXPECT_EQ(out.str(), "Finding: 40%\nFinding: Aborted: stopped\n");
 }
 
 TEST(TerminalProgressCallback, ClampsOutOfRangeFractions) {
@@ -107,11 +123,13 @@ TEST(TerminalProgressCallback, FollowsTheConsoleLogRules) {
     EXPECT_EQ(cerr.text(), "");
     rules.add_rule(vw::InfoMessage, "tools");
     progress.report_progress(0.2);
-    EXPECT_EQ(cerr.text(), bar("T ", 8, 20));
+    // A bar on a terminal, a line otherwise (the test's stderr may be either).
+    std::string const shown = ::isatty(STDERR_FILENO) ? bar("T ", 8, 20) : "T 20%\n";
+    EXPECT_EQ(cerr.text(), shown);
 
     vw::TerminalProgressCallback verbose_only("tools", "V ", vw::DebugMessage);
     verbose_only.report_progress(0.5);
-    EXPECT_EQ(cerr.text(), bar("T ", 8, 20));  // Debug not on: nothing more
+    EXPECT_EQ(cerr.text(), shown);  // Debug not on: nothing more
   }
   rules.clear();
   for (auto const& rule : saved) rules.add_rule(rule.level, rule.log_namespace);
