@@ -161,14 +161,11 @@ public:
   /// prerasterize's copy (the rasterizer asks for this: PrefersDirectRasterize below).
   template <class DestT> void rasterize(DestT const& dest, BBox2i const& bbox) const {
     vw::detail::check_rasterize_sizes(1, bbox, dest.cols(), dest.rows(), dest.planes());
-    if constexpr (requires { dest.cstride(); dest.rstride(); } &&
-                  std::is_same_v<decltype(dest.data()), pixel_type*>) {
-      if (dest.cstride() == 1) {
-        if (!bbox.empty()) compute(dest.data(), dest.rstride(), bbox);
-        return;
-      }
+    if (auto const d = vw::detail::direct_rows<pixel_type>(dest)) {
+      if (!bbox.empty()) compute(d->data, d->rstride, bbox);
+    } else {
+      vw::rasterize(prerasterize(bbox), dest, bbox);
     }
-    vw::rasterize(prerasterize(bbox), dest, bbox);
   }
 
 private:

@@ -31,7 +31,6 @@
 #include <algorithm>
 #include <cstddef>
 #include <memory>
-#include <optional>
 #include <type_traits>
 #include <utility>
 #include <vector>
@@ -238,15 +237,6 @@ protected:
   template <class P> static OutRows rows_of(P* data, std::ptrdiff_t rstride, std::ptrdiff_t pstride) {
     return {reinterpret_cast<F*>(data), rstride * N, pstride * N};
   }
-  /// The rows of a memory destination the views write directly, when dest is one (its data()
-  /// is pixel_type* and its pixels are contiguous in a row): an ImageView or a window of one.
-  template <class DestT> static std::optional<OutRows> direct_rows(DestT const& dest) {
-    if constexpr (requires { dest.cstride(); dest.rstride(); dest.pstride(); } &&
-                  std::is_same_v<decltype(dest.data()), pixel_type*>) {
-      if (dest.cstride() == 1) return rows_of(dest.data(), dest.rstride(), dest.pstride());
-    }
-    return std::nullopt;
-  }
 
   /// Whether there is anything to compute over bbox into out (zeros written where not): a
   /// child with no pixels gives zeros under zero extension and is an error under the others.
@@ -275,8 +265,8 @@ protected:
   }
   template <class Self, class DestT> void rasterize_with(Self const& self, DestT const& dest, BBox2i const& bbox) const {
     check_rasterize_sizes(planes(), bbox, dest.cols(), dest.rows(), dest.planes());
-    if (std::optional<OutRows> const o = direct_rows(dest)) {
-      if (start(bbox, *o)) self.compute(*o, bbox);
+    if (auto const d = vw::detail::direct_rows<pixel_type>(dest)) {
+      if (OutRows const o = rows_of(d->data, d->rstride, d->pstride); start(bbox, o)) self.compute(o, bbox);
     } else {
       vw::rasterize(prerasterize_with(self, bbox), dest, bbox);
     }

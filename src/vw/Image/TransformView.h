@@ -16,6 +16,7 @@
 #ifndef VW_IMAGE_TRANSFORMVIEW_H
 #define VW_IMAGE_TRANSFORMVIEW_H
 
+#include <vw/Core/ScratchArena.h>
 #include <vw/Image/BufferView.h>
 #include <vw/Image/EdgeExtension.h>
 #include <vw/Image/ImageView.h>
@@ -29,7 +30,6 @@
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
-#include <vector>
 
 namespace vw {
 
@@ -102,14 +102,10 @@ public:
   /// and that buffer's room in the cache; otherwise through prerasterize.
   template <class DestT> void rasterize(DestT const& dest, BBox2i const& bbox) const {
     detail::check_rasterize_sizes(planes(), bbox, dest.cols(), dest.rows(), dest.planes());
-    if constexpr (requires { dest.cstride(); dest.rstride(); dest.pstride(); } &&
-                  std::is_same_v<decltype(dest.data()), pixel_type*>) {
-      if (dest.cstride() == 1) {
-        render(bbox, Out{dest.data(), dest.rstride(), dest.pstride(), bbox.min().x(), bbox.min().y()});
-        return;
-      }
-    }
-    vw::rasterize(prerasterize(bbox), dest, bbox);
+    if (auto const d = detail::direct_rows<pixel_type>(dest))
+      render(bbox, Out{d->data, d->rstride, d->pstride, bbox.min().x(), bbox.min().y()});
+    else
+      vw::rasterize(prerasterize(bbox), dest, bbox);
   }
 
   /// The input pixels (child coordinates, after edge extension) the pixels of `out` read;
@@ -293,7 +289,7 @@ private:
   /// The pixels of bbox, in strips of at most kStrip columns, row after row in each.
   void run(BBox2i const& bbox, Out const& dest, Window const& win) const {
     int32 const sw = std::min(bbox.width(), kStrip);
-    std::vector<double> sx(sw), sy(sw);
+    ScratchArray<double> sx{std::size_t(sw)}, sy{std::size_t(sw)};  // the thread's arena (Core/ScratchArena.h)
     for (int32 x0 = bbox.min().x(); x0 < bbox.max().x(); x0 += sw) {
       int32 const w = std::min(sw, bbox.max().x() - x0);
       for (int32 y = bbox.min().y(); y < bbox.max().y(); ++y) {

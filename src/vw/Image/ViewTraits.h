@@ -32,6 +32,8 @@
 #include <vw/Image/TileHint.h>
 #include <vw/Math/BBox.h>
 
+#include <cstddef>
+#include <optional>
 #include <type_traits>
 #include <utility>
 
@@ -86,6 +88,28 @@ template <class V> inline constexpr bool HasStrides_v = HasStrides<std::remove_c
 /// rasterize then hands the view a window of the destination. Default: false.
 /// Declared beside ImageViewRef, BlockRasterizeView and DiskImageView.
 template <class V> struct PrefersDirectRasterize : std::false_type {};
+
+namespace detail {
+/// Where a view that PrefersDirectRasterize writes: pixel (i, j, p) of the destination at
+/// data[i + j * rstride + p * pstride].
+template <class PixelT> struct DirectRows {
+  PixelT* data;
+  std::ptrdiff_t rstride, pstride;
+};
+/// The destination's memory when its pixels are PixelT with unit column stride (an
+/// ImageView, a window of one): such views write it directly, saving the copy out of a tile
+/// buffer. Otherwise nullopt, and the view goes through its prerasterize.
+template <class PixelT, class DestT> std::optional<DirectRows<PixelT>> direct_rows(DestT const& dest) {
+  if constexpr (requires { dest.cstride(); dest.rstride(); } && std::is_same_v<decltype(dest.data()), PixelT*>) {
+    if (dest.cstride() == 1) {
+      std::ptrdiff_t pstride = 0;
+      if constexpr (requires { dest.pstride(); }) pstride = dest.pstride();
+      return DirectRows<PixelT>{dest.data(), dest.rstride(), pstride};
+    }
+  }
+  return std::nullopt;
+}
+} // namespace detail
 
 /// What prerasterize() of a V returns. A view states it as `using prerasterize_type = ...;`
 /// (the spec's form, chapter 14.1); the library reads the return type itself, so the
