@@ -127,6 +127,22 @@ function(vw_add_benchmark name)
   target_compile_options(${name} PRIVATE -O3)
 endfunction()
 
+# vw_add_opencv_benchmarks(<prefix> LIBRARIES <targets>...): one benchmark program
+# <prefix>_<name> per Bench<Name>.cc of the calling folder, linked with OpenCV (the peer,
+# found by the caller) and given VW_TEST_DATA_DIR for the real images.
+function(vw_add_opencv_benchmarks prefix)
+  cmake_parse_arguments(ARG "" "" "LIBRARIES" ${ARGN})
+  file(GLOB sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/Bench*.cc")
+  foreach(source IN LISTS sources)
+    get_filename_component(stem "${source}" NAME_WE)
+    string(REGEX REPLACE "^Bench" "" name "${stem}")
+    string(TOLOWER "${name}" name)
+    vw_add_benchmark(${prefix}_${name} ${source} LIBRARIES ${ARG_LIBRARIES} ${OpenCV_LIBS})
+    target_include_directories(${prefix}_${name} SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
+    target_compile_definitions(${prefix}_${name} PRIVATE VW_TEST_DATA_DIR="${VW_TEST_DATA_DIR}")
+  endforeach()
+endfunction()
+
 # vw_add_fuzzer(<name> <source> CORPUS <dir> LIBRARIES <targets>...)
 # With VW_BUILD_FUZZERS (clang) it is a libFuzzer binary; otherwise it is built with a small
 # driver and registered as a CTest test that replays the committed corpus.
