@@ -3,3 +3,5 @@ if(NOT LAPACK_FOUND)
 endif()
 vw_add_module(Math PRIVATE_LIBRARIES LAPACK::LAPACK)
 
+# RANSAC's error loop: lets its square root and select vectorize (see RANSAC.cc).
+set_source_files_properties(RANSAC.cc PROPERTIES COMPILE_OPTIONS "-fno-math-errno;-fno-trapping-math")

@@ -55,7 +55,10 @@ Normalization hartley(Vector2 const* p, std::size_t n, char const* which) {
   Centroid const c = centroid(p, n);
   check_spread(c, kHomography, which);
   double d = 0;
-  for (std::size_t i = 0; i < n; ++i) d += std::hypot(p[i](0) - c.c(0), p[i](1) - c.c(1));
+  for (std::size_t i = 0; i < n; ++i) {
+    double const dx = p[i](0) - c.c(0), dy = p[i](1) - c.c(1);
+    d += std::sqrt(dx * dx + dy * dy);
+  }
   return {c.c, std::sqrt(2.0) * double(n) / d};
 }
 
@@ -82,19 +85,52 @@ void dlt_rows(Vector2 const& a, Vector2 const& b, double* r0, double* r1) {
   std::copy(row1, row1 + 9, r1);
 }
 
-// The normalized DLT: h spans the null space of the 2n x 9 system A h = 0. Four pairs: the
-// last right singular vector of A (8 x 9). More: the eigenvector of A^T A of the smallest
-// eigenvalue (the same vector; Levenberg-Marquardt refines it afterwards).
-Matrix3x3 dlt(Vector2 const* q1, Vector2 const* q2, std::size_t n) {
-  Vector<double> h(9);
-  if (n == 4) {
-    Matrix<double> a(8, 9), u, vt;
-    Vector<double> s;
-    for (std::size_t i = 0; i < 4; ++i) dlt_rows(q1[i], q2[i], a[2 * i], a[2 * i + 1]);
-    complete_svd(a, u, s, vt);
-    if (!(s(7) > 1e-10 * s(0)))
+// The null vector of the 8 x 9 DLT system of four pairs, by Gaussian elimination with
+// complete pivoting: exact for exact data like the SVD, at a fraction of its cost (RANSAC
+// makes one such fit per sample). MathErr when the system has rank below 8.
+void null_vector_8x9(double (&a)[8][9], double (&h)[9]) {
+  int col[9] = {0, 1, 2, 3, 4, 5, 6, 7, 8};
+  double first_pivot = 0;
+  for (int k = 0; k < 8; ++k) {
+    int pr = k, pc = k;
+    double best = -1;
+    for (int i = k; i < 8; ++i)
+      for (int j = k; j < 9; ++j)
+        if (std::abs(a[i][j]) > best) best = std::abs(a[i][j]), pr = i, pc = j;
+    if (k == 0) first_pivot = best;
+    if (!(best > 1e-10 * first_pivot))
       vw_throw(MathErr() << kHomography << ": the four point pairs do not determine a homography");
-    for (std::size_t j = 0; j < 9; ++j) h(j) = vt(8, j);
+    if (pr != k)
+      for (int j = 0; j < 9; ++j) std::swap(a[k][j], a[pr][j]);
+    if (pc != k) {
+      for (int i = 0; i < 8; ++i) std::swap(a[i][k], a[i][pc]);
+      std::swap(col[k], col[pc]);
+    }
+    for (int i = k + 1; i < 8; ++i) {
+      double const f = a[i][k] / a[k][k];
+      if (f == 0) continue;
+      for (int j = k; j < 9; ++j) a[i][j] -= f * a[k][j];
+    }
+  }
+  double x[9];
+  x[8] = 1;  // the free unknown (the column left unpivoted), then back substitution
+  for (int k = 7; k >= 0; --k) {
+    double s = 0;
+    for (int j = k + 1; j < 9; ++j) s += a[k][j] * x[j];
+    x[k] = -s / a[k][k];
+  }
+  for (int j = 0; j < 9; ++j) h[col[j]] = x[j];
+}
+
+// The normalized DLT: h spans the null space of the 2n x 9 system A h = 0. Four pairs: by
+// elimination (above). More: the eigenvector of A^T A of the smallest eigenvalue, i.e. the
+// last right singular vector of A (Levenberg-Marquardt refines it afterwards).
+Matrix3x3 dlt(Vector2 const* q1, Vector2 const* q2, std::size_t n) {
+  double h[9];
+  if (n == 4) {
+    double a[8][9];
+    for (std::size_t i = 0; i < 4; ++i) dlt_rows(q1[i], q2[i], a[2 * i], a[2 * i + 1]);
+    null_vector_8x9(a, h);
   } else {
     Matrix<double> ata(9, 9), v;
     Vector<double> e;
@@ -109,9 +145,9 @@ Matrix3x3 dlt(Vector2 const* q1, Vector2 const* q2, std::size_t n) {
     if (!(e(1) > 1e-14 * e(8)))
       vw_throw(MathErr() << kHomography << ": the " << n << " point pairs do not determine a "
                          << "homography (too many of the points are on one line)");
-    for (std::size_t j = 0; j < 9; ++j) h(j) = v(j, 0);
+    for (std::size_t j = 0; j < 9; ++j) h[j] = v(j, 0);
   }
-  return Matrix3x3(h(0), h(1), h(2), h(3), h(4), h(5), h(6), h(7), h(8));
+  return Matrix3x3(h[0], h[1], h[2], h[3], h[4], h[5], h[6], h[7], h[8]);
 }
 
 // Levenberg-Marquardt over the 8 entries of a normalized H with H(2,2) = 1: the model is
@@ -202,9 +238,11 @@ Matrix3x3 scaled(Matrix3x3 h) {
 Matrix3x3 fit_homography(Vector2 const* p1, Vector2 const* p2, std::size_t n,
                          Matrix3x3 const* seed, bool symmetric_error) {
   Normalization const n1 = hartley(p1, n, "first"), n2 = hartley(p2, n, "second");
-  std::vector<Vector2> q(2 * n);
-  Vector2* q1 = q.data();
-  Vector2* q2 = q.data() + n;
+  Vector2 local[8];  // minimal samples stay off the heap
+  std::vector<Vector2> heap;
+  if (2 * n > 8) heap.resize(2 * n);
+  Vector2* q1 = 2 * n > 8 ? heap.data() : local;
+  Vector2* q2 = q1 + n;
   for (std::size_t i = 0; i < n; ++i) q1[i] = n1.apply(p1[i]), q2[i] = n2.apply(p2[i]);
   if (n == 4) {
     check_no_three_collinear(q1, "first");

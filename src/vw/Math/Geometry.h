@@ -141,8 +141,9 @@ template <class Derived> struct FittingFunctorBase {
 struct HomographyFittingFunctor : detail::FittingFunctorBase<HomographyFittingFunctor> {
   static constexpr std::size_t kMinimum = 4;
   static constexpr char const* kName = "HomographyFittingFunctor";
-  explicit HomographyFittingFunctor(bool symmetric_error = false) : symmetric(symmetric_error) {}
-  bool symmetric;
+  HomographyFittingFunctor() = default;
+  explicit HomographyFittingFunctor(bool symmetric_error) : symmetric(symmetric_error) {}
+  bool symmetric = false;
   Matrix3x3 fit(detail::PointPairs const& p, Matrix3x3 const* seed) const {
     return detail::fit_homography(p.p1(), p.p2(), p.size(), seed, symmetric);
   }

@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numeric>
 
 namespace vw::math::detail {
@@ -86,6 +87,33 @@ bool MinimalSampler::next(std::vector<std::size_t>& idx) {
   }
   std::copy(m_perm.begin(), m_perm.begin() + std::ptrdiff_t(m_m), idx.begin());
   return true;
+}
+
+// Compiled with -fno-math-errno -fno-trapping-math (CMakeLists.txt), so that the square
+// root and the choice below vectorize; neither option changes a value. Cloned for AVX2 and
+// the baseline, picked at load time: IEEE +, *, /, sqrt give the same bits in any vector
+// width, and -ffp-contract=off forbids fused multiply-adds, so the errors are those of the
+// metric's own operator(), the same arithmetic in the same order.
+#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) && defined(__linux__) && !defined(__SANITIZE_ADDRESS__)
+__attribute__((target_clones("avx2", "default")))
+#endif
+void homogeneous_errors_2d(double const* h, double const* cols, std::size_t n, double* __restrict out) {
+  double const h0 = h[0], h1 = h[1], h2 = h[2], h3 = h[3], h4 = h[4], h5 = h[5], h6 = h[6],
+               h7 = h[7], h8 = h[8];
+  double const* __restrict x = cols;
+  double const* __restrict y = x + n;
+  double const* __restrict w = y + n;
+  double const* __restrict u = w + n;
+  double const* __restrict v = u + n;
+  double const inf = std::numeric_limits<double>::infinity();
+  for (std::size_t i = 0; i < n; ++i) {
+    double const q0 = h0 * x[i] + h1 * y[i] + h2 * w[i];
+    double const q1 = h3 * x[i] + h4 * y[i] + h5 * w[i];
+    double const q2 = h6 * x[i] + h7 * y[i] + h8 * w[i];
+    double const dx = q0 / q2 - u[i], dy = q1 / q2 - v[i];
+    double const e = std::sqrt(dx * dx + dy * dy);
+    out[i] = q2 == 0 ? inf : e;
+  }
 }
 
 std::size_t adaptive_iterations(std::size_t inliers, std::size_t n, std::size_t m,

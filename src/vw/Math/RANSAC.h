@@ -92,6 +92,10 @@ private:
 std::size_t adaptive_iterations(std::size_t inliers, std::size_t n, std::size_t m,
                                 double confidence, std::size_t cap);
 
+/// out[i] = HomogeneousL2NormErrorMetric<2> of H (row-major h) on pair i, from the columns
+/// x1, y1, w1, x2 / w2, y2 / w2 of n pairs laid end to end in cols (RANSAC.cc, vectorized).
+void homogeneous_errors_2d(double const* h, double const* cols, std::size_t n, double* out);
+
 template <class C> using point_t = std::remove_cvref_t<std::ranges::range_value_t<C>>;
 
 /// The errors of every pair under H, by calling the metric.
@@ -139,22 +143,8 @@ public:
       PairErrors<HomogeneousL2NormErrorMetric<2>, ContainerT>(m_err, m_p1, m_p2)(H, out);
       return;
     }
-    double const h0 = H(0, 0), h1 = H(0, 1), h2 = H(0, 2), h3 = H(1, 0), h4 = H(1, 1),
-                 h5 = H(1, 2), h6 = H(2, 0), h7 = H(2, 1), h8 = H(2, 2);
-    double const* __restrict x = m_cols.data();
-    double const* __restrict y = x + n;
-    double const* __restrict w = y + n;
-    double const* __restrict u = w + n;
-    double const* __restrict v = u + n;
-    double const inf = std::numeric_limits<double>::infinity();
-    for (std::size_t i = 0; i < n; ++i) {
-      double const q0 = h0 * x[i] + h1 * y[i] + h2 * w[i];
-      double const q1 = h3 * x[i] + h4 * y[i] + h5 * w[i];
-      double const q2 = h6 * x[i] + h7 * y[i] + h8 * w[i];
-      double const dx = q0 / q2 - u[i], dy = q1 / q2 - v[i];
-      double const e = std::sqrt(dx * dx + dy * dy);
-      out[i] = q2 == 0 ? inf : e;
-    }
+    double const h[9] = {H(0, 0), H(0, 1), H(0, 2), H(1, 0), H(1, 1), H(1, 2), H(2, 0), H(2, 1), H(2, 2)};
+    homogeneous_errors_2d(h, m_cols.data(), n, out);
   }
 
 private:
