@@ -217,7 +217,9 @@ TEST(RANSAC, Errors) {
   // Fits that explain no pair but their own sample's: unrelated sets, a threshold below
   // what the rounding of the fit leaves even on its own points.
   auto const a = vw::test::image_points(30, 13), b = vw::test::image_points(30, 14);
-  EXPECT_THAT(ransac_error([&] { homography_ransac(1e-300)(a, b); }),
+  auto strict = homography_ransac(1e-300);
+  strict.set_max_iterations(200);
+  EXPECT_THAT(ransac_error([&] { strict(a, b); }),
               testing::HasSubstr("no fit reached the minimum of 4 inliers"));
   EXPECT_THROW(homography_ransac(0), ArgumentErr);
   EXPECT_THROW(homography_ransac(-1), ArgumentErr);
