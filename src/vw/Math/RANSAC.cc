@@ -116,6 +116,22 @@ void homogeneous_errors_2d(double const* h, double const* cols, std::size_t n, d
   }
 }
 
+#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) && defined(__linux__) && !defined(__SANITIZE_ADDRESS__)
+__attribute__((target_clones("avx2", "default")))
+#endif
+std::size_t count_inliers(double const* __restrict e, std::size_t n, double threshold) {
+  std::size_t c = 0;
+  for (std::size_t i = 0; i < n; ++i) c += e[i] < threshold;
+  return c;
+}
+
+double inlier_error_sum(double const* e, std::size_t n, double threshold) {
+  double s = 0;
+  for (std::size_t i = 0; i < n; ++i)
+    if (e[i] < threshold) s += e[i];
+  return s;
+}
+
 std::size_t adaptive_iterations(std::size_t inliers, std::size_t n, std::size_t m,
                                 double confidence, std::size_t cap) {
   double const p = std::pow(double(inliers) / double(n), double(m));  // all-inlier sample

@@ -96,6 +96,11 @@ std::size_t adaptive_iterations(std::size_t inliers, std::size_t n, std::size_t 
 /// x1, y1, w1, x2 / w2, y2 / w2 of n pairs laid end to end in cols (RANSAC.cc, vectorized).
 void homogeneous_errors_2d(double const* h, double const* cols, std::size_t n, double* out);
 
+/// The number of e[i] < threshold (strictly) among n (RANSAC.cc, vectorized), and the sum
+/// of those e[i] (needed only when a sample ties with or beats the best so far).
+std::size_t count_inliers(double const* e, std::size_t n, double threshold);
+double inlier_error_sum(double const* e, std::size_t n, double threshold);
+
 template <class C> using point_t = std::remove_cvref_t<std::ranges::range_value_t<C>>;
 
 /// The errors of every pair under H, by calling the metric.
@@ -289,17 +294,10 @@ RANSACResult RandomSampleConsensus<FittingFuncT, ErrorFuncT>::run(ContainerT con
 
   auto const errors = detail::make_pair_errors(m_err, p1, p2);
   std::vector<double> e(n);
-  // Inliers of H into e: their number and the sum of their errors.
+  // The errors of H into e, and the number of inliers.
   auto score = [&](Matrix<double> const& H) {
     errors(H, e.data());
-    std::size_t count = 0;
-    double sum = 0;
-    for (std::size_t i = 0; i < n; ++i) {
-      bool const in = e[i] < m_threshold;
-      count += in;
-      sum += in ? e[i] : 0.0;
-    }
-    return std::pair<std::size_t, double>(count, sum);
+    return detail::count_inliers(e.data(), n, m_threshold);
   };
 
   bool const adaptive = iterations == 0;
@@ -323,13 +321,14 @@ RANSACResult RandomSampleConsensus<FittingFuncT, ErrorFuncT>::run(ContainerT con
     } catch (MathErr const&) {
       continue;  // a degenerate sample
     }
-    auto const [count, sum] = score(H);
-    if (count > best_count || (count == best_count && count > 0 && sum < best_sum)) {
-      best = std::move(H);
-      best_count = count, best_sum = sum;
-      if (adaptive && !sampler.exhaustive())
-        needed = detail::adaptive_iterations(best_count, n, m, m_confidence, budget);
-    }
+    std::size_t const count = score(H);
+    if (count < best_count || count == 0) continue;
+    double const sum = detail::inlier_error_sum(e.data(), n, m_threshold);
+    if (count == best_count && !(sum < best_sum)) continue;
+    best = std::move(H);
+    best_count = count, best_sum = sum;
+    if (adaptive && !sampler.exhaustive())
+      needed = detail::adaptive_iterations(best_count, n, m, m_confidence, budget);
   }
   if (best_count < m)
     vw_throw(RANSACErr() << "RANSAC: no fit reached the minimum of " << m << " inliers (the best of "
@@ -348,7 +347,7 @@ RANSACResult RandomSampleConsensus<FittingFuncT, ErrorFuncT>::run(ContainerT con
     } catch (MathErr const&) {
       break;
     }
-    auto const [count, sum] = score(H);
+    std::size_t const count = score(H);
     if (count < best_count) break;
     bool const grew = count > best_count;
     best = std::move(H);
