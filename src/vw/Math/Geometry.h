@@ -17,8 +17,9 @@
 //
 // The containers are ranges (std::vector, ...) of Vector3 (homogeneous, divided by w) or
 // Vector2 points, both of the same length. operator()(p1, p2, seed) also takes a starting
-// guess: the homography starts its refinement from the better of the seed and the DLT; the
-// other functors have closed forms and ignore it. min_elements_needed_for_fit(sample)
+// guess: the homography starts its refinement from the better of the seed and the DLT (four
+// pairs determine it exactly: no refinement, the seed is not used); the other functors have
+// closed forms and ignore it. min_elements_needed_for_fit(sample)
 // gives the minimum number of pairs (the argument, any point, is not used).
 //
 // Errors: ArgumentErr for containers of different lengths, fewer pairs than the minimum, a

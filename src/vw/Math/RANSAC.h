@@ -23,14 +23,15 @@
 //      refit with fewer inliers is not taken. The result is the transform that selects the
 //      inliers inlier_indices(H, p1, p2) reports.
 // The samples come from a std::mt19937_64 seeded with seed() (a fixed default; set_seed
-// changes it), restarted at every call: the same inputs and seed give the same result, on
-// every platform. Nothing reads the clock.
+// changes it), restarted at every call: the same inputs and seed draw the same samples on
+// every platform and give the same result. Nothing reads the clock.
 //
-// Containers: random access (std::vector) of Vector3 (x, y, w) or Vector2, p1 and p2 of the
-// same length; the samples and inlier sets passed to the functor are of the same type. With
-// InterestPointErrorMetric (HomogeneousL2NormErrorMetric<2>) and fixed-size points the errors
-// are computed from copies laid out for vector instructions, made once per call; any other
-// metric is called pair by pair. Neither allocates in the loop over the pairs.
+// Containers: random access with resize() (std::vector) of Vector3 (x, y, w) or Vector2, p1
+// and p2 of the same length; the samples and inlier sets passed to the functor are of the
+// same type. With InterestPointErrorMetric (HomogeneousL2NormErrorMetric<2>) and fixed-size
+// points the errors are computed from copies laid out for vector instructions, made once per
+// call, with the metric's own arithmetic (so the same values); any other metric is called
+// pair by pair. Neither allocates in the loop over the pairs.
 //
 // RANSACErr (a vw::Exception; declared here, in vw::math and vw) for containers of
 // different lengths, empty ones, fewer pairs than the minimal sample, or when no sample
