@@ -2,7 +2,6 @@
 #include <vw/Math/Geometry.h>
 
 #include <vw/Math/LevenbergMarquardt.h>
-#include <vw/Math/LinearAlgebra.h>
 
 #include <algorithm>
 #include <cmath>
@@ -122,9 +121,50 @@ void null_vector_8x9(double (&a)[8][9], double (&h)[9]) {
   for (int j = 0; j < 9; ++j) h[col[j]] = x[j];
 }
 
+// The eigen decomposition a = V diag(e) V^T of a symmetric 9 x 9 matrix by cyclic Jacobi
+// rotations (a is destroyed; the eigenvectors are the columns of v, unsorted). Here rather
+// than LAPACK's sym_eigen, whose OpenBLAS threads spend ~50 us waking and yielding for a
+// matrix this small: more than the rest of a RANSAC run's final fit.
+void jacobi_eigen_9(double (&a)[9][9], double (&e)[9], double (&v)[9][9]) {
+  for (int i = 0; i < 9; ++i)
+    for (int j = 0; j < 9; ++j) v[i][j] = i == j ? 1.0 : 0.0;
+  for (int sweep = 0; sweep < 60; ++sweep) {
+    double off = 0, diag = 0;
+    for (int p = 0; p < 9; ++p) {
+      diag += a[p][p] * a[p][p];
+      for (int q = p + 1; q < 9; ++q) off += a[p][q] * a[p][q];
+    }
+    if (!(off > 1e-32 * diag)) break;  // converged to rounding (or NaN input: stop)
+    for (int p = 0; p < 8; ++p)
+      for (int q = p + 1; q < 9; ++q) {
+        double const apq = a[p][q];
+        if (apq == 0) continue;
+        // The rotation zeroing a[p][q]: t = tan(angle), cot(2 angle) = (aqq - app) / (2 apq).
+        double const theta = (a[q][q] - a[p][p]) / (2 * apq);
+        double const t = (theta >= 0 ? 1.0 : -1.0) / (std::abs(theta) + std::sqrt(theta * theta + 1));
+        double const c = 1 / std::sqrt(t * t + 1), s = t * c;
+        for (int k = 0; k < 9; ++k) {
+          if (k == p || k == q) continue;
+          double const akp = a[k][p], akq = a[k][q];
+          a[k][p] = a[p][k] = c * akp - s * akq;
+          a[k][q] = a[q][k] = s * akp + c * akq;
+        }
+        a[p][p] -= t * apq;
+        a[q][q] += t * apq;
+        a[p][q] = a[q][p] = 0;
+        for (int k = 0; k < 9; ++k) {
+          double const vkp = v[k][p], vkq = v[k][q];
+          v[k][p] = c * vkp - s * vkq;
+          v[k][q] = s * vkp + c * vkq;
+        }
+      }
+  }
+  for (int i = 0; i < 9; ++i) e[i] = a[i][i];
+}
+
 // The normalized DLT: h spans the null space of the 2n x 9 system A h = 0. Four pairs: by
-// elimination (above). More: the eigenvector of A^T A of the smallest eigenvalue, i.e. the
-// last right singular vector of A (Levenberg-Marquardt refines it afterwards).
+// elimination (above). More: the eigenvector of A^T A of the smallest eigenvalue (Jacobi,
+// above), i.e. the last right singular vector of A; Levenberg-Marquardt refines it after.
 Matrix3x3 dlt(Vector2 const* q1, Vector2 const* q2, std::size_t n) {
   double h[9];
   if (n == 4) {
@@ -132,20 +172,24 @@ Matrix3x3 dlt(Vector2 const* q1, Vector2 const* q2, std::size_t n) {
     for (std::size_t i = 0; i < 4; ++i) dlt_rows(q1[i], q2[i], a[2 * i], a[2 * i + 1]);
     null_vector_8x9(a, h);
   } else {
-    Matrix<double> ata(9, 9), v;
-    Vector<double> e;
+    double ata[9][9] = {};
     double r[2][9];
     for (std::size_t i = 0; i < n; ++i) {
       dlt_rows(q1[i], q2[i], r[0], r[1]);
       for (auto const& row : r)
         for (std::size_t j = 0; j < 9; ++j)
-          for (std::size_t k = 0; k <= j; ++k) ata(j, k) += row[j] * row[k];
+          for (std::size_t k = 0; k <= j; ++k) ata[j][k] += row[j] * row[k];
     }
-    sym_eigen(ata, e, v);  // ascending; reads the lower triangle
-    if (!(e(1) > 1e-14 * e(8)))
+    for (std::size_t j = 0; j < 9; ++j)
+      for (std::size_t k = 0; k < j; ++k) ata[k][j] = ata[j][k];
+    double e[9], v[9][9];
+    jacobi_eigen_9(ata, e, v);
+    int order[9] = {0, 1, 2, 3, 4, 5, 6, 7, 8};
+    std::sort(order, order + 9, [&](int x, int y) { return e[x] < e[y]; });
+    if (!(e[order[1]] > 1e-14 * e[order[8]]))
       vw_throw(MathErr() << kHomography << ": the " << n << " point pairs do not determine a "
                          << "homography (too many of the points are on one line)");
-    for (std::size_t j = 0; j < 9; ++j) h[j] = v(j, 0);
+    for (std::size_t j = 0; j < 9; ++j) h[j] = v[j][order[0]];
   }
   return Matrix3x3(h[0], h[1], h[2], h[3], h[4], h[5], h[6], h[7], h[8]);
 }
