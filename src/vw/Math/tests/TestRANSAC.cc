@@ -12,6 +12,7 @@
 #include <memory>
 #include <set>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "FitTestData.h"
@@ -247,4 +248,21 @@ TEST(RANSAC, GuideListings) {
   // clang-format on
   EXPECT_EQ(indices, m.truth);
   EXPECT_LT(max_map_difference(Matrix3x3(H), S), 0.2);
+}
+
+// One object used from several threads at once (run is const and keeps its state local):
+// every thread gets the single-threaded answer.
+TEST(RANSACConcurrency, SharedObjectFromThreads) {
+  Matches const m = vw::test::matches(known_homography(), 300, 0.4, 0.3, 16);
+  auto const ransac = homography_ransac(2.0);
+  math::RANSACResult const want = ransac.run(m.p1, m.p2);
+  std::vector<math::RANSACResult> got(4);
+  std::vector<std::thread> threads;
+  for (std::size_t t = 0; t < got.size(); ++t)
+    threads.emplace_back([&, t] { got[t] = ransac.run(m.p1, m.p2); });
+  for (auto& t : threads) t.join();
+  for (auto const& r : got) {
+    EXPECT_EQ(r.H, want.H);
+    EXPECT_EQ(r.inliers, want.inliers);
+  }
 }
