@@ -174,11 +174,16 @@ Matrix3x3 dlt(Vector2 const* q1, Vector2 const* q2, std::size_t n) {
   } else {
     double ata[9][9] = {};
     double r[2][9];
+    // Each row has three zeros: the first in columns 0-2, the second in 3-5.
+    static constexpr int nonzero[2][6] = {{3, 4, 5, 6, 7, 8}, {0, 1, 2, 6, 7, 8}};
     for (std::size_t i = 0; i < n; ++i) {
       dlt_rows(q1[i], q2[i], r[0], r[1]);
-      for (auto const& row : r)
-        for (std::size_t j = 0; j < 9; ++j)
-          for (std::size_t k = 0; k <= j; ++k) ata[j][k] += row[j] * row[k];
+      for (int w = 0; w < 2; ++w)
+        for (int a = 0; a < 6; ++a)
+          for (int b = 0; b <= a; ++b) {
+            int const j = nonzero[w][a], k = nonzero[w][b];
+            ata[j][k] += r[w][j] * r[w][k];
+          }
     }
     for (std::size_t j = 0; j < 9; ++j)
       for (std::size_t k = 0; k < j; ++k) ata[k][j] = ata[j][k];
