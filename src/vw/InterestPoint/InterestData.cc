@@ -129,7 +129,7 @@ public:
            std::to_string(remaining()) + " bytes left");
     p.descriptor.set_size(n);
     if constexpr (std::endian::native == std::endian::little) {
-      std::memcpy(p.descriptor.data(), m_data + m_pos, 4 * n);
+      if (n > 0) std::memcpy(p.descriptor.data(), m_data + m_pos, 4 * n);
       m_pos += 4 * n;
     } else {
       for (float& v : p) v = get<float>("descriptor");

@@ -4,13 +4,43 @@
 #include <vw/Core/Exception.h>
 
 #include <cmath>
+#include <limits>
 
-// Equal distances come out by increasing index, whatever order the tree visits them in, so
-// the tree and a brute-force search agree on ties.
-#define NANOFLANN_FIRST_MATCH
 #include <nanoflann.hpp>
 
 namespace vw::math {
+
+namespace {
+/// nanoflann's k-nearest result set, ranking equal distances by index: a point as far as the
+/// current k-th but of a lower index replaces it. So the result does not depend on the order
+/// the tree visits the points in, and a brute-force search gives the same.
+template <class D> class TieBreakingKnn {
+public:
+  TieBreakingKnn(std::size_t capacity, std::size_t* indices, D* dists)
+    : m_indices(indices), m_dists(dists), m_capacity(capacity) {}
+  std::size_t size() const { return m_count; }
+  bool full() const { return m_count == m_capacity; }
+  // The tree skips a point unless its distance is below this (strictly): just above the k-th
+  // distance, so a tie with it still comes to addPoint.
+  D worstDist() const {
+    return full() ? std::nextafter(m_dists[m_capacity - 1], std::numeric_limits<D>::infinity())
+                  : std::numeric_limits<D>::max();
+  }
+  bool addPoint(D dist, std::size_t index) {
+    auto const before = [&](std::size_t i) { return dist < m_dists[i] || (dist == m_dists[i] && index < m_indices[i]); };
+    if (full() && !before(m_capacity - 1)) return true;
+    std::size_t i = full() ? m_capacity - 1 : m_count++;
+    for (; i > 0 && before(i - 1); --i) m_dists[i] = m_dists[i - 1], m_indices[i] = m_indices[i - 1];
+    m_dists[i] = dist, m_indices[i] = index;
+    return true;  // keep searching
+  }
+
+private:
+  std::size_t* m_indices;
+  D* m_dists;
+  std::size_t m_capacity, m_count = 0;
+};
+} // namespace
 
 template <class T> struct KDTreeIndex<T>::Impl {
   // nanoflann's view of the points.
@@ -54,7 +84,9 @@ template <class T> T const* KDTreeIndex<T>::point(std::size_t i) const {
 template <class T>
 std::size_t KDTreeIndex<T>::knn_search(T const* query, std::size_t k, std::size_t* indices, T* distances) const {
   if (k == 0 || m_size == 0) return 0;
-  std::size_t const found = m_impl->tree.knnSearch(query, k, indices, distances);
+  TieBreakingKnn<T> result(k, indices, distances);
+  m_impl->tree.findNeighbors(result, query, nanoflann::SearchParams());
+  std::size_t const found = result.size();
   for (std::size_t i = 0; i < found; ++i) distances[i] = std::sqrt(distances[i]);
   return found;
 }
