@@ -210,7 +210,7 @@ template <class Points> void write_key_file(std::string const& file, Points cons
   AtomicFileWriter out(file, ".key");
   std::string text;
   text.reserve(1 << 20);
-  char buf[128];
+  char buf[256];  // four floats in %.2f: at most 4 x 48 characters
   auto const flush = [&] {
     if (!text.empty() && std::fwrite(text.data(), 1, text.size(), out.file()) != text.size())
       out.fail(std::strerror(errno));
@@ -219,8 +219,8 @@ template <class Points> void write_key_file(std::string const& file, Points cons
   text.append(buf, std::size_t(std::snprintf(buf, sizeof buf, "%zu %zu\n", points.size(), dims)));
   for (InterestPoint const& p : points) {
     double const ori = std::remainder(double(p.orientation), 2 * std::numbers::pi);
-    text.append(buf, std::size_t(std::snprintf(buf, sizeof buf, "%.2f %.2f %.2f %.3f", double(p.y), double(p.x),
-                                               double(p.scale), ori)));
+    int const n = std::snprintf(buf, sizeof buf, "%.2f %.2f %.2f %.3f", double(p.y), double(p.x), double(p.scale), ori);
+    text.append(buf, std::size_t(std::clamp(n, 0, int(sizeof buf) - 1)));
     for (std::size_t i = 0; i < dims; ++i) {
       if (i % 20 == 0) text += '\n';
       float const scaled = std::floor(p.descriptor[i] * 255.0f);

@@ -22,7 +22,7 @@ struct InterestPoint {
 
   InterestPoint(float x = 0, float y = 0, float scale = 1, float interest = 0, float ori = 0,
                 bool pol = false, uint32 octave = 0, uint32 scale_lvl = 0)
-    : x(x), y(y), scale(scale), ix(int32(x)), iy(int32(y)), orientation(ori),
+    : x(x), y(y), scale(scale), ix(pixel_of(x)), iy(pixel_of(y)), orientation(ori),
       interest(interest), polarity(pol), octave(octave), scale_lvl(scale_lvl) {}
 
   float x, y;            ///< sub-pixel position: column, row
@@ -41,6 +41,15 @@ struct InterestPoint {
   iterator end() { return descriptor.end(); }
   const_iterator begin() const { return descriptor.begin(); }
   const_iterator end() const { return descriptor.end(); }
+
+  /// The integer pixel of a coordinate: truncated toward zero, clamped to int32, NaN -> 0
+  /// (a plain int32(v) is undefined for those, and files can hold anything).
+  static int32 pixel_of(float v) {
+    if (!(v == v)) return 0;
+    if (v >= 2147483648.0f) return 2147483647;
+    if (v < -2147483648.0f) return -2147483647 - 1;
+    return int32(v);
+  }
 
   /// Sorting puts the most interesting points first (descending interest).
   bool operator<(InterestPoint const& other) const { return other.interest < interest; }

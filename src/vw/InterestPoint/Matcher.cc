@@ -110,7 +110,9 @@ public:
     std::size_t const blocks = (which.size() + block - 1) / block;
     auto const range = [&](std::size_t b) { return std::pair(b * block, std::min(which.size(), (b + 1) * block)); };
     if (kdtree) {
-      math::KDTreeIndex<float> const tree(m_dims, m_tflat);
+      // Leaves of 32: in 128 dimensions the exact search visits most leaves, and larger ones
+      // cost less to walk (a quarter off the time of nanoflann's 10 at graf scale).
+      math::KDTreeIndex<float> const tree(m_dims, m_tflat, 32);
       parallel_for(blocks, [&](std::size_t b) {
         auto const [lo, hi] = range(b);
         std::vector<std::size_t> index;

@@ -11,6 +11,49 @@
 namespace vw::math {
 
 namespace {
+
+// nanoflann's own L2 metric sums the squares into one scalar, a chain the compiler may not
+// reorder into vector operations. These keep 16 partial sums, which it vectorizes as is; on
+// x86-64 with GCC they are also compiled for AVX2 and chosen at load time (the library is
+// built for the baseline). In 128 dimensions the exact search spends its time here.
+#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
+#define VW_KDTREE_CLONES __attribute__((target_clones("avx2", "default")))
+#else
+#define VW_KDTREE_CLONES
+#endif
+
+template <class T> inline T squared_distance_t(T const* a, T const* b, std::size_t n) {
+  T acc[16] = {};
+  std::size_t i = 0;
+  for (; i + 16 <= n; i += 16)
+    for (int j = 0; j < 16; ++j) {
+      T const d = a[i + j] - b[i + j];
+      acc[j] += d * d;
+    }
+  T sum = 0;
+  for (; i < n; ++i) sum += (a[i] - b[i]) * (a[i] - b[i]);
+  for (int j = 0; j < 16; ++j) sum += acc[j];
+  return sum;
+}
+VW_KDTREE_CLONES float squared_distance(float const* a, float const* b, std::size_t n) {
+  return squared_distance_t(a, b, n);
+}
+VW_KDTREE_CLONES double squared_distance(double const* a, double const* b, std::size_t n) {
+  return squared_distance_t(a, b, n);
+}
+
+/// nanoflann's metric interface on squared_distance.
+template <class T, class Source> struct VectorL2 {
+  using ElementType = T;
+  using DistanceType = T;
+  Source const& source;
+  explicit VectorL2(Source const& s) : source(s) {}
+  T evalMetric(T const* a, std::size_t b, std::size_t size, T = -1) const {
+    return squared_distance(a, source.row(b), size);
+  }
+  template <class U, class V> T accum_dist(U a, V b, std::size_t) const { return (a - b) * (a - b); }
+};
+
 /// nanoflann's k-nearest result set, ranking equal distances by index: a point as far as the
 /// current k-th but of a lower index replaces it. So the result does not depend on the order
 /// the tree visits the points in, and a brute-force search gives the same.
@@ -49,9 +92,10 @@ template <class T> struct KDTreeIndex<T>::Impl {
     std::size_t dims;
     std::size_t kdtree_get_point_count() const { return data.size() / dims; }
     T kdtree_get_pt(std::size_t i, std::size_t d) const { return data[i * dims + d]; }
+    T const* row(std::size_t i) const { return data.data() + i * dims; }
     template <class BBox> bool kdtree_get_bbox(BBox&) const { return false; }
   };
-  using Metric = nanoflann::L2_Adaptor<T, Source, T, std::size_t>;
+  using Metric = VectorL2<T, Source>;
   using Tree = nanoflann::KDTreeSingleIndexAdaptor<Metric, Source, -1, std::size_t>;
 
   Impl(std::size_t dims, std::vector<T> points, std::size_t leaf_size)

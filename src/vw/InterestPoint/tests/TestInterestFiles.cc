@@ -392,3 +392,21 @@ TEST(InterestFilesVectors, IplistToVectorlistAndBack) {
   EXPECT_EQ(back[0].size(), 0u);
   EXPECT_FLOAT_EQ(back[0].scale, 1);
 }
+
+TEST_F(InterestFiles, KeyWithExtremeValuesRoundTrips) {
+  // Positions a file may hold: NaN, infinities, the largest floats (whose %.2f is 42 characters).
+  std::string const text = "2 1\nnan -3e9 3.4e38 -3.4e38\n 0\ninf -inf 1 4\n 255\n";
+  write_bytes(path("x.key"), Bytes(text.begin(), text.end()));
+  auto const pts = read_lowe_ascii_ip_file(path("x.key"));
+  ASSERT_EQ(pts.size(), 2u);
+  EXPECT_EQ(pts[0].ix, -2147483647 - 1);  // x = -3e9, clamped
+  EXPECT_EQ(pts[0].iy, 0);                // y = NaN
+  EXPECT_EQ(pts[1].ix, -2147483647 - 1);
+  EXPECT_EQ(pts[1].iy, 2147483647);
+  write_lowe_ascii_ip_file(path("y.key"), pts);
+  auto const again = read_lowe_ascii_ip_file(path("y.key"));
+  ASSERT_EQ(again.size(), 2u);
+  EXPECT_FLOAT_EQ(again[0].scale, 3.4e38f);
+  write_lowe_ascii_ip_file(path("z.key"), again);
+  EXPECT_EQ(read_bytes(path("z.key")), read_bytes(path("y.key")));
+}

@@ -4,6 +4,7 @@
 #include <vw/InterestPoint/Matcher.h>
 
 #include <vw/Core/Exception.h>
+#include <vw/Image/RowKernels.h>  // detail::set_row_kernel_target: Highway's target for the process
 
 #include <gtest/gtest.h>
 
@@ -53,6 +54,7 @@ std::vector<float> perturbed(std::mt19937& rng, std::vector<float> v, float nois
 /// train descriptors 3k + 1, the rest random distractors.
 void correspondences(int pairs, int distractors, int n2, int dims, std::vector<InterestPoint>& a,
                      std::vector<InterestPoint>& b, unsigned seed = 1) {
+  ASSERT_GT(n2, 3 * (pairs - 1) + 1);
   std::mt19937 rng(seed);
   b.clear(), a.clear();
   for (int j = 0; j < n2; ++j) b.push_back(pt(random_unit(rng, dims), float(j), float(2 * j)));
@@ -121,6 +123,21 @@ TEST(Matcher, KDTreeAndBruteForceAgreeOnSiftLikeData) {
     kd.set_num_threads(1);
     EXPECT_EQ(kd.match_indices(a, b, bidirectional), m);
   }
+}
+
+TEST(Matcher, BruteForceKernelAgreesOnEveryInstructionSet) {
+  std::vector<InterestPoint> a, b;
+  correspondences(100, 150, 333, 128, a, b, 13);
+  MatchIndices const expect = InterestPointMatcher<>(0.8).match_indices(a, b);
+  EXPECT_GE(expect.size(), 98u);
+  std::vector<std::string> const targets = vw::detail::row_kernel_targets();
+  EXPECT_FALSE(targets.empty());
+  for (std::string const& target : targets) {
+    SCOPED_TRACE(target);
+    vw::detail::set_row_kernel_target(target);
+    EXPECT_EQ(InterestPointMatcherSimple<>(0.8).match_indices(a, b), expect);
+  }
+  vw::detail::set_row_kernel_target("");
 }
 
 TEST(Matcher, AgreeOnTiesAndOddSizes) {
