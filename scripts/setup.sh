@@ -18,7 +18,7 @@ packages=(
   libbenchmark-dev libeigen3-dev        # Google Benchmark, Eigen (benchmark peer only)
   liblapack-dev libopenblas-dev         # LAPACK on OpenBLAS (Math/LinearAlgebra)
   libfftw3-dev                          # FFTW3, float and double (Image/FFT)
-  libhwy-dev                            # Google Highway: run-time SIMD dispatch of the row kernels
+  libhwy-dev                            # Google Highway: run-time SIMD dispatch of the row and matcher kernels
   libnanoflann-dev                      # nanoflann: the KD-tree of the interest point matcher
   libpng-dev libjpeg62-turbo-dev        # PNG and JPEG files (FileIO)
   libtiff-dev libopenexr-dev libgdal-dev  # TIFF, OpenEXR, GDAL files (FileIO)

@@ -218,7 +218,10 @@ template <class Points> void write_key_file(std::string const& file, Points cons
   };
   text.append(buf, std::size_t(std::snprintf(buf, sizeof buf, "%zu %zu\n", points.size(), dims)));
   for (InterestPoint const& p : points) {
-    double const ori = std::remainder(double(p.orientation), 2 * std::numbers::pi);
+    // Wrapped to [-pi, pi], leaving alone what already prints in it ("3.142" for pi): a file
+    // read back then writes the same text again.
+    double ori = double(p.orientation);
+    if (!(std::abs(ori) < 3.1425)) ori = std::remainder(ori, 2 * std::numbers::pi);
     int const n = std::snprintf(buf, sizeof buf, "%.2f %.2f %.2f %.3f", double(p.y), double(p.x), double(p.scale), ori);
     text.append(buf, std::size_t(std::clamp(n, 0, int(sizeof buf) - 1)));
     for (std::size_t i = 0; i < dims; ++i) {

@@ -410,3 +410,16 @@ TEST_F(InterestFiles, KeyWithExtremeValuesRoundTrips) {
   write_lowe_ascii_ip_file(path("z.key"), again);
   EXPECT_EQ(read_bytes(path("z.key")), read_bytes(path("y.key")));
 }
+
+TEST_F(InterestFiles, KeyOrientationNearPiIsStable) {
+  // 355 rad wraps to -3.14156 ("-3.142"); 3.1416 is printed as 3.142, and read back and
+  // written again it must stay 3.142 (wrapping 3.142 once more would give -3.141). Found by
+  // the fuzz target.
+  std::vector<InterestPoint> const pts{point(0, 0, 1, 0, 355.0f, false, 0, 0, {}),
+                                       point(0, 0, 1, 0, 3.1416f, false, 0, 0, {})};
+  write_lowe_ascii_ip_file(path("a.key"), pts);
+  Bytes const a = read_bytes(path("a.key"));
+  EXPECT_EQ(std::string(a.begin(), a.end()), "2 0\n0.00 0.00 1.00 -3.142\n0.00 0.00 1.00 3.142\n");
+  write_lowe_ascii_ip_file(path("b.key"), read_lowe_ascii_ip_file(path("a.key")));
+  EXPECT_EQ(read_bytes(path("b.key")), a);
+}

@@ -256,3 +256,22 @@ TEST(Matcher, RemoveDuplicatesDropsRepeatedPairs) {
   std::vector<InterestPoint> one(1), two(2);
   EXPECT_THROW(remove_duplicates(one, two), ArgumentErr);
 }
+
+// Run by the tsan preset too (the suite name ends in Concurrency): the parallel search writes
+// each query's result in its own place and reads shared data only.
+TEST(MatcherConcurrency, SameMatchesOnAnyThreadCount) {
+  std::vector<InterestPoint> a, b;
+  correspondences(60, 140, 300, 32, a, b, 21);
+  for (bool bidirectional : {false, true}) {
+    InterestPointMatcher<> kd(0.8);
+    InterestPointMatcherSimple<> bf(0.8);
+    kd.set_num_threads(1);
+    MatchIndices const serial = kd.match_indices(a, b, bidirectional);
+    EXPECT_GE(serial.size(), 58u);
+    for (int threads : {2, 4}) {
+      kd.set_num_threads(threads), bf.set_num_threads(threads);
+      EXPECT_EQ(kd.match_indices(a, b, bidirectional), serial);
+      EXPECT_EQ(bf.match_indices(a, b, bidirectional), serial);
+    }
+  }
+}
