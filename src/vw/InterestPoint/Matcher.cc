@@ -126,12 +126,26 @@ public:
         std::vector<float> queries((hi - lo) * m_dims);
         for (std::size_t k = lo; k < hi; ++k)
           std::copy_n(m_qflat.data() + which[k] * m_dims, m_dims, queries.data() + (k - lo) * m_dims);
-        std::vector<int32_t> cand((hi - lo) * train.candidates);
-        train.find(queries.data(), hi - lo, cand.data());
-        for (std::size_t k = lo; k < hi; ++k)
-          for (std::size_t c = 0; c < train.candidates; ++c)
-            if (int32_t const t = cand[(k - lo) * train.candidates + c]; t >= 0)
-              out[k].consider(t, distance(which[k], std::size_t(t)));
+        std::size_t const nc = train.candidates;
+        std::vector<int32_t> cand((hi - lo) * nc);
+        std::vector<float> approx((hi - lo) * nc), qnorm(hi - lo);
+        train.find(queries.data(), hi - lo, cand.data(), approx.data(), qnorm.data());
+        for (std::size_t k = lo; k < hi; ++k) {
+          int32_t const* c = cand.data() + (k - lo) * nc;
+          float const* a = approx.data() + (k - lo) * nc;
+          // Only the candidates the float distances cannot tell from the two nearest get
+          // their exact distance: those within a bound of float's error of the second
+          // smallest (|q|^2 + |t|^2 - 2 q.t, each of dims steps losing at most about 2^-24 of
+          // |q|^2 + |t|^2; the bound allows four times that).
+          float first = std::numeric_limits<float>::infinity(), second = first;
+          for (std::size_t i = 0; i < nc; ++i)
+            if (a[i] < first) second = first, first = a[i];
+            else if (a[i] < second) second = a[i];
+          float const keep = second + float(m_dims + 16) * 2.4e-7f * (qnorm[k - lo] + train.max_norm()) + 1e-30f;
+          for (std::size_t i = 0; i < nc; ++i)
+            if (c[i] >= 0 && (a[i] <= keep || !(second < std::numeric_limits<float>::infinity())))
+              out[k].consider(c[i], distance(which[k], std::size_t(c[i])));
+        }
       }, progress, threads);
     } else {
       parallel_for(blocks, [&](std::size_t b) {

@@ -25,7 +25,7 @@ constexpr std::size_t W = NearestTwoTrain::panel_width;
 
 template <int Q>
 HWY_INLINE void nearest_block(float const* queries, float const* qnorm, std::size_t dims, float const* packed,
-                              float const* tnorm, std::size_t panels, int32_t* out) {
+                              float const* tnorm, std::size_t panels, int32_t* out, float* out_dist) {
   hn::ScalableTag<float> const d;
   hn::RebindToSigned<decltype(d)> const di;
   using VF = hn::Vec<decltype(d)>;
@@ -76,18 +76,21 @@ HWY_INLINE void nearest_block(float const* queries, float const* qnorm, std::siz
     for (int v = 0; v < V; ++v) {
       hn::StoreU(idx1[q][v], di, out + q * 2 * W + v * L);
       hn::StoreU(idx2[q][v], di, out + q * 2 * W + W + v * L);
+      hn::StoreU(best1[q][v], d, out_dist + q * 2 * W + v * L);
+      hn::StoreU(best2[q][v], d, out_dist + q * 2 * W + W + v * L);
     }
 }
 
 void NearestCandidates(float const* queries, float const* qnorm, std::size_t m, std::size_t dims,
-                       float const* packed, float const* tnorm, std::size_t panels, int32_t* out) {
+                       float const* packed, float const* tnorm, std::size_t panels, int32_t* out, float* out_dist) {
   // Four queries at once where a panel is one or two vectors (AVX2, AVX-512); two where it is
   // four (SSE4, NEON), whose 16 registers would not hold four queries' sums.
   constexpr int Q = W / hn::MaxLanes(hn::ScalableTag<float>()) >= 4 ? 2 : 4;
   std::size_t i = 0;
   for (; i + Q <= m; i += Q)
-    nearest_block<Q>(queries + i * dims, qnorm + i, dims, packed, tnorm, panels, out + i * 2 * W);
-  for (; i < m; ++i) nearest_block<1>(queries + i * dims, qnorm + i, dims, packed, tnorm, panels, out + i * 2 * W);
+    nearest_block<Q>(queries + i * dims, qnorm + i, dims, packed, tnorm, panels, out + i * 2 * W, out_dist + i * 2 * W);
+  for (; i < m; ++i)
+    nearest_block<1>(queries + i * dims, qnorm + i, dims, packed, tnorm, panels, out + i * 2 * W, out_dist + i * 2 * W);
 }
 
 } // namespace vw::ip::detail::HWY_NAMESPACE
@@ -117,14 +120,15 @@ NearestTwoTrain::NearestTwoTrain(float const* rows, std::size_t n, std::size_t d
     float* panel = m_packed.data() + (j / W) * dims * W + j % W;
     for (std::size_t k = 0; k < dims; ++k) panel[k * W] = rows[j * dims + k];
     m_norms[j] = squared_norm(rows + j * dims, dims);
+    if (m_norms[j] > m_max_norm) m_max_norm = m_norms[j];
   }
 }
 
-void NearestTwoTrain::find(float const* queries, std::size_t m, int32_t* out) const {
-  std::vector<float> qnorm(m);
-  for (std::size_t i = 0; i < m; ++i) qnorm[i] = squared_norm(queries + i * m_dims, m_dims);
-  HWY_DYNAMIC_DISPATCH(NearestCandidates)(queries, qnorm.data(), m, m_dims, m_packed.data(), m_norms.data(),
-                                          m_panels, out);
+void NearestTwoTrain::find(float const* queries, std::size_t m, int32_t* out, float* out_dist,
+                           float* query_norms) const {
+  for (std::size_t i = 0; i < m; ++i) query_norms[i] = squared_norm(queries + i * m_dims, m_dims);
+  HWY_DYNAMIC_DISPATCH(NearestCandidates)(queries, query_norms, m, m_dims, m_packed.data(), m_norms.data(),
+                                          m_panels, out, out_dist);
 }
 
 } // namespace vw::ip::detail

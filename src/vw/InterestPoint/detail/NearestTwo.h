@@ -27,12 +27,17 @@ public:
   std::size_t dims() const { return m_dims; }
 
   /// For queries [0, m) (row-major, dims floats each): `candidates` train indices per query
-  /// in out[q * candidates, ...), -1 where there are fewer. The two nearest train rows (by
-  /// the float distance |q|^2 + |t|^2 - 2 q.t) are among them.
-  void find(float const* queries, std::size_t m, int32_t* out) const;
+  /// in out[q * candidates, ...), -1 where there are fewer, with their float squared
+  /// distances |q|^2 + |t|^2 - 2 q.t in out_dist (infinite for -1), and each query's squared
+  /// norm in query_norms[q]. The two nearest train rows by that distance are among them.
+  void find(float const* queries, std::size_t m, int32_t* out, float* out_dist, float* query_norms) const;
+
+  /// The largest squared norm of a train row, for bounding the float distances' error.
+  float max_norm() const { return m_max_norm; }
 
 private:
   std::size_t m_size, m_dims, m_panels;
+  float m_max_norm = 0;
   std::vector<float> m_packed, m_norms;
 };
 
