@@ -4,5 +4,6 @@
 
 #include <vw/InterestPoint/Detector.h>
 #include <vw/InterestPoint/InterestData.h>
+#include <vw/InterestPoint/Matcher.h>
 
 #endif // VW_INTERESTPOINT_H

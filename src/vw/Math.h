@@ -4,6 +4,7 @@
 
 #include <vw/Math/BBox.h>
 #include <vw/Math/Geometry.h>
+#include <vw/Math/KDTree.h>
 #include <vw/Math/LevenbergMarquardt.h>
 #include <vw/Math/LinearAlgebra.h>
 #include <vw/Math/Matrix.h>
