@@ -219,7 +219,7 @@ public:
     OctaveSigmas const sig{m_scales};
     int const planes = m_scales + 2;
     auto radius = [](double sigma) { return gaussian_kernel_size(sigma) / 2; };
-    std::vector<int64> reach(std::size_t(planes));  // of each plane, source pixels
+    std::vector<int64> reach(static_cast<std::size_t>(planes));  // of each plane, source pixels
     int64 margin = 0, b = 1;
     for (int o = 0; o < m_octaves; ++o, b *= 2) {
       if (o == 0) {
@@ -267,7 +267,9 @@ protected:
   }
 
   /// Sub-pixel, sub-scale positions from a quadratic fit in (x, y, plane); the points that
-  /// do not settle on planes 1 .. scales are dropped (a neighbouring octave has them).
+  /// do not settle on planes 1 .. scales are dropped (a neighbouring octave has them), and
+  /// so are those on edges and ridges (principal curvatures of the interest more than
+  /// edge_ratio apart: the LoG's responses along a step, or around a blob's rim).
   virtual void localize(std::vector<InterestPoint>& points, Planes const& planes, ImageOctave<T> const& octave) {
     std::vector<ImageView<T> const*> interest;
     for (ImageInterestData<T> const& d : planes) interest.push_back(&d.interest);
@@ -275,6 +277,7 @@ protected:
     for (InterestPoint const& p : points) {
       detail::RefinedPeak r;
       if (!detail::refine_peak(interest, p.ix, p.iy, int32(p.scale_lvl), 1, m_scales, r)) continue;
+      if (!r.is_blob_like(edge_ratio)) continue;
       InterestPoint q = p;
       q.x = float(r.x + r.dx);
       q.y = float(r.y + r.dy);
@@ -309,6 +312,8 @@ protected:
     points.swap(out);
   }
 
+  /// The largest ratio of principal curvatures localize accepts (Lowe's 10).
+  double edge_ratio = 10;
   InterestBase<T>* m_interest;
   KeypointThresholdBase<T>* m_threshold;
   int m_scales, m_octaves;

@@ -69,6 +69,11 @@ inline bool solve_newton(int n, double const h[3][3], double const g[3], double 
 struct RefinedPeak {
   int32 x, y, k;
   double dx, dy, dk, value;
+  double trace, det;  ///< of the 2x2 spatial Hessian: an edge has one curvature much larger
+
+  /// True when the ratio of the principal curvatures is below r (Lowe's test against points
+  /// on edges and ridges, whose position along the edge is ill-defined).
+  bool is_blob_like(double r) const { return det > 0 && trace * trace * r < (r + 1) * (r + 1) * det; }
 };
 
 /// Fits a quadratic to the samples around (x, y) of planes[k] (and, with more than one
@@ -103,7 +108,8 @@ bool refine_peak(std::vector<ImageView<T> const*> const& planes, int32 x, int32 
     int32 const my = std::abs(off[1]) > 0.5 ? int32(std::lround(off[1])) : 0;
     int32 const mk = scaled && std::abs(off[2]) > 0.5 ? int32(std::lround(off[2])) : 0;
     if (mx == 0 && my == 0 && mk == 0) {
-      out = {x, y, k, off[0], off[1], off[2], v + 0.5 * (g[0] * off[0] + g[1] * off[1] + g[2] * off[2])};
+      out = {x, y, k, off[0], off[1], off[2], v + 0.5 * (g[0] * off[0] + g[1] * off[1] + g[2] * off[2]),
+             h[0][0] + h[1][1], h[0][0] * h[1][1] - h[0][1] * h[1][0]};
       return true;
     }
     x += mx;
