@@ -9,6 +9,7 @@
 #include <array>
 #include <cmath>
 #include <numbers>
+#include <utility>
 #include <vector>
 
 namespace vw::ip {
@@ -18,7 +19,7 @@ namespace vw::ip {
 /// weighted by their magnitude and a Gaussian of 1.5 sigma (out to 3 of those), each
 /// spread linearly over its two nearest bins, the histogram smoothed twice by [1 2 1] / 4.
 /// Every local peak of at least 80 % of the highest counts, refined by a parabola through
-/// it and its neighbours; none when the window has no gradient.
+/// it and its neighbours, strongest first; none when the window has no gradient.
 template <class T>
 std::vector<float> dominant_orientations(ImageInterestData<T> const& data, float x, float y, float sigma) {
   constexpr int bins = 36;
@@ -55,8 +56,8 @@ std::vector<float> dominant_orientations(ImageInterestData<T> const& data, float
     hist = s;
   }
   double const top = *std::max_element(hist.begin(), hist.end());
-  std::vector<float> out;
-  if (!(top > 0)) return out;
+  std::vector<std::pair<double, float>> peaks;  // (count, angle)
+  if (!(top > 0)) return {};
   for (int b = 0; b < bins; ++b) {
     double const l = hist[(b + bins - 1) % bins], c = hist[b], r = hist[(b + 1) % bins];
     if (!(c > l && c >= r && c >= 0.8 * top)) continue;
@@ -64,8 +65,11 @@ std::vector<float> dominant_orientations(ImageInterestData<T> const& data, float
     double const off = denom < 0 ? 0.5 * (l - r) / denom : 0;
     double angle = (b + off) * bin_width;
     if (angle > std::numbers::pi) angle -= two_pi;
-    out.push_back(float(angle));
+    peaks.emplace_back(c, float(angle));
   }
+  std::stable_sort(peaks.begin(), peaks.end(), [](auto const& a, auto const& b) { return a.first > b.first; });
+  std::vector<float> out;
+  for (auto const& p : peaks) out.push_back(p.second);
   return out;
 }
 
