@@ -170,6 +170,9 @@ void generate_descriptors(Container& points, ViewT const& source_image, Generato
   using T = typename Generator::pixel_type;
   std::vector<InterestPoint*> const all = detail::point_addresses(points);
   if (all.empty()) return;
+  if (source_image.cols() == 0 || source_image.rows() == 0 || source_image.planes() != 1)
+    vw_throw(ArgumentErr() << "generate_descriptors: the source image is " << source_image.cols() << "x"
+                           << source_image.rows() << "x" << source_image.planes() << ", not one non-empty plane");
   ImageView<T> image = source_image;
   if constexpr (detail::DescribesGradients<Generator, T>) {
     ImageInterestData<T> const data(image);

@@ -257,6 +257,16 @@ TEST(Descriptor, PCARoundTrip) {
   }
 }
 
+TEST(Descriptor, BadInput) {
+  std::vector<InterestPoint> points{InterestPoint(1, 1)};
+  EXPECT_THROW(generate_descriptors(points, ImageView<float>(), PatchDescriptor<float>()), ArgumentErr);
+  EXPECT_THROW(generate_descriptors(points, ImageView<float>(4, 4, 2), SIFT_Descriptor<float>()), ArgumentErr);
+  ImageOctaveHistory<ImageInterestData<float>> empty_history;
+  EXPECT_THROW(generate_descriptors(points, empty_history, SIFT_Descriptor<float>()), LogicErr);
+  std::vector<InterestPoint> none;
+  generate_descriptors(none, ImageView<float>(), PatchDescriptor<float>());  // nothing to describe
+}
+
 TEST(Descriptor, PCABadInput) {
   InDirectory const here("vw_test_pca_bad_input");
   try {

@@ -1,3 +1,5 @@
+#include <vw/FileIO/DiskImageView.h>
+#include <vw/FileIO/ReadWrite.h>
 #include <vw/Image/ImageMath.h>
 #include <vw/Image/Manipulation.h>
 #include <vw/InterestPoint/Detector.h>
@@ -5,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <filesystem>
 #include <random>
 #include <vector>
 
@@ -173,6 +176,29 @@ TEST(Detector, TakesLazyViews) {
   ASSERT_FALSE(points.empty());
   EXPECT_NEAR(points[0].x, 20.4, 0.1);
   EXPECT_NEAR(points[0].y, 30.3, 0.1);
+}
+
+// An image on disk, read tile by tile through a DiskImageView, gives the points of the same
+// image in memory.
+TEST(Detector, ReadsDiskImagesInTiles) {
+  std::vector<Blob> blobs;
+  for (int i = 0; i < 12; ++i) blobs.push_back({30.3 + 37 * i, 40.6 + 21 * i, 2.0 + 0.3 * i, i % 2 ? 0.4 : -0.4});
+  ImageView<float> src = render(480, 300, blobs);
+  std::string const file = (std::filesystem::temp_directory_path() / "vw_test_detector_disk.tif").string();
+  write_image(file, src);
+  DiskImageView<float> disk(file);
+  LoGInterest<float> log;
+  InterestThreshold<float> thresholder(0.05f);
+  ScaledInterestPointDetector<float> detector(&log, &thresholder, 3, 2);
+  std::vector<InterestPoint> const from_disk = interest_points(disk, &detector, 128);
+  std::vector<InterestPoint> const in_memory = interest_points(src, &detector);
+  std::filesystem::remove(file);
+  ASSERT_GE(from_disk.size(), 12u);
+  ASSERT_EQ(from_disk.size(), in_memory.size());
+  for (std::size_t i = 0; i < from_disk.size(); ++i) {
+    EXPECT_NEAR(from_disk[i].x, in_memory[i].x, 1e-3);
+    EXPECT_NEAR(from_disk[i].y, in_memory[i].y, 1e-3);
+  }
 }
 
 TEST(Detector, RecordsHistoryAndThenRunsSerially) {
