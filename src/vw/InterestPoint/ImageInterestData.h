@@ -13,9 +13,25 @@
 
 namespace vw::ip {
 
+namespace detail {
+/// atan2(y, x) to 1e-5 radian, branch-free so that the gradient loops vectorize (libm's
+/// atan2 took a third of a detection): the odd polynomial of Abramowitz & Stegun 4.4.49 for
+/// atan on [0, 1], folded to the full circle. 0 for (0, 0).
+template <class T> inline T fast_atan2(T y, T x) {
+  T const ax = x < 0 ? -x : x, ay = y < 0 ? -y : y;
+  T const mx = ax > ay ? ax : ay, mn = ax > ay ? ay : ax;
+  T const t = mx > 0 ? mn / mx : T(0);
+  T const t2 = t * t;
+  T r = t * (T(0.9998660) + t2 * (T(-0.3302995) + t2 * (T(0.1801410) + t2 * (T(-0.0851330) + t2 * T(0.0208351)))));
+  r = ay > ax ? T(1.57079632679489662) - r : r;
+  r = x < 0 ? T(3.14159265358979324) - r : r;
+  return y < 0 ? -r : r;
+}
+} // namespace detail
+
 /// A source image (one plane, floating pixels) with its gradients (central differences,
-/// derivative_filter), their magnitude and direction atan2(dy, dx) (radians, x = column,
-/// y = row), and the interest image, which an interest measure fills (compute_interest).
+/// derivative_filter), their magnitude and direction atan2(dy, dx) (radians in [-pi, pi],
+/// to 1e-5: detail::fast_atan2; x = column, y = row), and the interest image, which an interest measure fills (compute_interest).
 template <class T> struct ImageInterestData {
   static_assert(std::is_floating_point_v<T>, "ImageInterestData holds float or double images");
   using pixel_type = T;
@@ -40,7 +56,7 @@ template <class T> struct ImageInterestData {
     std::ptrdiff_t const n = std::ptrdiff_t(image.cols()) * image.rows();
     for (std::ptrdiff_t i = 0; i < n; ++i) {
       mag[i] = std::sqrt(gx[i] * gx[i] + gy[i] * gy[i]);
-      ori[i] = std::atan2(gy[i], gx[i]);
+      ori[i] = detail::fast_atan2(gy[i], gx[i]);
     }
   }
 

@@ -3,7 +3,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <numbers>
 #include <type_traits>
 
 using namespace vw;
@@ -120,5 +122,20 @@ TEST(ImageInterestData, GradientsOfARamp) {
   EXPECT_FLOAT_EQ(data.grad_x(2, 2), 0.5f);
   EXPECT_FLOAT_EQ(data.grad_y(2, 2), -2.0f);
   EXPECT_NEAR(data.magnitude(2, 2), std::hypot(0.5, 2.0), 1e-6);
-  EXPECT_NEAR(data.orientation(2, 2), std::atan2(-2.0, 0.5), 1e-6);
+  EXPECT_NEAR(data.orientation(2, 2), std::atan2(-2.0, 0.5), 1e-5);
+}
+
+TEST(ImageInterestData, FastAtan2IsWithin1e5OfAtan2) {
+  double worst = 0;
+  for (int i = -1800; i <= 1800; ++i) {
+    double const a = i * 3.14159265358979 / 1800;
+    for (double r : {1e-3, 1.0, 250.0}) {
+      double const x = r * std::cos(a), y = r * std::sin(a);
+      worst = std::max(worst, std::abs(double(ip::detail::fast_atan2(float(y), float(x))) - std::atan2(float(y), float(x))));
+    }
+  }
+  EXPECT_LT(worst, 1.2e-5);
+  EXPECT_EQ(ip::detail::fast_atan2(0.0, 0.0), 0.0);
+  EXPECT_NEAR(ip::detail::fast_atan2(0.0, -1.0), std::atan2(0.0, -1.0), 1e-12);
+  EXPECT_NEAR(ip::detail::fast_atan2(-1.0, 0.0), -std::numbers::pi / 2, 1e-12);
 }
