@@ -77,8 +77,8 @@ TEST(Detector, GuideListing) {
 }
 
 // Gaussian blobs of known sigma at sub-pixel positions, bright and dark, in the first and
-// the second octave: LoG finds each within 0.1 pixel and 10 % of its sigma, with the
-// polarity of its sign (bright blobs are LoG minima).
+// the second octave: LoG finds each within 0.05 pixel and 5 % of its sigma (measured: 0.035
+// pixel and 2 %), with the polarity of its sign (bright blobs are LoG minima).
 TEST(Detector, LoGFindsBlobsAtTheirPositionAndScale) {
   std::vector<Blob> const blobs{{60.3, 70.7, 2.0, 0.4},   {180.6, 60.2, 3.5, 0.5},   {70.25, 190.4, 2.5, -0.4},
                                 {180.4, 180.8, 5.0, -0.4}, {300.7, 90.45, 7.0, 0.4},  {310.2, 230.6, 4.2, -0.3}};
@@ -91,9 +91,9 @@ TEST(Detector, LoGFindsBlobsAtTheirPositionAndScale) {
   std::vector<InterestPoint> points = interest_points(src, &detector);
   for (Blob const& b : blobs) {
     InterestPoint const& p = nearest(points, b.x, b.y);
-    EXPECT_NEAR(p.x, b.x, 0.1) << "blob at " << b.x << ", " << b.y << " sigma " << b.sigma << ": " << p;
-    EXPECT_NEAR(p.y, b.y, 0.1) << "blob at " << b.x << ", " << b.y << " sigma " << b.sigma << ": " << p;
-    EXPECT_NEAR(p.scale / b.sigma, 1.0, 0.1) << "blob sigma " << b.sigma << ": " << p;
+    EXPECT_NEAR(p.x, b.x, 0.05) << "blob at " << b.x << ", " << b.y << " sigma " << b.sigma << ": " << p;
+    EXPECT_NEAR(p.y, b.y, 0.05) << "blob at " << b.x << ", " << b.y << " sigma " << b.sigma << ": " << p;
+    EXPECT_NEAR(p.scale / b.sigma, 1.0, 0.05) << "blob sigma " << b.sigma << ": " << p;
     EXPECT_EQ(p.polarity, b.amplitude > 0) << p;
     EXPECT_EQ(p.interest < 0, b.amplitude > 0) << p;
   }
@@ -107,6 +107,9 @@ TEST(Detector, LoGFindsBlobsAtTheirPositionAndScale) {
 }
 
 // Harris on a square: the corners and nothing else; the Simple detector works at scale 1.
+// With central differences, the gradients of a step corner cover the 2x2 pixels around it
+// but only the inner one sees both directions, so the measure peaks on the corner's inner
+// pixel, half a pixel inside the outline on each axis.
 TEST(Detector, HarrisFindsTheCornersOfASquare) {
   ImageView<float> src(80, 70);
   for (int32 y = 20; y < 50; ++y)
@@ -115,20 +118,21 @@ TEST(Detector, HarrisFindsTheCornersOfASquare) {
   InterestThreshold<float> thresholder(0.01f);
   SimpleInterestPointDetector<float> detector(&harris, &thresholder);
   std::vector<InterestPoint> points = interest_points(src, &detector);
-  // The corners of the square's outline, between the pixels 24|25, 59|60, 19|20, 49|50.
-  double const cx[2] = {24.5, 59.5}, cy[2] = {19.5, 49.5};
+  // The square's corner pixels.
+  double const cx[2] = {25, 59}, cy[2] = {20, 49};
   for (double x : cx)
     for (double y : cy) {
       InterestPoint const& p = nearest(points, x, y);
-      EXPECT_LT(std::hypot(p.x - x, p.y - y), 1.0) << "corner " << x << ", " << y << ": " << p;
+      EXPECT_LT(std::hypot(p.x - x, p.y - y), 0.1) << "corner " << x << ", " << y << ": " << p;
       EXPECT_FLOAT_EQ(p.scale, 1);
     }
   for (InterestPoint const& p : points) {
     double best = 1e9;
     for (double x : cx)
       for (double y : cy) best = std::min(best, std::hypot(p.x - x, p.y - y));
-    EXPECT_LT(best, 1.0) << "a point away from the corners: " << p;
+    EXPECT_LT(best, 0.1) << "a point away from the corners: " << p;
   }
+  EXPECT_GE(points.size(), 4u);
 }
 
 // Tiles (with the detector's margin) find the same points as the whole image, and the
