@@ -6,8 +6,11 @@
 #include <vw/Core/Exception.h>
 #include <vw/Image/Filter.h>
 #include <vw/Image/ImageView.h>
+#include <vw/InterestPoint/detail/InterestKernels.h>
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 #include <cstddef>
 #include <type_traits>
 
@@ -18,20 +21,22 @@ namespace detail {
 /// atan2 took a third of a detection): the odd polynomial of Abramowitz & Stegun 4.4.49 for
 /// atan on [0, 1], folded to the full circle. 0 for (0, 0).
 template <class T> inline T fast_atan2(T y, T x) {
-  T const ax = x < 0 ? -x : x, ay = y < 0 ? -y : y;
-  T const mx = ax > ay ? ax : ay, mn = ax > ay ? ay : ax;
-  T const t = mx > 0 ? mn / mx : T(0);
+  // Arithmetic only (no selects the vectorizer must if-convert): fold to t = min / max in
+  // [0, 1], then unfold by adding the reflections where they apply.
+  T const ax = std::abs(x), ay = std::abs(y);
+  T const t = std::min(ax, ay) / std::max(std::max(ax, ay), std::numeric_limits<T>::min());  // 0 at (0, 0)
   T const t2 = t * t;
   T r = t * (T(0.9998660) + t2 * (T(-0.3302995) + t2 * (T(0.1801410) + t2 * (T(-0.0851330) + t2 * T(0.0208351)))));
-  r = ay > ax ? T(1.57079632679489662) - r : r;
-  r = x < 0 ? T(3.14159265358979324) - r : r;
-  return y < 0 ? -r : r;
+  r += T(ay > ax) * (T(1.57079632679489662) - 2 * r);
+  r += T(x < 0) * (T(3.14159265358979324) - 2 * r);
+  return std::copysign(r, y);
 }
 } // namespace detail
 
 /// A source image (one plane, floating pixels) with its gradients (central differences,
 /// derivative_filter), their magnitude and direction atan2(dy, dx) (radians in [-pi, pi],
-/// to 1e-5: detail::fast_atan2; x = column, y = row), and the interest image, which an interest measure fills (compute_interest).
+/// to 1e-5: detail::fast_atan2; x = column, y = row), and the interest image, which an
+/// interest measure fills (compute_interest).
 template <class T> struct ImageInterestData {
   static_assert(std::is_floating_point_v<T>, "ImageInterestData holds float or double images");
   using pixel_type = T;
@@ -49,15 +54,8 @@ template <class T> struct ImageInterestData {
     grad_y = derivative_filter(image, 0, 1);
     magnitude.set_size(image.cols(), image.rows());
     orientation.set_size(image.cols(), image.rows());
-    T const* gx = grad_x.data();
-    T const* gy = grad_y.data();
-    T* mag = magnitude.data();
-    T* ori = orientation.data();
-    std::ptrdiff_t const n = std::ptrdiff_t(image.cols()) * image.rows();
-    for (std::ptrdiff_t i = 0; i < n; ++i) {
-      mag[i] = std::sqrt(gx[i] * gx[i] + gy[i] * gy[i]);
-      ori[i] = detail::fast_atan2(gy[i], gx[i]);
-    }
+    detail::gradient_polar(grad_x.data(), grad_y.data(), magnitude.data(), orientation.data(),
+                           std::ptrdiff_t(image.cols()) * image.rows());
   }
 
   int32 cols() const { return source.cols(); }

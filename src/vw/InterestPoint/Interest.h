@@ -8,6 +8,7 @@
 #include <vw/Image/Filter.h>
 #include <vw/Image/ImageView.h>
 #include <vw/InterestPoint/ImageInterestData.h>
+#include <vw/InterestPoint/detail/InterestKernels.h>
 
 #include <cmath>
 #include <cstddef>
@@ -45,30 +46,18 @@ ImageView<T> harris_from_gradients(ImageView<T> const& gx, ImageView<T> const& g
   int32 const cols = gx.cols(), rows = gx.rows();
   std::ptrdiff_t const n = std::ptrdiff_t(cols) * rows;
   ImageView<T> xx(cols, rows), xy(cols, rows), yy(cols, rows);
-  T const s2 = scale * scale;
-  for (std::ptrdiff_t i = 0; i < n; ++i) {
-    T const a = gx.data()[i], b = gy.data()[i];
-    xx.data()[i] = s2 * a * a;
-    xy.data()[i] = s2 * a * b;
-    yy.data()[i] = s2 * b * b;
-  }
+  tensor_entries(gx.data(), gy.data(), scale * scale, xx.data(), xy.data(), yy.data(), n);
   double const sigma = double(scale / v2);
   ImageView<T> sxx = gaussian_filter(xx, sigma), sxy = gaussian_filter(xy, sigma), syy = gaussian_filter(yy, sigma);
   ImageView<T> out(cols, rows);
-  for (std::ptrdiff_t i = 0; i < n; ++i) {
-    T const a = sxx.data()[i], b = sxy.data()[i], c = syy.data()[i];
-    T const det = a * c - b * b, trace = a + c;
-    out.data()[i] = k < 0 ? det / (trace + T(1e-6)) : det - k * trace * trace;
-  }
+  harris_measure(sxx.data(), sxy.data(), syy.data(), k, out.data(), n);
   return out;
 }
 
 /// The scale-normalized Laplacian scale^2 (Ixx + Iyy), with second differences.
 template <class T> ImageView<T> log_from_image(ImageView<T> const& image, T scale) {
   ImageView<T> dxx = derivative_filter(image, 2, 0), dyy = derivative_filter(image, 0, 2);
-  T const s2 = scale * scale;
-  std::ptrdiff_t const n = std::ptrdiff_t(image.cols()) * image.rows();
-  for (std::ptrdiff_t i = 0; i < n; ++i) dxx.data()[i] = s2 * (dxx.data()[i] + dyy.data()[i]);
+  scaled_laplacian(dxx.data(), dyy.data(), scale * scale, std::ptrdiff_t(image.cols()) * image.rows());
   return dxx;
 }
 
