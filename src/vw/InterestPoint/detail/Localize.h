@@ -28,12 +28,16 @@ template <class T, class Cmp> inline bool beats_3x3(T v, T const* p, std::ptrdif
 template <class T>
 inline int peak_kind(T const* p, T const* below, T const* above, std::ptrdiff_t s, PeakType type) {
   T const v = *p;
+  // Most pixels fail against their left and right neighbours already: test those first.
+  bool const may_max = type != IP_MIN && v > p[-1] && v > p[1];
+  bool const may_min = type != IP_MAX && v < p[-1] && v < p[1];
+  if (!may_max && !may_min) return 0;
   auto const gt = [](T a, T b) { return a > b; };
   auto const lt = [](T a, T b) { return a < b; };
-  if (type != IP_MIN && beats_3x3(v, p, s, true, gt) && (!below || beats_3x3(v, below, s, false, gt)) &&
+  if (may_max && beats_3x3(v, p, s, true, gt) && (!below || beats_3x3(v, below, s, false, gt)) &&
       (!above || beats_3x3(v, above, s, false, gt)))
     return 1;
-  if (type != IP_MAX && beats_3x3(v, p, s, true, lt) && (!below || beats_3x3(v, below, s, false, lt)) &&
+  if (may_min && beats_3x3(v, p, s, true, lt) && (!below || beats_3x3(v, below, s, false, lt)) &&
       (!above || beats_3x3(v, above, s, false, lt)))
     return -1;
   return 0;
