@@ -187,12 +187,12 @@ public:
         if (std::min(octave.cols(), octave.rows()) < 16) break;  // too small to halve again
         octave.build_next();
       }
-      Planes planes;
-      planes.reserve(std::size_t(octave.num_planes()));
-      for (int k = 0; k < octave.num_planes(); ++k) {
-        planes.emplace_back(octave.scales[std::size_t(k)]);
-        m_interest->compute_interest(planes.back(), T(octave.plane_sigma(float(k))));
-      }
+      // The planes' gradients and interest are independent of one another: in parallel.
+      Planes planes(std::size_t(octave.num_planes()));
+      parallel_for(planes.size(), [&](std::size_t k) {
+        planes[k] = ImageInterestData<T>(octave.scales[k]);
+        m_interest->compute_interest(planes[k], T(octave.plane_sigma(float(k))));
+      });
       std::vector<InterestPoint> points;
       find_extrema(points, planes, octave, o);
       localize(points, planes, octave);
