@@ -68,10 +68,12 @@ TEST(ImageOctave, SigmasSpanAFactorOfTwo) {
 TEST(ImageOctave, PlanesBlurADeltaToTheirSigma) {
   ImageView<double> delta(81, 81);
   delta(40, 40) = 1;
-  ImageOctave octave(delta, 3);
-  for (int k = 0; k < octave.num_planes(); ++k) {
-    double const measured = std::sqrt(variance_x(octave.scales[std::size_t(k)], 40) + 0.25);
-    EXPECT_NEAR(measured / octave.plane_sigma(float(k)), 1.0, 0.02) << "plane " << k;
+  for (int scales : {1, 3, 5}) {
+    ImageOctave octave(delta, scales);
+    for (int k = 0; k < octave.num_planes(); ++k) {
+      double const measured = std::sqrt(variance_x(octave.scales[std::size_t(k)], 40) + 0.25);
+      EXPECT_NEAR(measured / octave.plane_sigma(float(k)), 1.0, 0.02) << scales << " scales, plane " << k;
+    }
   }
 }
 
