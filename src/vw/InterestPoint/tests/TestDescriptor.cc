@@ -130,7 +130,7 @@ TEST(Descriptor, GuideListingSIFTFromHistory) {
   LoGInterest<float> log;
   InterestThreshold<float> thresholder(0.0001f);
   ScaledInterestPointDetector<float> detector(&log, &thresholder);
-  ImageOctaveHistory<ImageInterestData<float>> history;
+  ImageOctaveHistory<ImageInterestData<float> > history;
   detector.record_history(&history);
   std::vector<InterestPoint> points = interest_points(src, &detector);
   SIFT_Descriptor<float> sd;
