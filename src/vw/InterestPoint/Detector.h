@@ -158,7 +158,10 @@ protected:
 /// in that order, on the octave's planes (ImageInterestData with the interest filled); the
 /// points they pass on are in the octave's pixels: x, y, ix, iy and scale (the blur in
 /// octave pixels), with `octave` and `scale_lvl` (the nearest plane). process_image then
-/// converts them to source pixels.
+/// converts them to source pixels. Unless history is recorded, the planes the hooks see
+/// have no grad_x and grad_y any more (released once the interest is computed); magnitude,
+/// orientation and interest remain. Memory: about 30 values (T) per pixel of the image (or
+/// tile) at the first octave, the most.
 template <class T> class ScaledInterestPointDetector : public InterestPointDetector<T> {
 public:
   using Planes = std::vector<ImageInterestData<T>>;
@@ -192,6 +195,10 @@ public:
       parallel_for(planes.size(), [&](std::size_t k) {
         planes[k] = ImageInterestData<T>(octave.scales[k]);
         m_interest->compute_interest(planes[k], T(octave.plane_sigma(float(k))));
+        if (!m_history) {  // a third of the planes' memory, needed by the measure only
+          planes[k].grad_x.reset();
+          planes[k].grad_y.reset();
+        }
       });
       std::vector<InterestPoint> points;
       find_extrema(points, planes, octave, o);

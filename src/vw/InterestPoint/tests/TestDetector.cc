@@ -219,6 +219,7 @@ TEST(Detector, RecordsHistoryAndThenRunsSerially) {
   EXPECT_EQ(history.octaves()[0].size(), 5u);
   EXPECT_EQ(history.octaves()[1][0].cols(), 64);
   EXPECT_FALSE(history.octaves()[1][2].interest.cols() == 0);
+  EXPECT_EQ(history.octaves()[0][3].grad_x.cols(), 128);  // kept for the descriptors
 }
 
 TEST(Detector, BadInput) {
