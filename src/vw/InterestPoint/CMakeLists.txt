@@ -6,3 +6,6 @@
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(HWY REQUIRED IMPORTED_TARGET libhwy)
 vw_add_module(InterestPoint PRIVATE_LIBRARIES PkgConfig::HWY)
+# The gradient loops vectorize only when the square root sets no errno (its argument is
+# never negative) and comparisons may be if-converted (nothing here reads FP exceptions).
+set_source_files_properties(InterestKernels.cc PROPERTIES COMPILE_OPTIONS "-fno-math-errno;-fno-trapping-math")
