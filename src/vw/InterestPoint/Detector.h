@@ -14,6 +14,7 @@
 #define VW_INTERESTPOINT_DETECTOR_H
 
 #include <vw/Core/Exception.h>
+#include <vw/Core/Progress.h>
 #include <vw/Core/ThreadPool.h>
 #include <vw/Image/ImageView.h>
 #include <vw/Image/Manipulation.h>
@@ -351,10 +352,12 @@ constexpr int32 tile_alignment = 64;
 /// pixels of context on every side (only that region of the view is rasterized, so a
 /// DiskImageView is read piece by piece and memory stays bounded by the tiles in flight).
 /// Tiles run in parallel on the thread pool when detector->concurrent(). Each point is kept
-/// by the one tile whose core holds its position (rounded to the nearest pixel).
+/// by the one tile whose core holds its position (rounded to the nearest pixel). `progress`
+/// is told the fraction of tiles done.
 template <class ViewT, class T>
 std::vector<InterestPoint> interest_points(ImageViewBase<ViewT> const& src, InterestPointDetector<T>* detector,
-                                           unsigned max_keypoint_image_dimension = 0) {
+                                           unsigned max_keypoint_image_dimension = 0,
+                                           ProgressCallback const& progress = ProgressCallback::dummy_instance()) {
   if (!detector) vw_throw(NullPtrErr() << "interest_points: no detector");
   ViewT const& view = src.impl();
   int32 const cols = view.cols(), rows = view.rows();
@@ -389,8 +392,14 @@ std::vector<InterestPoint> interest_points(ImageViewBase<ViewT> const& src, Inte
         if (px >= c.min().x() && px < c.max().x() && py >= c.min().y() && py < c.max().y()) found[i].push_back(p);
       }
     };
-    if (detector->concurrent()) parallel_for(cores.size(), run);
-    else for (std::size_t i = 0; i < cores.size(); ++i) run(i);
+    if (detector->concurrent()) {
+      parallel_for(cores.size(), run, progress);
+    } else {
+      for (std::size_t i = 0; i < cores.size(); ++i) {
+        run(i);
+        progress.report_incremental_progress(1.0 / double(cores.size()));
+      }
+    }
     for (auto& f : found) result.insert(result.end(), f.begin(), f.end());
   }
   std::sort(result.begin(), result.end(), detail::detection_order);

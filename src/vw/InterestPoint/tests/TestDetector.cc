@@ -149,10 +149,13 @@ TEST(Detector, TiledEqualsUntiledAndParallelEqualsSerial) {
   EXPECT_GT(detector.tile_margin(), 50);
 
   std::vector<InterestPoint> whole = interest_points(src, &detector);
-  std::vector<InterestPoint> tiled = interest_points(src, &detector, 200);
+  ProgressCallback parallel_progress, serial_progress;
+  std::vector<InterestPoint> tiled = interest_points(src, &detector, 200, parallel_progress);
   SerialDetector serial(&detector);
-  std::vector<InterestPoint> serial_tiled = interest_points(src, &serial, 200);
+  std::vector<InterestPoint> serial_tiled = interest_points(src, &serial, 200, serial_progress);
   EXPECT_EQ(serial.calls, 9);  // 3 x 3 tiles of 256
+  EXPECT_DOUBLE_EQ(parallel_progress.progress(), 1.0);  // told of every tile, both ways
+  EXPECT_NEAR(serial_progress.progress(), 1.0, 1e-12);
   ASSERT_GT(whole.size(), 80u);
   ASSERT_EQ(tiled.size(), whole.size());
   ASSERT_EQ(serial_tiled.size(), whole.size());
