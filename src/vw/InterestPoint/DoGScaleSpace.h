@@ -1,0 +1,73 @@
+// The Gaussian scale space FastDoGDetector finds its points in and GradientHistogramDescriptor
+// describes them from: octaves of S + 3 Gaussian planes (sigma0 2^(s/S) in the octave's own
+// pixels, s = 0 .. S + 2) and, for detection, their S + 2 differences. Octave 0 is the source
+// upsampled 2x (the source's pixel i is octave 0's pixel 2i: pixel centres stay at integers),
+// octave o + 1 is plane S of octave o taken every other pixel, so a point at (x, y) of octave o
+// is at (x, y) 2^(o - 1) in the source. Blurs are separable, on the library's Highway row
+// kernels (<vw/Image/RowKernels.h>), parallel over row strips; planes are plain float rows.
+#ifndef VW_INTERESTPOINT_DOGSCALESPACE_H
+#define VW_INTERESTPOINT_DOGSCALESPACE_H
+
+#include <vw/FundamentalTypes.h>
+#include <vw/Image/ImageView.h>
+
+#include <cstddef>
+#include <vector>
+
+namespace vw::ip {
+
+/// One plane of the scale space: w x h floats, row-major.
+struct ScalePlane {
+  int32 w = 0, h = 0;
+  std::vector<float> data;
+  void resize(int32 cols, int32 rows) { w = cols, h = rows, data.assign(std::size_t(cols) * rows, 0.f); }
+  float* row(int32 y) { return data.data() + std::ptrdiff_t(y) * w; }
+  float const* row(int32 y) const { return data.data() + std::ptrdiff_t(y) * w; }
+  float operator()(int32 x, int32 y) const { return data[std::size_t(y) * w + x]; }
+};
+
+struct ScaleSpaceOctave {
+  std::vector<ScalePlane> gauss;  ///< S + 3 planes
+  std::vector<ScalePlane> dog;    ///< S + 2 planes (gauss[s + 1] - gauss[s]), if built
+};
+
+struct DoGScaleSpaceParams {
+  int scales_per_octave = 3;   ///< S
+  float sigma0 = 1.6f;         ///< sigma of plane 0 of each octave, in that octave's pixels
+  float source_blur = 0.5f;    ///< the blur the source is assumed to have already
+  bool upsample = true;        ///< octave 0 at twice the source's resolution
+  int max_octaves = 0;         ///< 0: until the octave's smaller side would fall below 16 px
+};
+
+class DoGScaleSpace {
+public:
+  /// Builds the Gaussian planes of `image` (values in [0, 1] for the detector's thresholds)
+  /// and, with `with_dog`, their differences, on `num_threads` threads (0 = the default).
+  DoGScaleSpace(ImageView<float> const& image, DoGScaleSpaceParams const& params, bool with_dog,
+                int num_threads = 0);
+
+  DoGScaleSpaceParams const& params() const { return m_params; }
+  int octaves() const { return int(m_octaves.size()); }
+  ScaleSpaceOctave const& octave(int o) const { return m_octaves[o]; }
+  /// Source pixels per pixel of octave o: 2^(o - 1) when upsampled, else 2^o.
+  float octave_step(int o) const;
+  /// sigma0 2^(s / S): the blur of plane s (fractional s allowed) in octave pixels.
+  float plane_sigma(float s) const;
+  /// The octave and plane nearest a blur of `scale` source pixels, and the sub-scale position
+  /// within the octave (s + fraction) in `level`.
+  void locate(float scale, int& octave, int& plane, float& level) const;
+
+private:
+  DoGScaleSpaceParams m_params;
+  std::vector<ScaleSpaceOctave> m_octaves;
+};
+
+namespace detail {
+/// dst = src blurred by a Gaussian of `sigma` (kernel radius ceil(3 sigma)), replicating
+/// edges; dst is resized to src's size. Parallel over row strips.
+void gaussian_blur_plane(ScalePlane const& src, ScalePlane& dst, float sigma, int num_threads);
+} // namespace detail
+
+} // namespace vw::ip
+
+#endif // VW_INTERESTPOINT_DOGSCALESPACE_H
