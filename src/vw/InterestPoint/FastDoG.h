@@ -23,7 +23,10 @@ namespace vw::ip {
 
 struct FastDoGParams {
   DoGScaleSpaceParams space;
-  float contrast = 0.04f;     ///< minimum |DoG| S at the fitted extremum
+  /// Minimum |DoG| S at the fitted extremum. Lowe's 0.04 finds ~3 % more points here than
+  /// OpenCV's SIFT on the same images (exact Gaussian steps, no half-pixel shift in the
+  /// upsampling); 0.044 finds as many (graf1 2592 vs 2665, graf3 3491 vs 3498).
+  float contrast = 0.044f;
   float edge_ratio = 10.f;    ///< maximum ratio of the principal curvatures
   int border = 5;             ///< octave pixels left out at each edge
   float peak_ratio = 0.8f;    ///< orientation peaks kept, relative to the highest

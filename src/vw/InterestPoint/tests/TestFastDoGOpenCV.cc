@@ -3,7 +3,10 @@
 // of points are matched the same way here: cv::BFMatcher (L2) 2-NN with the ratio test at 0.8
 // on distances, then cv::findHomography with RANSAC at 3 px. Ours must give at least as many
 // RANSAC inliers as SIFT and a smaller mean error of the fitted homography against the true
-// one, |H p - H_true p| averaged over every 4th pixel of graf1.
+// one, |H p - H_true p| averaged over every 4th pixel of graf1. RANSAC's figures move by tens
+// of inliers and by a pixel or more of mean error with small changes of the point set (its
+// sampling stops at random), so the test also compares the ratio-test matches directly: how
+// many lie within 3 px of the true homography, and how far from it on average.
 #include <vw/InterestPoint/FastDoG.h>
 
 #include <opencv2/calib3d.hpp>
@@ -39,6 +42,8 @@ ImageView<float> to_vw(cv::Mat const& gray8) {
 
 struct Outcome {
   int matches = 0, inliers = 0;
+  int correct = 0;          // ratio-test matches within 3 px of the true homography
+  double correct_error = 0; // their mean distance from it
   double mean_error = 1e9;
 };
 
@@ -74,6 +79,13 @@ Outcome match_and_fit(std::vector<cv::Point2f> const& p1, cv::Mat const& d1, std
     }
   Outcome o;
   o.matches = int(a.size());
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    std::vector<cv::Point2f> in{a[i]}, out;
+    cv::perspectiveTransform(in, out, Ht);
+    double const e = std::hypot(out[0].x - b[i].x, out[0].y - b[i].y);
+    if (e < 3) ++o.correct, o.correct_error += e;
+  }
+  if (o.correct) o.correct_error /= o.correct;
   if (a.size() < 4) return o;
   cv::Mat mask;
   cv::Mat const H = cv::findHomography(a, b, cv::RANSAC, 3.0, mask);
@@ -119,10 +131,15 @@ TEST(FastDoGOpenCV, BeatsSiftOnGraf1ToGraf3) {
   ours(g3, op3, od3);
   Outcome const o = match_and_fit(op1, od1, op3, od3, Ht, g1.size());
 
-  std::printf("SIFT: %zu / %zu points, %d matches, %d inliers, mean error %.3f px\n", sp1.size(), sp3.size(),
-              s.matches, s.inliers, s.mean_error);
-  std::printf("ours: %zu / %zu points, %d matches, %d inliers, mean error %.3f px\n", op1.size(), op3.size(),
-              o.matches, o.inliers, o.mean_error);
+  auto show = [](char const* who, std::size_t n1, std::size_t n3, Outcome const& r) {
+    std::printf("%s: %zu / %zu points, %d matches (%d within 3 px of the truth, mean %.3f px), %d inliers, "
+                "mean error %.3f px\n", who, n1, n3, r.matches, r.correct, r.correct_error, r.inliers, r.mean_error);
+  };
+  show("SIFT", sp1.size(), sp3.size(), s);
+  show("ours", op1.size(), op3.size(), o);
+  // The matches themselves, before RANSAC's sampling: more correct ones, better placed.
+  EXPECT_GT(o.correct, s.correct);
+  EXPECT_LT(o.correct_error, s.correct_error);
   EXPECT_GE(o.inliers, 413);
   EXPECT_GE(o.inliers, s.inliers);
   EXPECT_LT(o.mean_error, s.mean_error);
