@@ -2,6 +2,7 @@
 #include <vw/Core/ThreadPool.h>
 #include <vw/Image/RowKernels.h>
 #include <vw/InterestPoint/DoGScaleSpace.h>
+#include <vw/InterestPoint/detail/GradientRows.h>
 
 #include <algorithm>
 #include <cmath>
@@ -121,20 +122,32 @@ DoGScaleSpace::DoGScaleSpace(ImageView<float> const& image, DoGScaleSpaceParams 
     if (o == 0) detail::gaussian_blur_plane(base, oct.gauss[0], first, num_threads);
     else subsample(m_octaves[o - 1].gauss[S], oct.gauss[0]);
     for (int s = 1; s < S + 3; ++s) detail::gaussian_blur_plane(oct.gauss[s - 1], oct.gauss[s], step[s], num_threads);
-    if (!with_dog) continue;
-    oct.dog.resize(std::size_t(S + 2));
     int32 const w = oct.gauss[0].w, h = oct.gauss[0].h;
+    oct.mag.resize(std::size_t(S + 3));
+    oct.ang.resize(std::size_t(S + 3));
+    for (int s = 1; s <= S; ++s) oct.mag[s].resize(w, h), oct.ang[s].resize(w, h);
+    int const n_dog = with_dog ? S + 2 : 0;
+    oct.dog.resize(std::size_t(n_dog));
     for (auto& d : oct.dog) d.resize(w, h);
+    // One task per (plane, strip): the DoG planes, then the gradients of planes 1 .. S.
     std::size_t const strips = std::size_t((h + kStripRows - 1) / kStripRows);
-    parallel_for(strips * std::size_t(S + 2), [&](std::size_t task) {
-      int const s = int(task / strips);
+    parallel_for(strips * std::size_t(n_dog + S), [&](std::size_t task) {
+      int const k = int(task / strips);
       int32 const y0 = int32(task % strips) * kStripRows, y1 = std::min(h, y0 + kStripRows);
-      for (int32 y = y0; y < y1; ++y) {
-        float const* a = oct.gauss[s].row(y);
-        float const* b = oct.gauss[s + 1].row(y);
-        float* d = oct.dog[s].row(y);
-        for (int32 x = 0; x < w; ++x) d[x] = b[x] - a[x];
+      if (k < n_dog) {
+        for (int32 y = y0; y < y1; ++y) {
+          float const* a = oct.gauss[k].row(y);
+          float const* b = oct.gauss[k + 1].row(y);
+          float* d = oct.dog[k].row(y);
+          for (int32 x = 0; x < w; ++x) d[x] = b[x] - a[x];
+        }
+        return;
       }
+      int const s = k - n_dog + 1;
+      ScalePlane const& g = oct.gauss[s];
+      for (int32 y = std::max(y0, 1); y < std::min(y1, h - 1); ++y)
+        if (w > 2) detail::gradient_row(g.row(y - 1) + 1, g.row(y) + 1, g.row(y + 1) + 1, oct.mag[s].row(y) + 1,
+                                        oct.ang[s].row(y) + 1, w - 2);
     }, threads_for(oct.gauss[0], num_threads));
   }
 }
@@ -147,14 +160,14 @@ float DoGScaleSpace::plane_sigma(float s) const {
   return m_params.sigma0 * std::exp2(s / float(m_params.scales_per_octave));
 }
 
-void DoGScaleSpace::locate(float scale, int& octave, int& plane, float& level) const {
+void DoGScaleSpace::locate(float scale, int& octave, int& plane) const {
   int const S = m_params.scales_per_octave;
-  // scale = sigma0 2^(o + l / S) x (1/2 when upsampled): solve for o + l / S.
-  double t = std::log2(std::max(1e-6, double(scale) / m_params.sigma0)) + (m_params.upsample ? 1 : 0);
-  t = std::max(t, 0.0);
-  octave = std::min(int(std::floor(t)), std::max(0, octaves() - 1));
-  level = float(std::clamp((t - octave) * S, 0.0, double(S + 2)));
-  plane = std::clamp(int(std::lround(level)), 0, S + 2);
+  // scale = sigma0 2^(o + s / S) x (1/2 when upsampled): the nearest o S + s, then the
+  // (octave, plane) with plane in 1 .. S that names it.
+  double const t = std::log2(std::max(1e-6, double(scale) / m_params.sigma0)) + (m_params.upsample ? 1 : 0);
+  long const k = std::clamp(std::lround(t * S), 1L, long(octaves()) * S);
+  octave = int((k - 1) / S);
+  plane = int(k - long(octave) * S);
 }
 
 } // namespace vw::ip

@@ -5,6 +5,8 @@
 // octave o + 1 is plane S of octave o taken every other pixel, so a point at (x, y) of octave o
 // is at (x, y) 2^(o - 1) in the source. Blurs are separable, on the library's Highway row
 // kernels (<vw/Image/RowKernels.h>), parallel over row strips; planes are plain float rows.
+// The gradients of planes 1 .. S (where points are found and described) are computed once
+// here, vectorized (detail/GradientRows.h), for the orientations and descriptors to read.
 #ifndef VW_INTERESTPOINT_DOGSCALESPACE_H
 #define VW_INTERESTPOINT_DOGSCALESPACE_H
 
@@ -29,6 +31,9 @@ struct ScalePlane {
 struct ScaleSpaceOctave {
   std::vector<ScalePlane> gauss;  ///< S + 3 planes
   std::vector<ScalePlane> dog;    ///< S + 2 planes (gauss[s + 1] - gauss[s]), if built
+  /// The central-difference gradients of gauss[s] for s = 1 .. S (others empty): magnitude
+  /// and direction atan2(dy, dx) in [0, 2 pi), y down; 0 on the outermost pixels.
+  std::vector<ScalePlane> mag, ang;
 };
 
 struct DoGScaleSpaceParams {
@@ -41,8 +46,8 @@ struct DoGScaleSpaceParams {
 
 class DoGScaleSpace {
 public:
-  /// Builds the Gaussian planes of `image` (values in [0, 1] for the detector's thresholds)
-  /// and, with `with_dog`, their differences, on `num_threads` threads (0 = the default).
+  /// Builds the Gaussian planes of `image` (values in [0, 1] for the detector's thresholds),
+  /// their gradients and, with `with_dog`, their differences, on `num_threads` threads (0 = the default).
   DoGScaleSpace(ImageView<float> const& image, DoGScaleSpaceParams const& params, bool with_dog,
                 int num_threads = 0);
 
@@ -53,9 +58,9 @@ public:
   float octave_step(int o) const;
   /// sigma0 2^(s / S): the blur of plane s (fractional s allowed) in octave pixels.
   float plane_sigma(float s) const;
-  /// The octave and plane nearest a blur of `scale` source pixels, and the sub-scale position
-  /// within the octave (s + fraction) in `level`.
-  void locate(float scale, int& octave, int& plane, float& level) const;
+  /// The octave and plane (1 .. S, those with gradients) nearest a blur of `scale` source
+  /// pixels: plane 0 of an octave is plane S of the one before, S + 1 is plane 1 of the next.
+  void locate(float scale, int& octave, int& plane) const;
 
 private:
   DoGScaleSpaceParams m_params;

@@ -125,8 +125,8 @@ std::vector<InterestPoint> FastDoGDetector::detect(DoGScaleSpace const& space) c
   parallel_for(cands.size(), [&](std::size_t i) {
     Candidate const& k = cands[i];
     float const step = space.octave_step(k.octave);
-    ScalePlane const& plane = space.octave(k.octave).gauss[std::size_t(k.level)];
-    for (float ori : dominant_orientations(plane, k.x / step, k.y / step, k.sigma_oct, prm.peak_ratio)) {
+    ScaleSpaceOctave const& oct = space.octave(k.octave);
+    for (float ori : dominant_orientations(oct.mag[std::size_t(k.level)], oct.ang[std::size_t(k.level)], k.x / step, k.y / step, k.sigma_oct, prm.peak_ratio)) {
       InterestPoint p(k.x, k.y, k.scale, k.interest, ori, k.polarity, uint32(k.octave), uint32(k.level));
       p.ix = int32(std::lround(k.x));
       p.iy = int32(std::lround(k.y));

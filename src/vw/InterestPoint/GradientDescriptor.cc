@@ -29,37 +29,33 @@ template <class Points> void describe_all(Points& points, ImageView<float> const
 
 } // namespace
 
-std::vector<float> dominant_orientations(ScalePlane const& plane, float x, float y, float sigma, float peak_ratio) {
+std::vector<float> dominant_orientations(ScalePlane const& mag, ScalePlane const& ang, float x, float y,
+                                         float sigma, float peak_ratio) {
   float const sw = 1.5f * sigma;
   int const radius = std::max(1, int(std::lround(3 * sw)));
   int const ix = int(std::lround(x)), iy = int(std::lround(y));
   float const ex = -1.f / (2 * sw * sw);
-  float hist[kOrientationBins] = {};
+  float hist[kOrientationBins + 1] = {};  // bin 36 folds into bin 0
   std::vector<float> wx(std::size_t(2 * radius + 1));
   for (int d = -radius; d <= radius; ++d) {
     float const o = float(ix + d) - x;
     wx[d + radius] = std::exp(o * o * ex);
   }
-  for (int dy = -radius; dy <= radius; ++dy) {
-    int const yy = iy + dy;
-    if (yy <= 0 || yy >= plane.h - 1) continue;
+  int const x0 = std::max(1, ix - radius), x1 = std::min(mag.w - 2, ix + radius);
+  for (int yy = std::max(1, iy - radius); yy <= std::min(mag.h - 2, iy + radius); ++yy) {
     float const oy = float(yy) - y, wy = std::exp(oy * oy * ex);
-    float const* r = plane.row(yy);
-    float const* up = plane.row(yy - 1);
-    float const* dn = plane.row(yy + 1);
-    for (int dx = -radius; dx <= radius; ++dx) {
-      int const xx = ix + dx;
-      if (xx <= 0 || xx >= plane.w - 1) continue;
-      float const gx = r[xx + 1] - r[xx - 1], gy = dn[xx] - up[xx];
-      float const mag = std::sqrt(gx * gx + gy * gy) * wx[dx + radius] * wy;
-      float b = detail::fast_atan2(gy, gx) * (kOrientationBins / kTwoPi);
-      if (b < 0) b += kOrientationBins;
-      int const b0 = int(b);
+    float const* m = mag.row(yy);
+    float const* a = ang.row(yy);
+    for (int xx = x0; xx <= x1; ++xx) {
+      float const v = m[xx] * wx[xx - ix + radius] * wy;
+      float const b = a[xx] * (kOrientationBins / kTwoPi);  // [0, 36]
+      int const b0 = std::min(int(b), kOrientationBins - 1);
       float const f = b - float(b0);
-      hist[b0 % kOrientationBins] += mag * (1 - f);
-      hist[(b0 + 1) % kOrientationBins] += mag * f;
+      hist[b0] += v * (1 - f);
+      hist[b0 + 1] += v * f;
     }
   }
+  hist[0] += hist[kOrientationBins];
   float smooth[kOrientationBins];
   float top = 0;
   for (int i = 0; i < kOrientationBins; ++i) {
@@ -79,15 +75,16 @@ std::vector<float> dominant_orientations(ScalePlane const& plane, float x, float
   return out;
 }
 
-void GradientHistogramDescriptor::describe(ScalePlane const& plane, float x, float y, float sigma,
-                                           float orientation, Vector<float>& out) const {
-  int const d = cells, n = bins;
+void GradientHistogramDescriptor::describe(ScalePlane const& mag, ScalePlane const& ang, float x, float y,
+                                           float sigma, float orientation, Vector<float>& out) const {
+  int const d = cells, n = bins, dp = d + 2, np = n + 2;
   float const hw = cell_width * sigma;
-  double const diag = std::hypot(double(plane.w), double(plane.h));
+  double const diag = std::hypot(double(mag.w), double(mag.h));
   int const radius = int(std::min(diag, double(std::lround(hw * 1.41421356f * (d + 1) * 0.5f))));
   int const ix = int(std::lround(x)), iy = int(std::lround(y));
   float const cos_t = std::cos(orientation) / hw, sin_t = std::sin(orientation) / hw;
-  float const half = 0.5f * float(d) - 0.5f;
+  // Grid coordinates + 1 (so that the cells a pixel touches are >= 0 and truncation floors).
+  float const half = 0.5f * float(d) + 0.5f;
   // Gaussian over the grid, sigma = half its width (in cells): separable in the offsets.
   float const ex = -1.f / (0.5f * float(d) * float(d) * hw * hw);
   std::vector<float> wx(std::size_t(2 * radius + 1)), wy(std::size_t(2 * radius + 1));
@@ -96,68 +93,64 @@ void GradientHistogramDescriptor::describe(ScalePlane const& plane, float x, flo
     wx[k + radius] = std::exp(ox * ox * ex);
     wy[k + radius] = std::exp(oy * oy * ex);
   }
-  std::vector<float> hist(std::size_t(d * d * n), 0.f);
-  float const bin_scale = float(n) / kTwoPi;
-  for (int dy = -radius; dy <= radius; ++dy) {
-    int const yy = iy + dy;
-    if (yy <= 0 || yy >= plane.h - 1) continue;
-    float const oy = float(yy) - y;
-    float const* r = plane.row(yy);
-    float const* up = plane.row(yy - 1);
-    float const* dn = plane.row(yy + 1);
-    for (int dx = -radius; dx <= radius; ++dx) {
-      int const xx = ix + dx;
-      if (xx <= 0 || xx >= plane.w - 1) continue;
-      float const ox = float(xx) - x;
-      float const cb = ox * cos_t + oy * sin_t + half;   // column of the grid, in cells
-      float const rb = -ox * sin_t + oy * cos_t + half;  // row
-      if (!(rb > -1 && rb < float(d) && cb > -1 && cb < float(d))) continue;
-      float const gx = r[xx + 1] - r[xx - 1], gy = dn[xx] - up[xx];
-      float const mag = std::sqrt(gx * gx + gy * gy) * wx[dx + radius] * wy[dy + radius];
-      float ob = (detail::fast_atan2(gy, gx) - orientation) * bin_scale;
-      ob -= float(n) * std::floor(ob / float(n));
-      int const r0 = int(std::floor(rb)), c0 = int(std::floor(cb));
-      int o0 = int(ob);
+  // (d + 2) x (d + 2) x (n + 2) bins: the padding takes the spill past the grid's edges and
+  // past the last orientation bin without tests; the orientation spill folds back below.
+  std::vector<float> hist(std::size_t(dp * dp * np), 0.f);
+  float const bin_scale = float(n) / kTwoPi, ori = orientation < 0 ? orientation + kTwoPi : orientation;
+  int const x0 = std::max(1, ix - radius), x1 = std::min(mag.w - 2, ix + radius);
+  for (int yy = std::max(1, iy - radius); yy <= std::min(mag.h - 2, iy + radius); ++yy) {
+    float const oy = float(yy) - y, wyy = wy[yy - iy + radius];
+    float const* m = mag.row(yy);
+    float const* a = ang.row(yy);
+    float cb = (float(x0) - x) * cos_t + oy * sin_t + half;
+    float rb = -(float(x0) - x) * sin_t + oy * cos_t + half;
+    for (int xx = x0; xx <= x1; ++xx, cb += cos_t, rb -= sin_t) {
+      if (!(rb > 0 && rb < float(d + 1) && cb > 0 && cb < float(d + 1))) continue;
+      float const v = m[xx] * wx[xx - ix + radius] * wyy;
+      float ob = (a[xx] - ori) * bin_scale;
+      ob += ob < 0 ? float(n) : 0.f;
+      int const r0 = int(rb), c0 = int(cb), o0 = std::min(int(ob), n - 1);
       float const fr = rb - float(r0), fc = cb - float(c0), fo = ob - float(o0);
-      o0 = o0 % n;
-      int const o1 = (o0 + 1) % n;
-      for (int i = 0; i < 2; ++i) {
-        int const rr = r0 + i;
-        if (rr < 0 || rr >= d) continue;
-        float const vr = mag * (i ? fr : 1 - fr);
-        for (int j = 0; j < 2; ++j) {
-          int const cc = c0 + j;
-          if (cc < 0 || cc >= d) continue;
-          float const vc = vr * (j ? fc : 1 - fc);
-          float* h = &hist[std::size_t((rr * d + cc) * n)];
-          h[o0] += vc * (1 - fo);
-          h[o1] += vc * fo;
-        }
-      }
+      float const v1 = v * fr, v0 = v - v1;
+      float const v11 = v1 * fc, v10 = v1 - v11, v01 = v0 * fc, v00 = v0 - v01;
+      float* h = &hist[std::size_t((r0 * dp + c0) * np + o0)];
+      h[0] += v00 * (1 - fo), h[1] += v00 * fo;
+      h[np] += v01 * (1 - fo), h[np + 1] += v01 * fo;
+      h[dp * np] += v10 * (1 - fo), h[dp * np + 1] += v10 * fo;
+      h[dp * np + np] += v11 * (1 - fo), h[dp * np + np + 1] += v11 * fo;
     }
   }
+  std::vector<float> desc(std::size_t(d * d * n));
+  for (int r = 0; r < d; ++r)
+    for (int c = 0; c < d; ++c) {
+      float const* h = &hist[std::size_t(((r + 1) * dp + c + 1) * np)];
+      float* o = &desc[std::size_t((r * d + c) * n)];
+      for (int k = 0; k < n; ++k) o[k] = h[k];
+      o[0] += h[n];
+      o[1 % n] += h[n + 1];
+    }
   // Unit L2, clamped, unit L2 again; then RootSIFT.
   auto l2 = [&] {
     double s = 0;
-    for (float v : hist) s += double(v) * v;
+    for (float v : desc) s += double(v) * v;
     return float(std::sqrt(s));
   };
   float norm = l2();
   if (norm > 0) {
     float const cap = clamp * norm;
-    for (float& v : hist) v = std::min(v, cap);
+    for (float& v : desc) v = std::min(v, cap);
     norm = l2();
   }
   float const inv = norm > 0 ? 1.f / norm : 0.f;
-  for (float& v : hist) v *= inv;
+  for (float& v : desc) v *= inv;
   if (root) {
     double s = 0;
-    for (float v : hist) s += v;
+    for (float v : desc) s += v;
     float const l1 = s > 0 ? float(1 / s) : 0.f;
-    for (float& v : hist) v = std::sqrt(v * l1);
+    for (float& v : desc) v = std::sqrt(v * l1);
   }
-  out.set_size(hist.size());
-  std::copy(hist.begin(), hist.end(), out.begin());
+  out.set_size(desc.size());
+  std::copy(desc.begin(), desc.end(), out.begin());
 }
 
 void GradientHistogramDescriptor::describe(DoGScaleSpace const& space, InterestPoint& point) const {
@@ -167,10 +160,10 @@ void GradientHistogramDescriptor::describe(DoGScaleSpace const& space, InterestP
     return;
   }
   int o, s;
-  float level;
-  space.locate(point.scale, o, s, level);
+  space.locate(point.scale, o, s);
   float const step = space.octave_step(o);
-  describe(space.octave(o).gauss[std::size_t(s)], point.x / step, point.y / step, point.scale / step,
+  ScaleSpaceOctave const& oct = space.octave(o);
+  describe(oct.mag[std::size_t(s)], oct.ang[std::size_t(s)], point.x / step, point.y / step, point.scale / step,
            point.orientation, point.descriptor);
 }
 

@@ -21,11 +21,12 @@
 namespace vw::ip {
 
 /// The dominant gradient directions (radians in (-pi, pi], atan2(dI/dy, dI/dx) with y down
-/// the rows) around (x, y) of `plane`, blur `sigma` (all in the plane's pixels): the peaks of a
+/// the rows) around (x, y) of a plane of blur `sigma` whose gradient magnitudes and directions
+/// are `mag` and `ang` (ScaleSpaceOctave; all in the plane's pixels): the peaks of a
 /// 36-bin histogram over a Gaussian window of 1.5 sigma, smoothed, at least `peak_ratio` times
 /// the highest, each refined by a parabola through its bin and the two beside it.
-std::vector<float> dominant_orientations(ScalePlane const& plane, float x, float y, float sigma,
-                                         float peak_ratio = 0.8f);
+std::vector<float> dominant_orientations(ScalePlane const& mag, ScalePlane const& ang, float x, float y,
+                                         float sigma, float peak_ratio = 0.8f);
 
 struct GradientHistogramDescriptor {
   int cells = 4;            ///< cells per side of the grid
@@ -41,8 +42,8 @@ struct GradientHistogramDescriptor {
   /// Fills point.descriptor from the plane of `space` nearest point.scale, at point.x, y,
   /// orientation (source pixels). Thread-safe (const, no shared state).
   void describe(DoGScaleSpace const& space, InterestPoint& point) const;
-  /// The same on a plane given directly: (x, y) and sigma in the plane's pixels.
-  void describe(ScalePlane const& plane, float x, float y, float sigma, float orientation,
+  /// The same on a plane's gradients given directly: (x, y) and sigma in its pixels.
+  void describe(ScalePlane const& mag, ScalePlane const& ang, float x, float y, float sigma, float orientation,
                 Vector<float>& out) const;
 };
 
@@ -52,20 +53,6 @@ void generate_descriptors(std::vector<InterestPoint>& points, ImageView<float> c
                           GradientHistogramDescriptor const& descriptor);
 void generate_descriptors(std::list<InterestPoint>& points, ImageView<float> const& image,
                           GradientHistogramDescriptor const& descriptor);
-
-namespace detail {
-/// atan2 to about 1e-5 rad, for the per-pixel gradient directions.
-inline float fast_atan2(float y, float x) {
-  float const ax = x < 0 ? -x : x, ay = y < 0 ? -y : y;
-  float const mx = ax > ay ? ax : ay, mn = ax > ay ? ay : ax;
-  float const a = mn / (mx + 1e-30f), s = a * a;
-  float r = ((-0.0464964749f * s + 0.15931422f) * s - 0.327622764f) * s * a + a;
-  if (ay > ax) r = 1.57079637f - r;
-  if (x < 0) r = 3.14159274f - r;
-  return y < 0 ? -r : r;
-}
-} // namespace detail
-
 } // namespace vw::ip
 
 #endif // VW_INTERESTPOINT_GRADIENTDESCRIPTOR_H
