@@ -14,17 +14,22 @@
 #include <vw/Image/ImageView.h>
 
 #include <cstddef>
+#include <memory>
 #include <vector>
 
 namespace vw::ip {
 
-/// One plane of the scale space: w x h floats, row-major.
+/// One plane of the scale space: w x h floats, row-major. resize() leaves the values
+/// unset (every builder writes all of them; zeroing would cost a pass over memory).
 struct ScalePlane {
   int32 w = 0, h = 0;
-  std::vector<float> data;
-  void resize(int32 cols, int32 rows) { w = cols, h = rows, data.assign(std::size_t(cols) * rows, 0.f); }
-  float* row(int32 y) { return data.data() + std::ptrdiff_t(y) * w; }
-  float const* row(int32 y) const { return data.data() + std::ptrdiff_t(y) * w; }
+  std::unique_ptr<float[]> data;
+  void resize(int32 cols, int32 rows) {
+    w = cols, h = rows;
+    data.reset(new float[std::size_t(cols) * std::size_t(rows)]);
+  }
+  float* row(int32 y) { return data.get() + std::ptrdiff_t(y) * w; }
+  float const* row(int32 y) const { return data.get() + std::ptrdiff_t(y) * w; }
   float operator()(int32 x, int32 y) const { return data[std::size_t(y) * w + x]; }
 };
 
@@ -32,7 +37,7 @@ struct ScaleSpaceOctave {
   std::vector<ScalePlane> gauss;  ///< S + 3 planes
   std::vector<ScalePlane> dog;    ///< S + 2 planes (gauss[s + 1] - gauss[s]), if built
   /// The central-difference gradients of gauss[s] for s = 1 .. S (others empty): magnitude
-  /// and direction atan2(dy, dx) in [0, 2 pi), y down; 0 on the outermost pixels.
+  /// and direction atan2(dy, dx) in [0, 2 pi), y down; the outermost pixels are not set.
   std::vector<ScalePlane> mag, ang;
 };
 

@@ -1,5 +1,6 @@
 #include <vw/Core/ThreadPool.h>
 #include <vw/InterestPoint/FastDoG.h>
+#include <vw/InterestPoint/detail/GradientRows.h>
 
 #include <algorithm>
 #include <cmath>
@@ -15,22 +16,6 @@ struct Candidate {
   int octave, level;
   bool polarity;
 };
-
-bool is_extremum(ScaleSpaceOctave const& oct, int s, int32 c, int32 r, float v) {
-  int32 const w = oct.dog[s].w;
-  for (int k = -1; k <= 1; ++k) {
-    ScalePlane const& p = oct.dog[std::size_t(s + k)];
-    for (int dy = -1; dy <= 1; ++dy) {
-      float const* row = p.data.data() + std::ptrdiff_t(r + dy) * w + c;
-      if (v > 0) {
-        if (row[-1] > v || row[0] > v || row[1] > v) return false;
-      } else {
-        if (row[-1] < v || row[0] < v || row[1] < v) return false;
-      }
-    }
-  }
-  return true;
-}
 
 // Newton steps towards the extremum of the quadratic fit; false when it leaves the octave,
 // does not settle, or fails the contrast or edge test.
@@ -102,11 +87,15 @@ std::vector<InterestPoint> FastDoGDetector::detect(DoGScaleSpace const& space) c
     ScaleSpaceOctave const& oct = space.octave(task.o);
     int32 const w = oct.dog[0].w;
     float const step = space.octave_step(task.o);
+    int32 const len = w - 2 * prm.border;
+    std::vector<int32> hits(std::size_t(std::max(0, len)));
     for (int32 r = task.y0; r < task.y1; ++r) {
-      float const* row = oct.dog[std::size_t(task.s)].row(r);
-      for (int32 c = prm.border; c < w - prm.border; ++c) {
-        float const v = row[c];
-        if (!(std::abs(v) > pre) || !is_extremum(oct, task.s, c, r, v)) continue;
+      float const* rows[9];
+      for (int k = 0; k < 3; ++k)
+        for (int j = 0; j < 3; ++j) rows[3 * k + j] = oct.dog[std::size_t(task.s - 1 + k)].row(r - 1 + j) + prm.border;
+      int32 const n_hits = detail::extrema_row(rows, pre, len, hits.data());
+      for (int32 h = 0; h < n_hits; ++h) {
+        int32 const c = prm.border + hits[std::size_t(h)];
         int s = task.s;
         int32 cc = c, rr = r;
         float off[3], contrast;

@@ -102,9 +102,25 @@ void GradientHistogramDescriptor::describe(ScalePlane const& mag, ScalePlane con
     float const oy = float(yy) - y, wyy = wy[yy - iy + radius];
     float const* m = mag.row(yy);
     float const* a = ang.row(yy);
-    float cb = (float(x0) - x) * cos_t + oy * sin_t + half;
-    float rb = -(float(x0) - x) * sin_t + oy * cos_t + half;
-    for (int xx = x0; xx <= x1; ++xx, cb += cos_t, rb -= sin_t) {
+    // The columns whose grid position can fall inside (0, d + 1)^2: the intersection of two
+    // slabs, widened by a pixel; the test below settles the edges.
+    double lo = x0, hi = x1;
+    auto slab = [&](double f0, double slope) {  // f(xx) = f0 + slope (xx - x) in (0, d + 1)
+      if (std::abs(slope) < 1e-12) {
+        if (!(f0 > 0 && f0 < d + 1)) hi = lo - 1;
+        return;
+      }
+      double a = x - f0 / slope, b = x + (d + 1 - f0) / slope;
+      if (a > b) std::swap(a, b);
+      lo = std::max(lo, a - 1), hi = std::min(hi, b + 1);
+    };
+    slab(oy * sin_t + half, cos_t);
+    slab(oy * cos_t + half, -sin_t);
+    if (lo > hi) continue;
+    int const xs = int(std::ceil(lo)), xe = int(std::floor(hi));
+    float cb = (float(xs) - x) * cos_t + oy * sin_t + half;
+    float rb = -(float(xs) - x) * sin_t + oy * cos_t + half;
+    for (int xx = xs; xx <= xe; ++xx, cb += cos_t, rb -= sin_t) {
       if (!(rb > 0 && rb < float(d + 1) && cb > 0 && cb < float(d + 1))) continue;
       float const v = m[xx] * wx[xx - ix + radius] * wyy;
       float ob = (a[xx] - ori) * bin_scale;

@@ -1,4 +1,4 @@
-// gradient_row of GradientRows.h, once per instruction set (foreach_target.h includes this
+// The kernels of GradientRows.h, once per instruction set (foreach_target.h includes this
 // file again for each). The arctangent is a branch-free odd polynomial on [0, 1] with the
 // octant folded in by selects: per-pixel branches on the gradient's signs mispredict.
 #include <vw/Image/kernels/HwyTargets.h>
@@ -10,7 +10,9 @@
 #include <hwy/highway.h>
 #include <vw/InterestPoint/detail/GradientRows.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdint>
 
 HWY_BEFORE_NAMESPACE();
 namespace vw::ip::detail::HWY_NAMESPACE {
@@ -51,6 +53,38 @@ void GradientRow(float const* above, float const* mid, float const* below, float
   }
 }
 
+int32 ExtremaRow(float const* const* rows, float threshold, int32 len, int32* out) {
+  hn::ScalableTag<float> const d;
+  int32 const W = int32(hn::Lanes(d));
+  auto const hi = hn::Set(d, threshold), lo = hn::Set(d, -threshold);
+  int32 n = 0;
+  int32 i = 0;
+  for (; i + W <= len; i += W) {
+    auto const c = hn::LoadU(d, rows[4] + i);
+    auto mx = c, mn = c;
+    for (int k = 0; k < 9; ++k)
+      for (int dx = -1; dx <= 1; ++dx) {
+        auto const v = hn::LoadU(d, rows[k] + i + dx);
+        mx = hn::Max(mx, v);
+        mn = hn::Min(mn, v);
+      }
+    auto const m = hn::Or(hn::And(hn::Gt(c, hi), hn::Ge(c, mx)), hn::And(hn::Lt(c, lo), hn::Le(c, mn)));
+    if (hn::AllFalse(d, m)) continue;
+    uint8_t bits[8] = {};
+    hn::StoreMaskBits(d, m, bits);
+    for (int32 l = 0; l < W; ++l)
+      if (bits[l >> 3] & (1 << (l & 7))) out[n++] = i + l;
+  }
+  for (; i < len; ++i) {
+    float const c = rows[4][i];
+    float mx = c, mn = c;
+    for (int k = 0; k < 9; ++k)
+      for (int dx = -1; dx <= 1; ++dx) mx = std::max(mx, rows[k][i + dx]), mn = std::min(mn, rows[k][i + dx]);
+    if ((c > threshold && c >= mx) || (c < -threshold && c <= mn)) out[n++] = i;
+  }
+  return n;
+}
+
 } // namespace vw::ip::detail::HWY_NAMESPACE
 HWY_AFTER_NAMESPACE();
 
@@ -58,6 +92,11 @@ HWY_AFTER_NAMESPACE();
 namespace vw::ip::detail {
 
 HWY_EXPORT(GradientRow);
+HWY_EXPORT(ExtremaRow);
+
+int32 extrema_row(float const* const* rows, float threshold, int32 len, int32* out) {
+  return HWY_DYNAMIC_DISPATCH(ExtremaRow)(rows, threshold, len, out);
+}
 
 void gradient_row(float const* above, float const* mid, float const* below, float* mag, float* ang,
                   std::ptrdiff_t len) {
