@@ -160,6 +160,10 @@ float DoGScaleSpace::plane_sigma(float s) const {
   return m_params.sigma0 * std::exp2(s / float(m_params.scales_per_octave));
 }
 
+float DoGScaleSpace::dog_scale_factor() const {
+  return std::exp2(0.5f / float(m_params.scales_per_octave));
+}
+
 void DoGScaleSpace::locate(float scale, int& octave, int& plane) const {
   int const S = m_params.scales_per_octave;
   // scale = sigma0 2^(o + s / S) x (1/2 when upsampled): the nearest o S + s, then the

@@ -63,8 +63,12 @@ public:
   float octave_step(int o) const;
   /// sigma0 2^(s / S): the blur of plane s (fractional s allowed) in octave pixels.
   float plane_sigma(float s) const;
+  /// 2^(1 / 2S): DoG plane s (gauss[s + 1] - gauss[s]) responds most to a blob of sigma
+  /// plane_sigma(s) times this (the extremum over sigma of the DoG of a Gaussian blob of
+  /// sigma b is at b / sqrt(k), k = 2^(1/S)), so points report that as their scale.
+  float dog_scale_factor() const;
   /// The octave and plane (1 .. S, those with gradients) nearest a blur of `scale` source
-  /// pixels: plane 0 of an octave is plane S of the one before, S + 1 is plane 1 of the next.
+  /// pixels (a point's scale divided by dog_scale_factor()): plane 0 of an octave is plane S of the one before, S + 1 is plane 1 of the next.
   void locate(float scale, int& octave, int& plane) const;
 
 private:

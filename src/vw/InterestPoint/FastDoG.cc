@@ -101,8 +101,10 @@ std::vector<InterestPoint> FastDoGDetector::detect(DoGScaleSpace const& space) c
         float off[3], contrast;
         if (!localize(oct, prm, s, cc, rr, off, contrast)) continue;
         float const sigma = space.plane_sigma(float(s) + off[2]);
-        found[t].push_back({(float(cc) + off[0]) * step, (float(rr) + off[1]) * step, sigma * step, sigma,
-                            std::abs(contrast), task.o, s, contrast > 0});
+        // A bright blob has a negative DoG (blurring lowers its peak).
+        found[t].push_back({(float(cc) + off[0]) * step, (float(rr) + off[1]) * step,
+                            sigma * step * space.dog_scale_factor(), sigma, std::abs(contrast), task.o, s,
+                            contrast < 0});
       }
     }
   }, prm.num_threads);

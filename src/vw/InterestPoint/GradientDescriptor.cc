@@ -175,11 +175,13 @@ void GradientHistogramDescriptor::describe(DoGScaleSpace const& space, InterestP
     std::fill(point.descriptor.begin(), point.descriptor.end(), 0.f);
     return;
   }
+  // The window sizes are in units of the blur of the plane the point was found on.
+  float const blur = point.scale / space.dog_scale_factor();
   int o, s;
-  space.locate(point.scale, o, s);
+  space.locate(blur, o, s);
   float const step = space.octave_step(o);
   ScaleSpaceOctave const& oct = space.octave(o);
-  describe(oct.mag[std::size_t(s)], oct.ang[std::size_t(s)], point.x / step, point.y / step, point.scale / step,
+  describe(oct.mag[std::size_t(s)], oct.ang[std::size_t(s)], point.x / step, point.y / step, blur / step,
            point.orientation, point.descriptor);
 }
 
