@@ -138,7 +138,8 @@ template <class Fn> void in_child(char const* what, Fn fn) {
   if (pid == 0) {
     auto const t0 = std::chrono::steady_clock::now();
     long const n = fn();
-    std::printf("  %-44s %8.2f s  %9ld points", what, seconds_since(t0), n);
+    if (n < 0) std::printf("  %-44s %8.2f s  out of memory", what, seconds_since(t0));
+    else std::printf("  %-44s %8.2f s  %9ld points", what, seconds_since(t0), n);
     std::fflush(stdout);
     _exit(0);
   }
@@ -167,8 +168,7 @@ void big_image() {
       cv::Mat d;
       cv::SIFT::create()->detectAndCompute(big, cv::noArray(), k, d);
       return long(k.size());
-    } catch (std::exception const&) {
-      std::printf("  (out of memory)");
+    } catch (std::exception const&) {  // cv::Exception or std::bad_alloc at the limit
       return -1L;
     }
   });
