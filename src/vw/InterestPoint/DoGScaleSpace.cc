@@ -4,8 +4,12 @@
 #include <vw/InterestPoint/DoGScaleSpace.h>
 #include <vw/InterestPoint/detail/GradientRows.h>
 
+#include <sys/mman.h>
+
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
+#include <new>
 
 namespace vw::ip {
 namespace {
@@ -64,6 +68,22 @@ void subsample(ScalePlane const& src, ScalePlane& out) {
 } // namespace
 
 namespace detail {
+
+void FreeDeleter::operator()(float* p) const noexcept { std::free(p); }
+
+float* allocate_plane(std::size_t n) {
+  constexpr std::size_t kHuge = std::size_t(2) << 20;
+  std::size_t const bytes = std::max<std::size_t>(n, 1) * sizeof(float);
+  void* p = nullptr;
+  if (bytes >= kHuge) {
+    p = std::aligned_alloc(kHuge, (bytes + kHuge - 1) / kHuge * kHuge);
+    if (p) madvise(p, bytes, MADV_HUGEPAGE);  // advice only: failure leaves normal pages
+  } else {
+    p = std::malloc(bytes);
+  }
+  if (!p) throw std::bad_alloc();
+  return static_cast<float*>(p);
+}
 
 void gaussian_blur_plane(ScalePlane const& src, ScalePlane& dst, float sigma, int num_threads) {
   std::vector<float> const k = gaussian_kernel(sigma);

@@ -19,14 +19,23 @@
 
 namespace vw::ip {
 
+namespace detail {
+struct FreeDeleter {
+  void operator()(float* p) const noexcept;
+};
+/// Uninitialised room for n floats; from 2 MB on, aligned to and advised as huge pages (the
+/// planes are written once, front to back: 4 kB pages cost a fault each).
+float* allocate_plane(std::size_t n);
+} // namespace detail
+
 /// One plane of the scale space: w x h floats, row-major. resize() leaves the values
 /// unset (every builder writes all of them; zeroing would cost a pass over memory).
 struct ScalePlane {
   int32 w = 0, h = 0;
-  std::unique_ptr<float[]> data;
+  std::unique_ptr<float[], detail::FreeDeleter> data;
   void resize(int32 cols, int32 rows) {
     w = cols, h = rows;
-    data.reset(new float[std::size_t(cols) * std::size_t(rows)]);
+    data.reset(detail::allocate_plane(std::size_t(cols) * std::size_t(rows)));
   }
   float* row(int32 y) { return data.get() + std::ptrdiff_t(y) * w; }
   float const* row(int32 y) const { return data.get() + std::ptrdiff_t(y) * w; }
