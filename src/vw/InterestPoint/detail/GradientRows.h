@@ -11,7 +11,7 @@
 namespace vw::ip::detail {
 
 /// For i < len, with gx = mid[i + 1] - mid[i - 1] and gy = below[i] - above[i] (y down):
-/// mag[i] = sqrt(gx^2 + gy^2) and ang[i] = atan2(gy, gx) in [0, 2 pi), to about 1e-5 rad
+/// mag[i] = sqrt(gx^2 + gy^2) and ang[i] = atan2(gy, gx) in [0, 2 pi), to 2e-4 rad (0.01 deg)
 /// (0 where both are 0). mid[-1] and mid[len] must be readable.
 void gradient_row(float const* above, float const* mid, float const* below, float* mag, float* ang,
                   std::ptrdiff_t len);
