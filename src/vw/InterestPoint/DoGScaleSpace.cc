@@ -139,8 +139,13 @@ DoGScaleSpace::DoGScaleSpace(ImageView<float> const& image, DoGScaleSpaceParams 
   for (int o = 0; o < n_oct; ++o) {
     ScaleSpaceOctave& oct = m_octaves[o];
     oct.gauss.resize(std::size_t(S + 3));
-    if (o == 0) detail::gaussian_blur_plane(base, oct.gauss[0], first, num_threads);
-    else subsample(m_octaves[o - 1].gauss[S], oct.gauss[0]);
+    if (o == 0) {
+      detail::gaussian_blur_plane(base, oct.gauss[0], first, num_threads);
+      base = ScalePlane();
+    } else {
+      subsample(m_octaves[o - 1].gauss[S], oct.gauss[0]);
+      if (!params.keep_gaussians) m_octaves[o - 1].gauss.clear();
+    }
     for (int s = 1; s < S + 3; ++s) detail::gaussian_blur_plane(oct.gauss[s - 1], oct.gauss[s], step[s], num_threads);
     int32 const w = oct.gauss[0].w, h = oct.gauss[0].h;
     oct.mag.resize(std::size_t(S + 3));
@@ -170,6 +175,7 @@ DoGScaleSpace::DoGScaleSpace(ImageView<float> const& image, DoGScaleSpaceParams 
                                         oct.ang[s].row(y) + 1, w - 2);
     }, threads_for(oct.gauss[0], num_threads));
   }
+  if (!params.keep_gaussians && n_oct > 0) m_octaves.back().gauss.clear();
 }
 
 float DoGScaleSpace::octave_step(int o) const {

@@ -43,7 +43,7 @@ struct ScalePlane {
 };
 
 struct ScaleSpaceOctave {
-  std::vector<ScalePlane> gauss;  ///< S + 3 planes
+  std::vector<ScalePlane> gauss;  ///< S + 3 planes (empty unless keep_gaussians)
   std::vector<ScalePlane> dog;    ///< S + 2 planes (gauss[s + 1] - gauss[s]), if built
   /// The central-difference gradients of gauss[s] for s = 1 .. S (others empty): magnitude
   /// and direction atan2(dy, dx) in [0, 2 pi), y down; the outermost pixels are not set.
@@ -55,7 +55,10 @@ struct DoGScaleSpaceParams {
   float sigma0 = 1.6f;         ///< sigma of plane 0 of each octave, in that octave's pixels
   float source_blur = 0.5f;    ///< the blur the source is assumed to have already
   bool upsample = true;        ///< octave 0 at twice the source's resolution
-  int max_octaves = 0;         ///< 0: until the octave's smaller side would fall below 16 px
+  int max_octaves = 0;         ///< 0: log2(smaller side) - 2, + 1 when upsampled (as SIFT)
+  /// Keep the Gaussian planes once their DoG, gradients and next octave are made. The
+  /// detector and descriptor need only the rest: dropping them saves a third of the memory.
+  bool keep_gaussians = false;
 };
 
 class DoGScaleSpace {

@@ -237,6 +237,43 @@ TEST(FastDoG, TilesGiveTheWholeImagePoints) {
   EXPECT_GT(compared, 50);
 }
 
+TEST(DoGScaleSpace, OctaveSizesAndTheBlurOfEachPlane) {
+  // A single bright pixel: plane s of octave o must be a Gaussian of sigma0 2^(s/S) octave
+  // pixels (its second moment), and a point at octave pixel x is at x 2^(o - 1) source pixels.
+  ImageView<float> im(64, 48);
+  for (int y = 0; y < 48; ++y)
+    for (int x = 0; x < 64; ++x) im(x, y) = (x == 32 && y == 24) ? 1.f : 0.f;
+  DoGScaleSpaceParams prm;
+  prm.keep_gaussians = true;
+  DoGScaleSpace const space(im, prm, true, 2);
+  ASSERT_EQ(space.octaves(), 5);  // round(log2(48) - 2) + 1
+  EXPECT_EQ(space.octave(0).gauss[0].w, 128);
+  EXPECT_EQ(space.octave(0).gauss[0].h, 96);
+  EXPECT_EQ(space.octave(1).gauss[0].w, 64);
+  EXPECT_EQ(space.octave(2).gauss[0].h, 24);
+  EXPECT_FLOAT_EQ(space.octave_step(0), 0.5f);
+  EXPECT_FLOAT_EQ(space.octave_step(2), 2.f);
+  ScaleSpaceOctave const& o = space.octave(0);
+  ASSERT_EQ(o.gauss.size(), 6u);
+  ASSERT_EQ(o.dog.size(), 5u);
+  for (int s = 1; s <= 3; ++s) {
+    // The upsampled impulse is a 3x3 tent (variance 1/2 per axis, the bilinear's), blurred
+    // further to sigma0 2^(s/S) - with the assumed camera blur of 1 octave pixel removed.
+    double sum = 0, m2 = 0;
+    for (int y = 0; y < 96; ++y)
+      for (int x = 0; x < 128; ++x) sum += o.gauss[s](x, y), m2 += o.gauss[s](x, y) * (x - 64.0) * (x - 64.0);
+    double const want = space.plane_sigma(float(s));
+    EXPECT_NEAR(std::sqrt(m2 / sum), std::sqrt(want * want - 1 + 0.5), 0.02) << s;
+  }
+  for (int y = 0; y < 96; ++y)
+    for (int x = 0; x < 128; ++x) ASSERT_EQ(o.dog[2](x, y), o.gauss[3](x, y) - o.gauss[2](x, y));
+  DoGScaleSpace const lean(im, DoGScaleSpaceParams{}, false, 1);
+  EXPECT_TRUE(lean.octave(0).gauss.empty());
+  EXPECT_TRUE(lean.octave(0).dog.empty());
+  EXPECT_EQ(lean.octave(0).mag[1].w, 128);
+  EXPECT_THROW(DoGScaleSpace(im, DoGScaleSpaceParams{0}, false), ArgumentErr);
+}
+
 TEST(FastDoG, RejectsMultiPlaneImagesAndAcceptsTinyOnes) {
   EXPECT_THROW(FastDoGDetector().process_image(ImageView<float>(32, 32, 2)), ArgumentErr);
   EXPECT_TRUE(FastDoGDetector().process_image(ImageView<float>(1, 1)).empty());
