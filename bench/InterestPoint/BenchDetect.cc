@@ -5,11 +5,13 @@
 // number of points). Printed after the runs: the ratio table, and where our time goes (the
 // scale space, the extrema with their localization and orientations, the descriptors).
 //
-// Also a 10000 x 10000 image (graf1 mirrored into a 13 x 16 mosaic), each run once in a
-// child process at 2 threads so that its peak resident memory (getrusage of the child) is its
-// own: ours (tiled internally, FastDoGParams::tile_size), and SIFT on the whole image under
-// an 8 GB address-space limit (its upsampled octave alone is 20000^2 floats per plane, 19 GB
-// in all: it fails there), then SIFT on the same 2048 px tiles as ours, one after another.
+// Also a 10000 x 10000 image (graf1 mirrored into a 13 x 16 mosaic; VW_BENCH_BIG_SIZE sets
+// another side, VW_BENCH_SKIP_BIG skips it), each run once at 2 threads in a process of its
+// own (this program re-run with --big-child=...), so that its peak resident memory
+// (getrusage of the child) is its own: ours (tiled internally, FastDoGParams::tile_size);
+// SIFT on the whole image under an 8 GB address-space limit (its upsampled octave alone is
+// 20000^2 floats per plane, 19 GB in all: it fails there); SIFT on the same 2048 px tiles
+// as ours, one after another.
 #include <vw/Core/Settings.h>
 #include <vw/InterestPoint/FastDoG.h>
 
@@ -27,6 +29,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdlib>
+#include <filesystem>
 #include <cmath>
 #include <cstdio>
 #include <string>
@@ -131,36 +134,20 @@ cv::Mat mosaic(cv::Mat const& tile, int size) {
   return out;
 }
 
-// Runs fn in a child process; prints its wall time, its result and its peak RSS.
-template <class Fn> void in_child(char const* what, Fn fn) {
-  std::fflush(stdout);
-  pid_t const pid = fork();
-  if (pid == 0) {
-    auto const t0 = std::chrono::steady_clock::now();
-    long const n = fn();
-    if (n < 0) std::printf("  %-44s %8.2f s  out of memory", what, seconds_since(t0));
-    else std::printf("  %-44s %8.2f s  %9ld points", what, seconds_since(t0), n);
-    std::fflush(stdout);
-    _exit(0);
-  }
-  int status = 0;
-  rusage ru{};
-  wait4(pid, &status, 0, &ru);
-  std::printf("  peak RSS %7.0f MB%s\n", double(ru.ru_maxrss) / 1024,
-              WIFEXITED(status) && WEXITSTATUS(status) == 0 ? "" : "  (failed)");
-}
+constexpr int kTile = 2048, kMargin = 96;
 
-void big_image() {
-  constexpr int kSize = 10000, kTile = 2048, kMargin = 96;
-  cv::Mat const big = mosaic(in().g1, kSize);
-  std::printf("\n10000 x 10000 (graf1 mosaic), 2 threads, one run each in a child process:\n");
-  in_child("ours (FastDoG, 2048 px tiles)", [&] {
-    set_threads(2);
+int big_size() { return std::getenv("VW_BENCH_BIG_SIZE") ? std::atoi(std::getenv("VW_BENCH_BIG_SIZE")) : 10000; }
+
+// One measurement of the big image (in a process of its own, run_big_child). Returns the
+// number of points, -1 when out of memory.
+long big_run(std::string const& which) {
+  cv::Mat const big = mosaic(in().g1, big_size());
+  set_threads(2);
+  if (which == "ours") {
     ImageView<float> const v = to_vw(big);
     return long(ip::FastDoGDetector(params(2)).process_image(v).size());
-  });
-  in_child("SIFT whole image, 8 GB address limit", [&] {
-    set_threads(2);
+  }
+  if (which == "sift") {
     rlimit lim{8L << 30, 8L << 30};
     setrlimit(RLIMIT_AS, &lim);
     try {
@@ -171,26 +158,66 @@ void big_image() {
     } catch (std::exception const&) {  // cv::Exception or std::bad_alloc at the limit
       return -1L;
     }
-  });
-  in_child("SIFT on the same 2048 px tiles", [&] {
-    set_threads(2);
-    cv::Ptr<cv::SIFT> s = cv::SIFT::create();
-    long n = 0;
-    for (int ty = 0; ty < kSize; ty += kTile)
-      for (int tx = 0; tx < kSize; tx += kTile) {
-        int const x0 = std::max(0, tx - kMargin), y0 = std::max(0, ty - kMargin);
-        int const x1 = std::min(kSize, tx + kTile + kMargin), y1 = std::min(kSize, ty + kTile + kMargin);
-        std::vector<cv::KeyPoint> k;
-        cv::Mat d;
-        s->detectAndCompute(big(cv::Rect(x0, y0, x1 - x0, y1 - y0)), cv::noArray(), k, d);
-        for (auto const& kp : k) {
-          float const x = kp.pt.x + float(x0), y = kp.pt.y + float(y0);
-          n += x >= float(tx) && x < float(std::min(kSize, tx + kTile)) && y >= float(ty) &&
-               y < float(std::min(kSize, ty + kTile));
-        }
+  }
+  cv::Ptr<cv::SIFT> s = cv::SIFT::create();
+  int const side = big.cols;
+  long n = 0;
+  for (int ty = 0; ty < side; ty += kTile)
+    for (int tx = 0; tx < side; tx += kTile) {
+      int const x0 = std::max(0, tx - kMargin), y0 = std::max(0, ty - kMargin);
+      int const x1 = std::min(side, tx + kTile + kMargin), y1 = std::min(side, ty + kTile + kMargin);
+      std::vector<cv::KeyPoint> k;
+      cv::Mat d;
+      s->detectAndCompute(big(cv::Rect(x0, y0, x1 - x0, y1 - y0)), cv::noArray(), k, d);
+      for (auto const& kp : k) {
+        float const x = kp.pt.x + float(x0), y = kp.pt.y + float(y0);
+        n += x >= float(tx) && x < float(std::min(side, tx + kTile)) && y >= float(ty) &&
+             y < float(std::min(side, ty + kTile));
       }
-    return n;
-  });
+    }
+  return n;
+}
+
+// The child's side (--big-child=<which>): load graf1, run, print "what, time, points".
+int run_big_child(std::string const& which) {
+  in().g1 = cv::imread(std::string(VW_TEST_DATA_DIR) + "/opencv/graf1.png", cv::IMREAD_GRAYSCALE);
+  if (in().g1.empty()) return 1;
+  char const* what = which == "ours" ? "ours (FastDoG, 2048 px tiles)"
+                     : which == "sift" ? "SIFT whole image, 8 GB address limit"
+                                       : "SIFT on the same 2048 px tiles";
+  auto const t0 = std::chrono::steady_clock::now();
+  long const n = big_run(which);
+  if (n < 0) std::printf("  %-40s %8.2f s  out of memory", what, seconds_since(t0));
+  else std::printf("  %-40s %8.2f s  %9ld points", what, seconds_since(t0), n);
+  std::fflush(stdout);
+  return 0;
+}
+
+char const* g_self = "/proc/self/exe";
+
+// Runs this program again as `--big-child=<which>` (a fresh process: a plain fork of this
+// one, whose thread pools are running, can leave a lock held in the child) and prints the
+// child's peak resident memory after its line.
+void in_child(char const* which) {
+  std::fflush(stdout);
+  std::string const self = std::filesystem::read_symlink(g_self).string();
+  pid_t const pid = fork();
+  if (pid == 0) {
+    std::string const arg = std::string("--big-child=") + which;
+    execl(self.c_str(), self.c_str(), arg.c_str(), static_cast<char*>(nullptr));
+    _exit(127);
+  }
+  int status = 0;
+  rusage ru{};
+  wait4(pid, &status, 0, &ru);
+  std::printf("  peak RSS %7.0f MB%s\n", double(ru.ru_maxrss) / 1024,
+              WIFEXITED(status) && WEXITSTATUS(status) == 0 ? "" : "  (failed)");
+}
+
+void big_image() {
+  std::printf("\n%d x %d (graf1 mosaic), 2 threads, one run each in a process of its own:\n", big_size(),
+              big_size());
+  for (char const* which : {"ours", "sift", "sift-tiles"}) in_child(which);
 }
 
 bool prepare() {
@@ -224,6 +251,7 @@ bool prepare() {
 } // namespace
 
 int main(int argc, char** argv) {
+  if (argc == 2 && std::string(argv[1]).rfind("--big-child=", 0) == 0) return run_big_child(argv[1] + 12);
   for (int t : {1, 2}) {
     vw::bench::register_threaded("detect/vw", t, vw::bench::checked("detect", ours));
     vw::bench::register_threaded("detect/cv", t, vw::bench::checked("detect", sift));

@@ -136,46 +136,50 @@ DoGScaleSpace::DoGScaleSpace(ImageView<float> const& image, DoGScaleSpaceParams 
     step[s] = float(std::sqrt(next * next - prev * prev));
   }
 
+  // Plane by plane: blur gauss[s] from gauss[s - 1], then (one parallel pass over row
+  // strips) DoG plane s - 1 and the gradients of gauss[s - 1]; then gauss[s - 1] is dropped
+  // unless kept, plane S having given the next octave its base first. Two Gaussian planes
+  // are alive at a time.
+  ScalePlane next;  // the next octave's plane 0
   for (int o = 0; o < n_oct; ++o) {
     ScaleSpaceOctave& oct = m_octaves[o];
     oct.gauss.resize(std::size_t(S + 3));
-    if (o == 0) {
-      detail::gaussian_blur_plane(base, oct.gauss[0], first, num_threads);
-      base = ScalePlane();
-    } else {
-      subsample(m_octaves[o - 1].gauss[S], oct.gauss[0]);
-      if (!params.keep_gaussians) m_octaves[o - 1].gauss.clear();
-    }
-    for (int s = 1; s < S + 3; ++s) detail::gaussian_blur_plane(oct.gauss[s - 1], oct.gauss[s], step[s], num_threads);
+    if (o == 0) detail::gaussian_blur_plane(base, oct.gauss[0], first, num_threads);
+    else oct.gauss[0] = std::move(next);
+    base = ScalePlane();
     int32 const w = oct.gauss[0].w, h = oct.gauss[0].h;
+    int const threads = threads_for(oct.gauss[0], num_threads);
     oct.mag.resize(std::size_t(S + 3));
     oct.ang.resize(std::size_t(S + 3));
-    for (int s = 1; s <= S; ++s) oct.mag[s].resize(w, h), oct.ang[s].resize(w, h);
-    int const n_dog = with_dog ? S + 2 : 0;
-    oct.dog.resize(std::size_t(n_dog));
-    for (auto& d : oct.dog) d.resize(w, h);
-    // One task per (plane, strip): the DoG planes, then the gradients of planes 1 .. S.
+    oct.dog.resize(std::size_t(with_dog ? S + 2 : 0));
     std::size_t const strips = std::size_t((h + kStripRows - 1) / kStripRows);
-    parallel_for(strips * std::size_t(n_dog + S), [&](std::size_t task) {
-      int const k = int(task / strips);
-      int32 const y0 = int32(task % strips) * kStripRows, y1 = std::min(h, y0 + kStripRows);
-      if (k < n_dog) {
-        for (int32 y = y0; y < y1; ++y) {
-          float const* a = oct.gauss[k].row(y);
-          float const* b = oct.gauss[k + 1].row(y);
-          float* d = oct.dog[k].row(y);
-          for (int32 x = 0; x < w; ++x) d[x] = b[x] - a[x];
+    for (int s = 1; s < S + 3; ++s) {
+      detail::gaussian_blur_plane(oct.gauss[s - 1], oct.gauss[s], step[s], num_threads);
+      int const g = s - 1;  // the plane finished with after this pass
+      bool const grad = g >= 1 && g <= S;
+      if (with_dog) oct.dog[g].resize(w, h);
+      if (grad) oct.mag[g].resize(w, h), oct.ang[g].resize(w, h);
+      parallel_for(strips, [&](std::size_t strip) {
+        int32 const y0 = int32(strip) * kStripRows, y1 = std::min(h, y0 + kStripRows);
+        if (with_dog)
+          for (int32 y = y0; y < y1; ++y) {
+            float const* a = oct.gauss[g].row(y);
+            float const* b = oct.gauss[s].row(y);
+            float* d = oct.dog[g].row(y);
+            for (int32 x = 0; x < w; ++x) d[x] = b[x] - a[x];
+          }
+        if (grad && w > 2) {
+          ScalePlane const& gp = oct.gauss[g];
+          for (int32 y = std::max(y0, 1); y < std::min(y1, h - 1); ++y)
+            detail::gradient_row(gp.row(y - 1) + 1, gp.row(y) + 1, gp.row(y + 1) + 1, oct.mag[g].row(y) + 1,
+                                 oct.ang[g].row(y) + 1, w - 2);
         }
-        return;
-      }
-      int const s = k - n_dog + 1;
-      ScalePlane const& g = oct.gauss[s];
-      for (int32 y = std::max(y0, 1); y < std::min(y1, h - 1); ++y)
-        if (w > 2) detail::gradient_row(g.row(y - 1) + 1, g.row(y) + 1, g.row(y + 1) + 1, oct.mag[s].row(y) + 1,
-                                        oct.ang[s].row(y) + 1, w - 2);
-    }, threads_for(oct.gauss[0], num_threads));
+      }, threads);
+      if (g == S && o + 1 < n_oct) subsample(oct.gauss[g], next);
+      if (!params.keep_gaussians) oct.gauss[g] = ScalePlane();
+    }
+    if (!params.keep_gaussians) oct.gauss.clear();
   }
-  if (!params.keep_gaussians && n_oct > 0) m_octaves.back().gauss.clear();
 }
 
 float DoGScaleSpace::octave_step(int o) const {
