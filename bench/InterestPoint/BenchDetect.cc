@@ -159,9 +159,11 @@ long big_run(std::string const& which) {
       return -1L;
     }
   }
+  // Keeps every kept point and descriptor, as ours returns them.
   cv::Ptr<cv::SIFT> s = cv::SIFT::create();
   int const side = big.cols;
-  long n = 0;
+  std::vector<cv::KeyPoint> all;
+  cv::Mat all_desc;
   for (int ty = 0; ty < side; ty += kTile)
     for (int tx = 0; tx < side; tx += kTile) {
       int const x0 = std::max(0, tx - kMargin), y0 = std::max(0, ty - kMargin);
@@ -169,13 +171,16 @@ long big_run(std::string const& which) {
       std::vector<cv::KeyPoint> k;
       cv::Mat d;
       s->detectAndCompute(big(cv::Rect(x0, y0, x1 - x0, y1 - y0)), cv::noArray(), k, d);
-      for (auto const& kp : k) {
-        float const x = kp.pt.x + float(x0), y = kp.pt.y + float(y0);
-        n += x >= float(tx) && x < float(std::min(side, tx + kTile)) && y >= float(ty) &&
-             y < float(std::min(side, ty + kTile));
+      for (std::size_t i = 0; i < k.size(); ++i) {
+        float const x = k[i].pt.x + float(x0), y = k[i].pt.y + float(y0);
+        if (x >= float(tx) && x < float(std::min(side, tx + kTile)) && y >= float(ty) &&
+            y < float(std::min(side, ty + kTile))) {
+          all.push_back(k[i]);
+          all_desc.push_back(d.row(int(i)));
+        }
       }
     }
-  return n;
+  return long(all.size());
 }
 
 // The child's side (--big-child=<which>): load graf1, run, print "what, time, points".
