@@ -4,6 +4,9 @@
 
 #include <vw/InterestPoint/Descriptor.h>
 #include <vw/InterestPoint/Detector.h>
+#include <vw/InterestPoint/DoGScaleSpace.h>
+#include <vw/InterestPoint/FastDoG.h>
+#include <vw/InterestPoint/GradientDescriptor.h>
 #include <vw/InterestPoint/ImageInterestData.h>
 #include <vw/InterestPoint/ImageOctave.h>
 #include <vw/InterestPoint/Interest.h>
