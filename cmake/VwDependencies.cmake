@@ -9,7 +9,7 @@ set(VW_HAVE_PKG_LAPACK ${LAPACK_FOUND})
 if(VW_BUILD_TESTS)
   find_package(GTest REQUIRED)
   # Peer the Test*OpenCV.cc comparisons run against (never linked into the library).
-  find_package(OpenCV QUIET COMPONENTS core imgproc imgcodecs calib3d)
+  find_package(OpenCV QUIET COMPONENTS core imgproc imgcodecs calib3d features2d flann)
 endif()
 if(VW_BUILD_BENCHMARKS)
   find_package(benchmark REQUIRED)

@@ -5,16 +5,21 @@
 #include <vw/Core.h>
 #include <vw/FileIO.h>
 #include <vw/Image.h>
+#include <vw/InterestPoint.h>
 #include <vw/Math.h>
+#include <vw/Math/Geometry.h>
+#include <vw/Math/RANSAC.h>
 
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <filesystem>
+#include <fstream>
 #include <iomanip>
 #include <iostream>
 #include <memory>
 #include <random>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -285,6 +290,71 @@ void demo_camera(std::string const& data_dir) {
   }
 }
 
+/// The 3x3 matrix of an OpenCV FileStorage XML file (the nine numbers of its <data>).
+vw::Matrix<double> read_opencv_matrix(std::string const& file) {
+  std::ifstream in(file);
+  std::string const text((std::istreambuf_iterator<char>(in)), {});
+  std::size_t const at = text.find("<data>");
+  if (at == std::string::npos) vw_throw(vw::IOErr() << file << ": no <data> element");
+  std::istringstream numbers(text.substr(at + 6));
+  vw::Matrix<double> H(3, 3);
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j)
+      if (!(numbers >> H(i, j))) vw_throw(vw::IOErr() << file << ": fewer than 9 numbers in <data>");
+  return H;
+}
+
+// Aligns two photographs of a wall from 40 degrees apart (opencv-doc's graf1 and graf3):
+// points and descriptors, matches, a RANSAC homography, and its error against the true one.
+void demo_interest_points(std::string const& data_dir) {
+  using namespace vw::ip;
+  std::string const file1 = data_dir + "/opencv/graf1.png", file2 = data_dir + "/opencv/graf3.png",
+                    truth_file = data_dir + "/opencv/H1to3p.xml";
+  if (!std::filesystem::exists(file1) || !std::filesystem::exists(truth_file)) {
+    vw::vw_out() << "Interest points: skipped, no graf images in " << data_dir << "/opencv\n";
+    return;
+  }
+  vw::ImageView<vw::PixelGray<float>> gray1, gray2;
+  vw::read_image(gray1, file1);
+  vw::read_image(gray2, file2);
+  vw::ImageView<float> image1 = vw::pixel_cast<float>(gray1), image2 = vw::pixel_cast<float>(gray2);
+
+  auto start = Clock::now();
+  FastDoGDetector detector;
+  std::vector<InterestPoint> points1 = detector.process_image(image1), points2 = detector.process_image(image2);
+  double const detect_ms = ms_since(start);
+  start = Clock::now();
+  std::vector<InterestPoint> matched1, matched2;
+  InterestPointMatcher<L2NormMetric, NullConstraint> matcher(0.8);
+  matcher(points1, points2, matched1, matched2);
+  remove_duplicates(matched1, matched2);
+  double const match_ms = ms_since(start);
+  start = Clock::now();
+  std::vector<vw::Vector3> const p1 = iplist_to_vectorlist(matched1), p2 = iplist_to_vectorlist(matched2);
+  vw::math::RandomSampleConsensus<vw::math::HomographyFittingFunctor, vw::math::InterestPointErrorMetric> ransac(
+      vw::math::HomographyFittingFunctor(), vw::math::InterestPointErrorMetric(), 3.0);
+  vw::Matrix<double> const H = ransac(p1, p2);
+  std::size_t const inliers = ransac.inlier_indices(H, p1, p2).size();
+  double const ransac_ms = ms_since(start);
+
+  vw::Matrix<double> const truth = read_opencv_matrix(truth_file);
+  double sum = 0;
+  int n = 0;
+  for (vw::int32 y = 0; y < image1.rows(); y += 4)
+    for (vw::int32 x = 0; x < image1.cols(); x += 4) {
+      vw::Vector3 const p(x, y, 1), a = H * p, b = truth * p;
+      sum += std::hypot(a[0] / a[2] - b[0] / b[2], a[1] / a[2] - b[1] / b[2]);
+      ++n;
+    }
+  vw::vw_out() << "Interest points: " << file1 << " -> " << file2 << "\n"
+               << "  " << points1.size() << " and " << points2.size() << " points with descriptors in "
+               << std::fixed << std::setprecision(1) << detect_ms << " ms, " << matched1.size()
+               << " matches in " << match_ms << " ms, RANSAC homography with " << inliers
+               << " inliers in " << ransac_ms << " ms\n"
+               << "  mean distance to the true homography over the image: " << std::setprecision(2)
+               << sum / n << " px\n";
+}
+
 } // namespace
 
 int main(int argc, char** argv) {
@@ -298,6 +368,7 @@ int main(int argc, char** argv) {
     std::string const data_dir = argc > 1 ? argv[1] : VW_EXAMPLE_DATA_DIR;
     demo_files(data_dir);
     demo_camera(data_dir);
+    demo_interest_points(data_dir);
     vw::vw_out() << "Done in " << std::fixed << std::setprecision(1) << ms_since(start)
                  << " ms\n";
   } catch (vw::Exception const& e) {
