@@ -1,6 +1,7 @@
 // Detect + describe with FastDoGDetector (GradientHistogramDescriptor attached) next to
 // OpenCV's cv::SIFT::create() detectAndCompute, both on opencv-doc's graf1.png and graf3.png
-// (one benchmark iteration = both images), at 1 and 2 threads. The agreement check is the
+// (one benchmark iteration = both images), at 1 and 2 threads; and the same followed by the
+// matching of the two sets (ours brute force or KD-tree, SIFT's cv::BFMatcher). The agreement check is the
 // number of points: ours within 10 % of SIFT's, per image (the comparison is for the same
 // number of points). Printed after the runs: the ratio table, and where our time goes (the
 // scale space, the extrema with their localization and orientations, the descriptors).
@@ -14,6 +15,7 @@
 // as ours, one after another.
 #include <vw/Core/Settings.h>
 #include <vw/InterestPoint/FastDoG.h>
+#include <vw/InterestPoint/Matcher.h>
 
 #include <BenchRatio.h>
 #include <benchmark/benchmark.h>
@@ -89,6 +91,43 @@ void sift(benchmark::State& state, int threads) {
     benchmark::DoNotOptimize(n);
   }
   state.counters["points_per_image"] = double(n) / 2;
+}
+
+// The whole pipeline the issue times: detect + describe both images, then match graf1's
+// points in graf3's (2-NN, ratio test 0.8), by our brute-force matcher or the KD-tree; and
+// SIFT's: detectAndCompute both, cv::BFMatcher knnMatch, the same ratio test.
+template <bool KD> void ours_pipeline(benchmark::State& state, int threads) {
+  set_threads(threads);
+  ip::FastDoGDetector det(params(threads));
+  std::size_t n = 0;
+  for (auto _ : state) {
+    std::vector<ip::InterestPoint> const p1 = det.process_image(in().v1), p3 = det.process_image(in().v3);
+    std::vector<ip::InterestPoint> m1, m3;
+    if constexpr (KD) ip::InterestPointMatcher<>(0.8)(p1, p3, m1, m3);
+    else ip::InterestPointMatcherSimple<>(0.8)(p1, p3, m1, m3);
+    n = m1.size();
+    benchmark::DoNotOptimize(n);
+  }
+  state.counters["matches"] = double(n);
+}
+
+void sift_pipeline(benchmark::State& state, int threads) {
+  set_threads(threads);
+  cv::Ptr<cv::SIFT> s = cv::SIFT::create();
+  std::size_t n = 0;
+  for (auto _ : state) {
+    std::vector<cv::KeyPoint> k1, k3;
+    cv::Mat d1, d3;
+    s->detectAndCompute(in().g1, cv::noArray(), k1, d1);
+    s->detectAndCompute(in().g3, cv::noArray(), k3, d3);
+    std::vector<std::vector<cv::DMatch>> knn;
+    cv::BFMatcher(cv::NORM_L2).knnMatch(d1, d3, knn, 2);
+    n = std::size_t(std::count_if(knn.begin(), knn.end(), [](auto const& m) {
+      return m.size() == 2 && m[0].distance < 0.8f * m[1].distance;
+    }));
+    benchmark::DoNotOptimize(n);
+  }
+  state.counters["matches"] = double(n);
 }
 
 double seconds_since(std::chrono::steady_clock::time_point t0) {
@@ -260,6 +299,9 @@ int main(int argc, char** argv) {
   for (int t : {1, 2}) {
     vw::bench::register_threaded("detect/vw", t, vw::bench::checked("detect", ours));
     vw::bench::register_threaded("detect/cv", t, vw::bench::checked("detect", sift));
+    vw::bench::register_threaded("pipeline/vw_brute", t, vw::bench::checked("detect", ours_pipeline<false>));
+    vw::bench::register_threaded("pipeline/vw_kdtree", t, vw::bench::checked("detect", ours_pipeline<true>));
+    vw::bench::register_threaded("pipeline/cv", t, vw::bench::checked("detect", sift_pipeline));
   }
   return vw::bench::run_main(argc, argv, prepare, [](vw::bench::RatioReporter const& rep) {
     std::printf("\n%-36s %9s %9s %8s %8s   %s\n", "ratio = time(vw) / time(SIFT)", "vw_ms", "cv_ms", "median",
@@ -268,6 +310,12 @@ int main(int argc, char** argv) {
       std::string const label = "detect+describe graf1+graf3/" + std::to_string(t) + "t";
       if (auto const r = rep.ratio(vw::bench::threads_name("detect/vw", t), vw::bench::threads_name("detect/cv", t)); r.ok())
         std::printf("%-36s %9.2f %9.2f %8.3f %8.3f   <= 1.0\n", label.c_str(), r.num, r.den, r.median, r.fastest);
+      for (char const* matcher : {"vw_brute", "vw_kdtree"}) {
+        std::string const name = std::string("pipeline/") + matcher;
+        std::string const row = "+ match (" + std::string(matcher + 3) + ")/" + std::to_string(t) + "t";
+        if (auto const r = rep.ratio(vw::bench::threads_name(name.c_str(), t), vw::bench::threads_name("pipeline/cv", t)); r.ok())
+          std::printf("%-36s %9.2f %9.2f %8.3f %8.3f   <= 1.0\n", row.c_str(), r.num, r.den, r.median, r.fastest);
+      }
     }
   });
 }

@@ -36,9 +36,9 @@ void add_ipfind_options(po::options_description& options, IpFindSettings& s) {
      "Specify the tile size for processing interest points. (Useful when working with large images).")
     ("interest-operator", po::value(&s.interest_operator)->default_value("LoG"),
      "Choose an interest point metric from [LoG, Harris, FastDoG].")
-    ("log-threshold", po::value(&s.log_threshold)->default_value(0.03),
+    ("log-threshold", po::value(&s.log_threshold)->default_value(0.03, "0.03"),
      "Sets the threshold for the Laplacian of Gaussian interest operator.")
-    ("harris-threshold", po::value(&s.harris_threshold)->default_value(1e-5),
+    ("harris-threshold", po::value(&s.harris_threshold)->default_value(1e-5, "1e-5"),
      "Sets the threshold for the Harris interest operator.")
     ("max-points", po::value(&s.max_points)->default_value(0),
      "Sets the maximum number of interest points you want returned. The most \"interesting\" "

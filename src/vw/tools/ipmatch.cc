@@ -94,13 +94,13 @@ int ipmatch(int argc, char** argv) {
   MatchSettings s;
   std::vector<std::string> files;
   tool.options.add_options()
-    ("matcher-threshold,t", po::value(&s.matcher_threshold)->default_value(0.8),
+    ("matcher-threshold,t", po::value(&s.matcher_threshold)->default_value(0.8, "0.8"),
      "Threshold for the interest point matcher.")
     ("non-kdtree", po::bool_switch(&s.non_kdtree),
      "Use an implementation of the interest matcher that is not reliant on a KDTree algorithm.")
     ("ransac-constraint,r", po::value(&s.ransac_constraint)->default_value("similarity"),
      "RANSAC constraint type. Choose one of: [similarity, affine, homography, or none].")
-    ("inlier-threshold,i", po::value(&s.inlier_threshold)->default_value(10),
+    ("inlier-threshold,i", po::value(&s.inlier_threshold)->default_value(10, "10"),
      "RANSAC inlier threshold. Increase the number to allow more matches through that might agree with RANSAC.")
     ("debug-image,d", po::bool_switch(&s.debug_image),
      "Write out debug images. This will highlight all the matches found between two image.");
