@@ -24,7 +24,7 @@
 #include <vw/InterestPoint/ImageInterestData.h>
 #include <vw/InterestPoint/ImageOctave.h>
 #include <vw/InterestPoint/InterestData.h>
-#include <vw/InterestPoint/detail/SIFTHistogram.h>
+#include <vw/InterestPoint/SIFTHistogram.h>
 #include <vw/Math/Vector.h>
 
 #include <cmath>

@@ -23,8 +23,8 @@
 #include <vw/InterestPoint/Interest.h>
 #include <vw/InterestPoint/InterestData.h>
 #include <vw/InterestPoint/Threshold.h>
-#include <vw/InterestPoint/detail/Localize.h>
-#include <vw/InterestPoint/detail/Orientation.h>
+#include <vw/InterestPoint/Localize.h>
+#include <vw/InterestPoint/Orientation.h>
 #include <vw/Math/BBox.h>
 
 #include <algorithm>

@@ -6,7 +6,7 @@
 #include <vw/Core/Exception.h>
 #include <vw/Image/Filter.h>
 #include <vw/Image/ImageView.h>
-#include <vw/InterestPoint/detail/InterestKernels.h>
+#include <vw/InterestPoint/InterestKernels.h>
 
 #include <algorithm>
 #include <cmath>

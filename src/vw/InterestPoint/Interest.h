@@ -8,7 +8,7 @@
 #include <vw/Image/Filter.h>
 #include <vw/Image/ImageView.h>
 #include <vw/InterestPoint/ImageInterestData.h>
-#include <vw/InterestPoint/detail/InterestKernels.h>
+#include <vw/InterestPoint/InterestKernels.h>
 
 #include <cmath>
 #include <cstddef>

@@ -1,9 +1,9 @@
-// The per-pixel loops of detail/InterestKernels.h. The square root never sees a negative
+// The per-pixel loops of InterestKernels.h. The square root never sees a negative
 // argument and nothing reads floating-point exceptions: this file is compiled with
 // -fno-math-errno -fno-trapping-math (CMakeLists.txt) so that the loops vectorize.
 
 #include <vw/InterestPoint/ImageInterestData.h>
-#include <vw/InterestPoint/detail/InterestKernels.h>
+#include <vw/InterestPoint/InterestKernels.h>
 
 #include <cmath>
 

@@ -1,7 +1,8 @@
 // The dominant gradient directions around a point: the orientation assignment of the
 // scale-space detectors (a histogram of gradient directions, as in Lowe's SIFT).
-#ifndef VW_INTERESTPOINT_DETAIL_ORIENTATION_H
-#define VW_INTERESTPOINT_DETAIL_ORIENTATION_H
+// Internals (namespace detail), installed because the public templates use them.
+#ifndef VW_INTERESTPOINT_ORIENTATION_H
+#define VW_INTERESTPOINT_ORIENTATION_H
 
 #include <vw/InterestPoint/ImageInterestData.h>
 
@@ -75,4 +76,4 @@ std::vector<float> dominant_orientations(ImageInterestData<T> const& data, float
 
 } // namespace vw::ip
 
-#endif // VW_INTERESTPOINT_DETAIL_ORIENTATION_H
+#endif // VW_INTERESTPOINT_ORIENTATION_H

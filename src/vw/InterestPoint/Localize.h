@@ -1,6 +1,7 @@
 // Peak finding and quadratic localization on interest images, shared by the detectors.
-#ifndef VW_INTERESTPOINT_DETAIL_LOCALIZE_H
-#define VW_INTERESTPOINT_DETAIL_LOCALIZE_H
+// Internals (namespace detail), installed because the public templates use them.
+#ifndef VW_INTERESTPOINT_LOCALIZE_H
+#define VW_INTERESTPOINT_LOCALIZE_H
 
 #include <vw/Image/ImageView.h>
 #include <vw/InterestPoint/Interest.h>
@@ -126,4 +127,4 @@ bool refine_peak(std::vector<ImageView<T> const*> const& planes, int32 x, int32 
 
 } // namespace vw::ip::detail
 
-#endif // VW_INTERESTPOINT_DETAIL_LOCALIZE_H
+#endif // VW_INTERESTPOINT_LOCALIZE_H

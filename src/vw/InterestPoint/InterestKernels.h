@@ -1,8 +1,9 @@
 // The per-pixel loops of the interest measures and of ImageInterestData, compiled once in the
 // library (InterestKernels.cc) for float and double, so that every program gets the same
 // values whatever its own compiler flags (no contraction into fused multiply-adds there).
-#ifndef VW_INTERESTPOINT_DETAIL_INTERESTKERNELS_H
-#define VW_INTERESTPOINT_DETAIL_INTERESTKERNELS_H
+// Internals (namespace detail), installed because the public templates use them.
+#ifndef VW_INTERESTPOINT_INTERESTKERNELS_H
+#define VW_INTERESTPOINT_INTERESTKERNELS_H
 
 #include <cstddef>
 
@@ -27,4 +28,4 @@ void scaled_laplacian(double* dxx, double const* dyy, double s2, std::ptrdiff_t 
 
 } // namespace vw::ip::detail
 
-#endif // VW_INTERESTPOINT_DETAIL_INTERESTKERNELS_H
+#endif // VW_INTERESTPOINT_INTERESTKERNELS_H

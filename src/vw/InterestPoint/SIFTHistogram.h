@@ -1,7 +1,8 @@
 // The per-point kernel of the SIFT descriptor: one 4x4x8 histogram of gradient directions.
 // Kept on its own so that other gradient-histogram descriptors can share it.
-#ifndef VW_INTERESTPOINT_DETAIL_SIFTHISTOGRAM_H
-#define VW_INTERESTPOINT_DETAIL_SIFTHISTOGRAM_H
+// Internals (namespace detail), installed because the public templates use them.
+#ifndef VW_INTERESTPOINT_SIFTHISTOGRAM_H
+#define VW_INTERESTPOINT_SIFTHISTOGRAM_H
 
 #include <vw/FundamentalTypes.h>
 
@@ -80,4 +81,4 @@ void sift_histogram(T const* magnitude, T const* direction, int32 cols, int32 ro
 
 } // namespace vw::ip::detail
 
-#endif // VW_INTERESTPOINT_DETAIL_SIFTHISTOGRAM_H
+#endif // VW_INTERESTPOINT_SIFTHISTOGRAM_H
