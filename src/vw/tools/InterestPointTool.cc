@@ -128,6 +128,22 @@ private:
   float m_lo = 0, m_scale = 0;
 };
 
+/// Runs a detector that is parallel within an image on one tile at a time: running tiles at
+/// once as well gains no speed and holds a scale space per tile (FastDoG's is about 1 GB for
+/// a 2048 px tile, its octave 0 being upsampled).
+class OneTileAtATime : public ip::InterestPointDetector<float> {
+public:
+  explicit OneTileAtATime(ip::InterestPointDetector<float>& detector) : m_detector(detector) {}
+  std::vector<ip::InterestPoint> process_image(ImageView<float> const& image) override {
+    return m_detector.process_image(image);
+  }
+  int tile_margin() const override { return m_detector.tile_margin(); }
+  bool concurrent() const override { return false; }
+
+private:
+  ip::InterestPointDetector<float>& m_detector;
+};
+
 /// The points of the image, with descriptors when the detector makes them itself.
 std::vector<ip::InterestPoint> detect(NormalizedImage const& image, IpFindSettings const& s,
                                       ProgressCallback const& progress) {
@@ -138,7 +154,8 @@ std::vector<ip::InterestPoint> detect(NormalizedImage const& image, IpFindSettin
     params.tile_size = std::numeric_limits<int>::max();  // interest_points does the tiling
     if (s.single_scale) params.space.max_octaves = 1;
     ip::FastDoGDetector detector(params);
-    return ip::interest_points(image.view(), &detector, tile, progress);
+    OneTileAtATime serial(detector);
+    return ip::interest_points(image.view(), &serial, tile, progress);
   }
   int const octaves = s.single_scale ? 1 : 3;
   ip::InterestThreshold<float> threshold(float(s.interest_operator == "LoG" ? s.log_threshold : s.harris_threshold));
