@@ -325,7 +325,7 @@ void demo_interest_points(std::string const& data_dir) {
   double const detect_ms = ms_since(start);
   start = Clock::now();
   std::vector<InterestPoint> matched1, matched2;
-  InterestPointMatcher<L2NormMetric, NullConstraint> matcher(0.8);
+  InterestPointMatcherSimple<L2NormMetric, NullConstraint> matcher(0.8);  // brute force: 7x the KD-tree in 128-d
   matcher(points1, points2, matched1, matched2);
   remove_duplicates(matched1, matched2);
   double const match_ms = ms_since(start);
