@@ -2,6 +2,7 @@
 #include <vw/Camera/PinholeModel.h>
 
 #include <vw/Core/Exception.h>
+#include <vw/Core/detail/TargetClones.h>
 
 #include <algorithm>
 #include <charconv>
@@ -402,9 +403,7 @@ inline void project_tsai(double qx, double qy, double qz, TsaiLensDistortion::Co
 /// frame, projected. Compiled for AVX2 as well as the baseline and picked at load time (GCC's
 /// target_clones): IEEE +, *, / give the same bits in any vector width and -ffp-contract=off
 /// forbids fused multiply-adds, so the pixels do not depend on the CPU.
-#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) && defined(__linux__) && !defined(__SANITIZE_ADDRESS__)
-__attribute__((target_clones("avx2", "default")))
-#endif
+VW_TARGET_CLONES
 void concentric_row(double const* q0, double const* dq, TsaiLensDistortion::Coefficients const& k, double fu,
                     double fv, double cu, double cv, std::int32_t n, double* __restrict out_x,
                     double* __restrict out_y) {

@@ -2,6 +2,7 @@
 #include <vw/Math/KDTree.h>
 
 #include <vw/Core/Exception.h>
+#include <vw/Core/detail/TargetClones.h>
 
 #include <cmath>
 #include <limits>
@@ -16,11 +17,6 @@ namespace {
 // reorder into vector operations. These keep 16 partial sums, which it vectorizes as is; on
 // x86-64 with GCC they are also compiled for AVX2 and chosen at load time (the library is
 // built for the baseline). In 128 dimensions the exact search spends its time here.
-#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
-#define VW_KDTREE_CLONES __attribute__((target_clones("avx2", "default")))
-#else
-#define VW_KDTREE_CLONES
-#endif
 
 template <class T> inline T squared_distance_t(T const* a, T const* b, std::size_t n) {
   T acc[16] = {};
@@ -35,10 +31,10 @@ template <class T> inline T squared_distance_t(T const* a, T const* b, std::size
   for (int j = 0; j < 16; ++j) sum += acc[j];
   return sum;
 }
-VW_KDTREE_CLONES float squared_distance(float const* a, float const* b, std::size_t n) {
+VW_TARGET_CLONES float squared_distance(float const* a, float const* b, std::size_t n) {
   return squared_distance_t(a, b, n);
 }
-VW_KDTREE_CLONES double squared_distance(double const* a, double const* b, std::size_t n) {
+VW_TARGET_CLONES double squared_distance(double const* a, double const* b, std::size_t n) {
   return squared_distance_t(a, b, n);
 }
 

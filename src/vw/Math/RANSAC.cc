@@ -1,5 +1,6 @@
 // The sampling half of RANSAC.h: minimal samples without repeats, and the adaptive count.
 #include <vw/Math/RANSAC.h>
+#include <vw/Core/detail/TargetClones.h>
 
 #include <algorithm>
 #include <cmath>
@@ -94,9 +95,7 @@ bool MinimalSampler::next(std::vector<std::size_t>& idx) {
 // the baseline, picked at load time: IEEE +, *, /, sqrt give the same bits in any vector
 // width, and -ffp-contract=off forbids fused multiply-adds, so the errors are those of the
 // metric's own operator(), the same arithmetic in the same order.
-#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) && defined(__linux__) && !defined(__SANITIZE_ADDRESS__)
-__attribute__((target_clones("avx2", "default")))
-#endif
+VW_TARGET_CLONES
 void homogeneous_errors_2d(double const* h, double const* cols, std::size_t n, double* __restrict out) {
   double const h0 = h[0], h1 = h[1], h2 = h[2], h3 = h[3], h4 = h[4], h5 = h[5], h6 = h[6],
                h7 = h[7], h8 = h[8];
@@ -116,9 +115,7 @@ void homogeneous_errors_2d(double const* h, double const* cols, std::size_t n, d
   }
 }
 
-#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) && defined(__linux__) && !defined(__SANITIZE_ADDRESS__)
-__attribute__((target_clones("avx2", "default")))
-#endif
+VW_TARGET_CLONES
 std::size_t count_inliers(double const* __restrict e, std::size_t n, double threshold) {
   std::size_t c = 0;
   for (std::size_t i = 0; i < n; ++i) c += e[i] < threshold;
