@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "FitTestData.h"
+#include "MatrixExpect.h"
 
 using namespace vw;
 using namespace vw::math;
@@ -23,13 +24,7 @@ using vw::test::noisy;
 
 namespace {
 
-template <class A, class B> void expect_near(A const& a, B const& b, double tol) {
-  ASSERT_EQ(a.rows(), b.rows());
-  ASSERT_EQ(a.cols(), b.cols());
-  for (std::size_t i = 0; i < a.rows(); ++i)
-    for (std::size_t j = 0; j < a.cols(); ++j)
-      EXPECT_NEAR(double(a(i, j)), double(b(i, j)), tol) << "at (" << i << "," << j << ")";
-}
+using vw::test::expect_near;
 
 Matrix3x3 similarity(double scale, double theta, double tx, double ty) {
   double const c = scale * std::cos(theta), s = scale * std::sin(theta);

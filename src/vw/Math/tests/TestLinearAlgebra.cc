@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include "MatrixExpect.h"
+
 #include <algorithm>
 #include <cmath>
 #include <complex>
@@ -13,13 +15,7 @@
 using namespace vw;
 
 namespace {
-template <class A, class B> void expect_near(A const& a, B const& b, double tol) {
-  ASSERT_EQ(a.rows(), b.rows());
-  ASSERT_EQ(a.cols(), b.cols());
-  for (std::size_t i = 0; i < a.rows(); ++i)
-    for (std::size_t j = 0; j < a.cols(); ++j)
-      EXPECT_NEAR(double(a(i, j)), double(b(i, j)), tol) << "at (" << i << "," << j << ")";
-}
+using vw::test::expect_near;
 template <class S> Matrix<double> diag(S const& s, std::size_t rows, std::size_t cols) {
   Matrix<double> d(rows, cols);
   for (std::size_t i = 0; i < s.size(); ++i) d(i, i) = s(i);

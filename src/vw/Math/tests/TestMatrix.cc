@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include "MatrixExpect.h"
+
 #include <numeric>
 #include <sstream>
 #include <type_traits>
@@ -17,13 +19,7 @@ template <class M> std::string str(M const& m) {
   os << m;
   return os.str();
 }
-template <class A, class B> void expect_near(A const& a, B const& b, double tol) {
-  ASSERT_EQ(a.rows(), b.rows());
-  ASSERT_EQ(a.cols(), b.cols());
-  for (std::size_t i = 0; i < a.rows(); ++i)
-    for (std::size_t j = 0; j < a.cols(); ++j)
-      EXPECT_NEAR(double(a(i, j)), double(b(i, j)), tol) << "at (" << i << "," << j << ")";
-}
+using vw::test::expect_near;
 } // namespace
 
 TEST(Matrix, Construction) {
