@@ -20,7 +20,6 @@
 #include <cmath>
 #include <filesystem>
 #include <limits>
-#include <memory>
 #include <mutex>
 
 namespace po = boost::program_options;
@@ -87,7 +86,7 @@ struct Normalize {
 /// An image file as gray values normalized to [0, 1] (lazy), with where it is valid.
 class NormalizedImage {
 public:
-  NormalizedImage(std::string const& file, int tile_size) : m_file(file), m_masked(file) {
+  NormalizedImage(std::string const& file, int tile_size) : m_masked(file) {
     auto resource = DiskImageResource::open(file);
     PixelFormatEnum const format = resource->pixel_format();
     m_has_mask = resource->has_nodata_read() || format == VW_PIXEL_GRAYA || format == VW_PIXEL_RGBA;
@@ -122,7 +121,6 @@ private:
     m_scale = hi > lo ? 1.0f / (hi - lo) : 0.0f;
   }
 
-  std::string m_file;
   DiskImageView<MaskedGray> m_masked;
   bool m_has_mask = false;
   float m_lo = 0, m_scale = 0;

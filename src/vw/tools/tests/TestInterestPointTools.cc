@@ -12,15 +12,14 @@
 
 #include <gtest/gtest.h>
 
+#include "ToolTestSupport.h"
+
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <string>
-
-#include <sys/wait.h>
-#include <unistd.h>
 
 #if VW_HAVE_OPENCV
 #include <opencv2/calib3d.hpp>
@@ -34,36 +33,13 @@ namespace fs = std::filesystem;
 
 namespace {
 
-struct ToolRun {
-  int status;
-  std::string out, err;
-};
-
-std::string slurp(fs::path const& p) {
-  std::ifstream in(p, std::ios::binary);
-  return std::string(std::istreambuf_iterator<char>(in), {});
-}
+using vw::test::slurp;
+using vw::test::ToolRun;
 
 std::string const data_dir = VW_TEST_DATA_DIR;
 
-class IpToolsTest : public ::testing::Test {
+class IpToolsTest : public vw::test::ToolTest {
 protected:
-  void SetUp() override {
-    dir = fs::temp_directory_path() /
-          ("vw_iptools_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()) + "_" +
-           std::to_string(::getpid()));
-    fs::remove_all(dir);
-    fs::create_directories(dir);
-  }
-  void TearDown() override { fs::remove_all(dir); }
-  std::string path(std::string const& name) const { return (dir / name).string(); }
-
-  // Runs a tool in the test's folder (ipmatch writes its match files in the current one).
-  ToolRun run(std::string const& tool, std::string const& args) const {
-    std::string const cmd = "cd " + dir.string() + " && " + tool + " " + args + " > out.txt 2> err.txt";
-    int const rc = std::system(cmd.c_str());
-    return ToolRun{WIFEXITED(rc) ? WEXITSTATUS(rc) : -1, slurp(dir / "out.txt"), slurp(dir / "err.txt")};
-  }
   ToolRun ipfind(std::string const& args) const { return run(IPFIND, args); }
   ToolRun ipmatch(std::string const& args) const { return run(IPMATCH, args); }
 
@@ -74,8 +50,6 @@ protected:
     return crop(full, x0, y0, 320, 320);
   }
   bool have_data() const { return fs::exists(data_dir + "/opencv/building.jpg"); }
-
-  fs::path dir;
 };
 
 #define REQUIRE_DATA()                                                   \

@@ -5,52 +5,23 @@
 
 #include <gtest/gtest.h>
 
+#include "ToolTestSupport.h"
+
 #include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <string>
-
-#include <sys/wait.h>
-#include <unistd.h>
 
 using namespace vw;
 namespace fs = std::filesystem;
 
 namespace {
 
-struct ToolRun {
-  int status;
-  std::string out, err;
-};
+using vw::test::ToolRun;
 
-std::string slurp(fs::path const& p) {
-  std::string s;
-  if (std::FILE* f = std::fopen(p.c_str(), "rb")) {
-    char buf[4096];
-    for (std::size_t n; (n = std::fread(buf, 1, sizeof buf, f)) > 0;) s.append(buf, n);
-    std::fclose(f);
-  }
-  return s;
-}
-
-class VwconvertTest : public ::testing::Test {
+class VwconvertTest : public vw::test::ToolTest {
 protected:
-  void SetUp() override {
-    dir = fs::temp_directory_path() /
-          ("vw_vwconvert_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()) + "_" +
-           std::to_string(::getpid()));
-    fs::remove_all(dir);
-    fs::create_directories(dir);
-  }
-  void TearDown() override { fs::remove_all(dir); }
-  std::string path(std::string const& name) const { return (dir / name).string(); }
-
-  ToolRun vwconvert(std::string const& args) const {
-    std::string const cmd = std::string(VWCONVERT) + " " + args + " > " + path("out.txt") + " 2> " + path("err.txt");
-    int const rc = std::system(cmd.c_str());
-    return ToolRun{WIFEXITED(rc) ? WEXITSTATUS(rc) : -1, slurp(path("out.txt")), slurp(path("err.txt"))};
-  }
-  fs::path dir;
+  ToolRun vwconvert(std::string const& args) const { return run(VWCONVERT, args); }
 };
 
 ImageView<PixelRGB<uint8>> pattern(int32 cols, int32 rows) {
