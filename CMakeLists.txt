@@ -42,7 +42,7 @@ set(VW_DEBUG_LEVEL "" CACHE STRING "VW_DEBUG_LEVEL; empty means 0 with NDEBUG, e
 # Module switches (chapter 2.4's --enable-module-foo), bottom-up, and the modules each one
 # builds on (VW_MODULE_DEPENDS_<Name>, its libraries' direct dependencies). Camera's tests
 # also read images through FileIO (VW_MODULE_TEST_DEPENDS_Camera).
-set(VW_ALL_MODULES Core Math Image FileIO Camera InterestPoint)
+set(VW_ALL_MODULES Core Math Image FileIO Camera InterestPoint Stereo)
 set(VW_MODULE_DEPENDS_Core "")
 set(VW_MODULE_DEPENDS_Math Core)
 set(VW_MODULE_DEPENDS_Image Math)
@@ -50,6 +50,7 @@ set(VW_MODULE_DEPENDS_FileIO Image)
 set(VW_MODULE_DEPENDS_Camera Image)
 set(VW_MODULE_TEST_DEPENDS_Camera FileIO)
 set(VW_MODULE_DEPENDS_InterestPoint FileIO)   # point files are written atomically; PCA reads EXR
+set(VW_MODULE_DEPENDS_Stereo InterestPoint Camera)   # correlate pre-aligns with match files; StereoModel triangulates
 foreach(module IN LISTS VW_ALL_MODULES)
   string(TOUPPER "${module}" upper)
   option(VW_ENABLE_MODULE_${upper} "Build the ${module} module" ON)

@@ -20,5 +20,8 @@
 #if VW_HAVE_MODULE_INTERESTPOINT
 #include <vw/InterestPoint.h>
 #endif
+#if VW_HAVE_MODULE_STEREO
+#include <vw/Stereo.h>
+#endif
 
 #endif

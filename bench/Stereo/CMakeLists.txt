@@ -1,0 +1,8 @@
+# Stereo benchmarks: one program per Bench*.cc, timed next to OpenCV's calib3d (StereoBM,
+# StereoSGBM), the peer; none is built without it.
+find_package(OpenCV QUIET COMPONENTS core imgproc imgcodecs calib3d)
+if(OpenCV_FOUND AND TARGET vwStereo)
+  vw_add_opencv_benchmarks(bench_stereo LIBRARIES vwStereo)
+else()
+  message(STATUS "OpenCV not found: the Stereo benchmarks (bench/Stereo) are not built")
+endif()
