@@ -34,6 +34,7 @@ option(VW_BUILD_FUZZERS     "Build libFuzzer targets (needs clang); otherwise th
 option(VW_ENABLE_EXCEPTIONS "vw_throw throws C++ exceptions (otherwise it prints and aborts)" ON)
 option(VW_NATIVE_ARCH       "Compile the programs (not the libraries) with -march=native" OFF)
 set(VW_SANITIZE "" CACHE STRING "Sanitizers: empty, 'address,undefined' or 'thread'")
+set(VW_TEST_COMPILE_OPTIONS "" CACHE STRING "Extra compile options of the test suites (the asan preset: -O0)")
 # Images from Debian packages for the tests that read real files made by other software
 # (scripts/setup.sh fetches them); those tests skip, saying so, when the folder is missing.
 set(VW_TEST_DATA_DIR "${CMAKE_CURRENT_SOURCE_DIR}/testdata/debian" CACHE PATH "Real images for the tests")

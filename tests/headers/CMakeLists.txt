@@ -24,6 +24,7 @@ function(_vw_header_program suffix include_dir headers libraries)
   file(CONFIGURE OUTPUT "${main}" CONTENT "int main() { return 0; }\n")
   set(target vwHeaders_${suffix})
   add_executable(${target} ${sources} "${main}")
+  target_compile_options(${target} PRIVATE ${VW_TEST_COMPILE_OPTIONS})
   add_dependencies(vwHeaderTests ${target})
   target_include_directories(${target} PRIVATE "${include_dir}")
   # The libraries' files, not their targets, whose usage requirements would add src/.
