@@ -24,6 +24,9 @@ if(TARGET vwInterestPoint)
   vw_add_tool(ipfind LIBRARIES vwInterestPointTool)
   vw_add_tool(ipmatch LIBRARIES vwInterestPointTool)
 endif()
+if(TARGET vwStereo)
+  vw_add_tool(correlate LIBRARIES vwStereo)
+endif()
 
 # The tools' tests run the programs as a user would and check the files they write.
 if(VW_BUILD_TESTS AND TARGET vwconvert)
@@ -48,5 +51,14 @@ if(VW_BUILD_TESTS AND TARGET ipfind)
   endif()
   add_dependencies(vwtools_TestInterestPointTools ipfind ipmatch)
   gtest_discover_tests(vwtools_TestInterestPointTools DISCOVERY_TIMEOUT 60
+    PROPERTIES LABELS "tools" ENVIRONMENT "VW_CONFIG_FILE=${CMAKE_CURRENT_BINARY_DIR}/no-vwrc-in-tests")
+endif()
+if(VW_BUILD_TESTS AND TARGET correlate)
+  # Runs correlate on synthetic pairs of known shifts, with and without a match file.
+  add_executable(vwtools_TestCorrelateTool tests/TestCorrelateTool.cc)
+  target_link_libraries(vwtools_TestCorrelateTool PRIVATE vwStereo GTest::gtest GTest::gtest_main)
+  target_compile_definitions(vwtools_TestCorrelateTool PRIVATE CORRELATE="$<TARGET_FILE:correlate>")
+  add_dependencies(vwtools_TestCorrelateTool correlate)
+  gtest_discover_tests(vwtools_TestCorrelateTool DISCOVERY_TIMEOUT 60
     PROPERTIES LABELS "tools" ENVIRONMENT "VW_CONFIG_FILE=${CMAKE_CURRENT_BINARY_DIR}/no-vwrc-in-tests")
 endif()
