@@ -8,6 +8,7 @@
 #include <vw/Image/ImageView.h>
 #include <vw/Image/ImageViewRef.h>
 #include <vw/Image/PerPixelViews.h>
+#include <vw/Image/PerPixelAccessorViews.h>
 #include <vw/Image/Rasterize.h>
 #include <vw/Image/BlockRasterize.h>
 #include <vw/Image/Manipulation.h>

@@ -11,6 +11,7 @@
 //   nonzero_data_bounding_box(im)   the smallest box holding every non-zero pixel
 //   image_blocks(im, w, h)          the image tiled by w x h boxes, in raster order
 //   min_max_channel_values(im, lo, hi), sum_of_pixel_values(im), mean_pixel_value(im)
+//   min_max_pixel_values(im, lo, hi)  the same per channel: lo and hi are pixels
 //
 // Defaults of the optional range arguments: low is 0 and high is ChannelRange<channel>::max()
 // (1 for floating point, the numeric maximum for integers). With one optional value it is
@@ -246,6 +247,37 @@ void min_max_channel_values(V const& view, MinT& min, MaxT& max) {
   bool const any = detail::valid_channel_range(view, lo, hi);
   if (!any)
     vw_throw(ArgumentErr() << "min_max_channel_values: the image has no valid pixels");
+  min = static_cast<MinT>(lo);
+  max = static_cast<MaxT>(hi);
+}
+
+/// The component-wise smallest and largest pixel over the valid pixels (for masks: of the
+/// children of the valid pixels): channel i of min is the least channel i. min and max are
+/// the unmasked pixel type or anything it converts to (a PixelMask of it: valid).
+/// ArgumentErr if there is no valid pixel.
+template <ImageViewConcept V, class MinT, class MaxT>
+void min_max_pixel_values(V const& view, MinT& min, MaxT& max) {
+  using U = UnmaskedPixelType_t<view_pixel_t<V>>;
+  using Ch = PixelChannelType_t<U>;
+  U lo{}, hi{};
+  bool any = false;
+  detail::for_each_pixel(view, [&](auto const& px, int32, int32, int32) {
+    if (!is_valid(px)) return;
+    U const& v = detail::unmask(px);
+    if (!any) {
+      lo = hi = v;
+      any = true;
+      return;
+    }
+    detail::for_each_channel<U>([&](std::size_t i) {
+      Ch const c = compound_select_channel<Ch const&>(v, i);
+      Ch& l = compound_select_channel<Ch&>(lo, i);
+      Ch& h = compound_select_channel<Ch&>(hi, i);
+      if (c < l) l = c;
+      if (h < c) h = c;
+    });
+  });
+  if (!any) vw_throw(ArgumentErr() << "min_max_pixel_values: the image has no valid pixels");
   min = static_cast<MinT>(lo);
   max = static_cast<MaxT>(hi);
 }

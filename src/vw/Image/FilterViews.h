@@ -225,7 +225,7 @@ protected:
     out = convert_pixel_for_assignment<pixel_type>(m_child(mx, my, p));
     return true;
   }
-  static F* channels(pixel_type& p) { return reinterpret_cast<F*>(&p); }
+  static F* channel_data(pixel_type& p) { return reinterpret_cast<F*>(&p); }
 
   /// Where the row loops write a bbox region: channel row j (of the region) of plane p starts
   /// at base + j rs + p ps, its pixels contiguous. A tile buffer, or the destination itself.
@@ -314,9 +314,9 @@ public:
     for (int32 j = 0; j < m_ky.size(); ++j)
       for (int32 k = 0; k < m_kx.size(); ++k)
         if (this->extended_pixel(x + k - m_kx.origin, y + j - m_ky.origin, p, v))
-          for (int32 c = 0; c < N; ++c) acc[c] += m_ky.data()[j] * (m_kx.data()[k] * Common::channels(v)[c]);
+          for (int32 c = 0; c < N; ++c) acc[c] += m_ky.data()[j] * (m_kx.data()[k] * Common::channel_data(v)[c]);
     pixel_type out;
-    for (int32 c = 0; c < N; ++c) Common::channels(out)[c] = acc[c];
+    for (int32 c = 0; c < N; ++c) Common::channel_data(out)[c] = acc[c];
     return out;
   }
 
@@ -414,10 +414,10 @@ public:
     for (int32 t = 0; t < m_k.size(); ++t) {
       auto const tap = (*m_k.taps)[t];
       if (this->extended_pixel(x + tap.dx, y + tap.dy, p, v))
-        for (int32 c = 0; c < N; ++c) acc[c] += (*m_k.weights)[t] * Common::channels(v)[c];
+        for (int32 c = 0; c < N; ++c) acc[c] += (*m_k.weights)[t] * Common::channel_data(v)[c];
     }
     pixel_type out;
-    for (int32 c = 0; c < N; ++c) Common::channels(out)[c] = acc[c];
+    for (int32 c = 0; c < N; ++c) Common::channel_data(out)[c] = acc[c];
     return out;
   }
 

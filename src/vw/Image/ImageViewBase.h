@@ -12,13 +12,14 @@
 //   prerasterize(bbox)                      something cheap to read over bbox, in the same
 //                                           coordinates (a filter materializes its input there)
 //   rasterize(dest, bbox)                   writes the bbox region of itself into dest
-// ImageViewBase supplies row() (through operator()), origin(), begin()/end() (PixelIterator)
+// ImageViewBase supplies row() (through operator()), origin(), channels(), begin()/end() (PixelIterator)
 // and rasterize() for views that have nothing better.
 #ifndef VW_IMAGE_IMAGEVIEWBASE_H
 #define VW_IMAGE_IMAGEVIEWBASE_H
 
 #include <vw/FundamentalTypes.h>
 #include <vw/Image/Aliasing.h>
+#include <vw/Image/PixelTypeInfo.h>
 #include <vw/Image/ViewTraits.h>
 #include <vw/Math/BBox.h>
 
@@ -175,6 +176,8 @@ template <class ImplT> struct ImageViewBase {
   /// Per-pixel row access; views over memory or with a fused expression override it.
   ProceduralRow<ImplT> row(int32 y, int32 p = 0) const { return {impl(), y, p}; }
   ProceduralPixelAccessor<ImplT> origin() const { return {impl()}; }
+  /// Channels per pixel (PixelNumChannels of pixel_type: a PixelMask counts its validity).
+  int32 channels() const { return int32(PixelNumChannels_v<typename ImplT::pixel_type>); }
 
   /// STL iteration over every pixel (PixelIterator); ImageView has raw pointers instead.
   using iterator = PixelIterator<ImplT>;

@@ -266,6 +266,35 @@ TEST(Algorithms, SumAndMeanOfColorImages) {
   EXPECT_EQ(hi, 250);
 }
 
+TEST(Algorithms, MinMaxPixelValuesAreComponentWiseOverValidPixels) {
+  ImageView<PixelMask<Vector2f>> d(3, 2);
+  d(0, 0) = PixelMask<Vector2f>(Vector2f(-3, 7));
+  d(1, 0) = PixelMask<Vector2f>(Vector2f(5, -2));
+  d(2, 0) = PixelMask<Vector2f>::with_validity(Vector2f(-100, 100), false);  // ignored
+  d(0, 1) = PixelMask<Vector2f>(Vector2f(1, 1));
+  d(1, 1) = PixelMask<Vector2f>(Vector2f(0, 9));
+  d(2, 1) = PixelMask<Vector2f>::with_validity(Vector2f(50, -50), false);
+  Vector2f lo, hi;
+  min_max_pixel_values(d, lo, hi);
+  EXPECT_EQ(lo, Vector2f(-3, -2));  // no single pixel holds either
+  EXPECT_EQ(hi, Vector2f(5, 9));
+  PixelMask<Vector2f> mlo, mhi;  // into masked pixels: valid
+  min_max_pixel_values(d, mlo, mhi);
+  EXPECT_TRUE(mlo.valid());
+  EXPECT_EQ(mhi.child(), Vector2f(5, 9));
+
+  ImageView<PixelRGB<uint8>> rgb(2, 1);
+  rgb(0, 0) = PixelRGB<uint8>(200, 1, 9);
+  rgb(1, 0) = PixelRGB<uint8>(250, 3, 5);
+  PixelRGB<uint8> a, b;
+  min_max_pixel_values(per_pixel_filter(rgb, [](PixelRGB<uint8> p) { return p; }), a, b);  // lazy
+  EXPECT_EQ(a, PixelRGB<uint8>(200, 1, 5));
+  EXPECT_EQ(b, PixelRGB<uint8>(250, 3, 9));
+
+  ImageView<PixelMask<Vector2f>> none(2, 2);
+  EXPECT_THROW(min_max_pixel_values(none, lo, hi), ArgumentErr);
+}
+
 TEST(Algorithms, GrassfireKnownAnswers) {
   // A solid 5x5 block: outside counts as zero, so distances grow towards the middle.
   auto g = grassfire(pattern({"#####", "#####", "#####", "#####", "#####"}));

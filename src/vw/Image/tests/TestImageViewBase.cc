@@ -7,6 +7,7 @@
 #include <vw/Image/ImageViewRef.h>
 #include <vw/Image/Manipulation.h>
 #include <vw/Image/PerPixelViews.h>
+#include <vw/Image/PixelTypes.h>
 #include <vw/Image/Transform.h>
 
 #include <gtest/gtest.h>
@@ -133,3 +134,16 @@ TEST(ImageViewIterator, LazyViewsYieldValues) {
 }
 
 } // namespace
+
+TEST(ImageViewBase, ChannelsCountsThePixelsChannelsOnEveryView) {
+  ImageView<PixelRGB<float>> rgb(3, 2);
+  ImageView<PixelMask<Vector2f>> disparity(3, 2);
+  ImageView<float> gray(3, 2, 4);
+  EXPECT_EQ(rgb.channels(), 3);
+  EXPECT_EQ(disparity.channels(), 3);  // dx, dy and the validity
+  EXPECT_EQ(gray.channels(), 1);      // planes are not channels
+  EXPECT_EQ((rgb * 2.0f).channels(), 3);
+  EXPECT_EQ(crop(disparity, 1, 0, 2, 2).channels(), 3);
+  EXPECT_EQ(ImageViewRef<PixelRGB<float>>(rgb).channels(), 3);
+  EXPECT_EQ(gaussian_filter(gray, 1.0).channels(), 1);
+}
