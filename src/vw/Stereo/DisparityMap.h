@@ -1,0 +1,258 @@
+// Working with disparity maps (guide §12.1, table 12.1). A disparity map is an
+// ImageView<PixelMask<Vector2f>>: left(x, y) matches right(x + dx, y + dy), invalid where the
+// correlation failed. Every function takes any view of PixelMask<Vector<T, 2>> pixels (a
+// DiskImageView of a -D.tif too) and, except get_disparity_range, returns a lazy view, so
+//
+//   ImageView<PixelMask<Vector2f>> d = disparity_clean_up(disparity_mask(raw, lmask, rmask), 3, 3, 1.0, 0.5);
+//
+// is computed tile by tile in parallel, each tile reading only the input it needs.
+//
+//   get_disparity_range(d)                     BBox2 of the valid (dx, dy): min and max corners
+//   missing_pixel_image(d)                     RGB8: valid (200, 200, 200), invalid (255, 0, 0)
+//   disparity_mask(d, lmask, rmask)            invalid where lmask is 0, or where (x, y) + d
+//                                              (rounded) is outside rmask or rmask is 0 there
+//   disparity_range_mask(d, min, max)          invalid where dx or dy leaves [min, max]
+//   remove_outliers(d, h, v, pix_thr, rej_thr) invalid unless at least the share rej_thr of the
+//                                              (2h+1) x (2v+1) window is valid and within pix_thr
+//                                              of the pixel in both components (outside: invalid)
+//   disparity_clean_up(d, h, v, pix, rej)      remove_outliers, then remove_outliers(1, 1, 1.0, 0.75)
+//   clean_up(d, h, v[, pix = 1, rej = 0.75])   the guide's name for the same
+//   std_dev_image(image, w, h[, edge])         local standard deviation of an image (contrast)
+//   transform_disparities(d, T)                d' = T.reverse((x, y) + d) - (x, y)
+//
+// Bad arguments are an ArgumentErr naming the function.
+#ifndef VW_STEREO_DISPARITYMAP_H
+#define VW_STEREO_DISPARITYMAP_H
+
+#include <vw/Core/Exception.h>
+#include <vw/Image/Algorithms.h>
+#include <vw/Image/EdgeExtension.h>
+#include <vw/Image/ImageView.h>
+#include <vw/Image/ImageViewBase.h>
+#include <vw/Image/PerPixelAccessorViews.h>
+#include <vw/Image/PerPixelViews.h>
+#include <vw/Image/PixelTypes.h>
+#include <vw/Math/BBox.h>
+#include <vw/Math/Vector.h>
+
+#include <cmath>
+#include <concepts>
+#include <type_traits>
+#include <utility>
+
+namespace vw {
+namespace stereo {
+
+/// A view of disparities: PixelMask<Vector<T, 2>> pixels.
+template <class V>
+concept DisparityView = ImageViewConcept<V> && IsMasked_v<view_pixel_t<V>> &&
+                        PixelNumChannels_v<UnmaskedPixelType_t<view_pixel_t<V>>> == 2 &&
+                        IsCompound_v<UnmaskedPixelType_t<view_pixel_t<V>>>;
+
+namespace detail {
+/// The argument checks, each an ArgumentErr naming `what` (DisparityMap.cc).
+void check_same_size(char const* what, int32 cols, int32 rows, int32 mask_cols, int32 mask_rows);
+void check_range(char const* what, Vector2f const& min, Vector2f const& max);
+void check_outlier_args(int32 half_h, int32 half_v, double pix_thr, double rej_thr);
+void check_kernel(char const* what, int32 kern_w, int32 kern_h);
+
+/// The pixel of missing_pixel_image.
+PixelRGB<uint8> missing_pixel_color(bool valid);
+
+/// Keeps a valid disparity when at least rej_thr of its window agrees with it.
+struct RemoveOutliersFunc {
+  int32 half_h, half_v;
+  double pix_thr, rej_thr;
+  BBox2i work_area() const { return BBox2i(-half_h, -half_v, 2 * half_h + 1, 2 * half_v + 1); }
+  template <class AccT> auto operator()(AccT acc) const {
+    auto center = *acc;
+    if (!is_valid(center)) return center;
+    auto const c = center.child();
+    int32 agree = 0;
+    for (int32 dy = -half_v; dy <= half_v; ++dy) {
+      AccT a = acc;
+      a.advance(-half_h, dy);
+      for (int32 dx = -half_h; dx <= half_h; ++dx, a.next_col()) {
+        auto const n = *a;
+        agree += is_valid(n) && std::abs(double(n.child()[0]) - double(c[0])) <= pix_thr &&
+                 std::abs(double(n.child()[1]) - double(c[1])) <= pix_thr;
+      }
+    }
+    double const size = double(2 * half_h + 1) * double(2 * half_v + 1);
+    if (double(agree) / size < rej_thr) center.invalidate();
+    return center;
+  }
+};
+
+/// The unbiased standard deviation of the kern_w x kern_h window whose top-left offset is
+/// (-kern_w / 2, -kern_h / 2); 0 for a one-pixel window.
+struct StdDevFunc {
+  int32 kern_w, kern_h;
+  BBox2i work_area() const { return BBox2i(-(kern_w / 2), -(kern_h / 2), kern_w, kern_h); }
+  template <class AccT> float operator()(AccT acc) const {
+    using Ch = PixelChannelType_t<std::remove_cvref_t<decltype(*acc)>>;
+    AccT const start = AccT(acc).advance(-(kern_w / 2), -(kern_h / 2));
+    auto for_window = [&](auto&& f) {
+      for (int32 j = 0; j < kern_h; ++j) {
+        AccT a = AccT(start).advance(0, j);
+        for (int32 i = 0; i < kern_w; ++i, a.next_col()) f(double(compound_select_channel<Ch>(*a, 0)));
+      }
+    };
+    double const n = double(kern_w) * double(kern_h);
+    if (n < 2) return 0.0f;
+    double sum = 0;
+    for_window([&](double v) { sum += v; });
+    double const mean = sum / n;
+    double ss = 0;
+    for_window([&](double v) { ss += (v - mean) * (v - mean); });
+    return float(std::sqrt(ss / (n - 1)));
+  }
+};
+}  // namespace detail
+
+/// The bounding box of the valid disparities: min() is the smallest (dx, dy), max() the
+/// largest, component by component. An empty BBox2() when no pixel is valid.
+template <DisparityView V> BBox2 get_disparity_range(V const& disparity) {
+  using U = UnmaskedPixelType_t<view_pixel_t<V>>;
+  if (count_valid_pixels(disparity) == 0) return BBox2();
+  U lo, hi;
+  min_max_pixel_values(disparity, lo, hi);
+  return BBox2(Vector2(double(lo[0]), double(lo[1])), Vector2(double(hi[0]), double(hi[1])));
+}
+
+/// Where the disparity map has values: valid pixels (200, 200, 200), invalid (255, 0, 0).
+template <DisparityView V> auto missing_pixel_image(V const& disparity) {
+  return per_pixel_filter(disparity, [](view_pixel_t<V> const& p) { return detail::missing_pixel_color(is_valid(p)); });
+}
+
+/// A disparity map invalid where the left mask is 0 at (x, y), or where the match (x, y) + d,
+/// rounded to the nearest pixel, is outside the right mask or has 0 there. The masks are
+/// single-channel (uint8: non-zero valid); lmask has the disparity's size, rmask the right
+/// image's. Lazy; the right mask is read where the disparities point.
+template <class DispT, class LMaskT, class RMaskT>
+class DisparityMaskView : public ImageViewBase<DisparityMaskView<DispT, LMaskT, RMaskT>> {
+public:
+  using pixel_type = view_pixel_t<DispT>;
+  using result_type = pixel_type;
+  using prerasterize_type = DisparityMaskView<prerasterize_t<DispT>, prerasterize_t<LMaskT>, RMaskT>;
+
+  DisparityMaskView(DispT d, LMaskT lmask, RMaskT rmask)
+      : m_d(std::move(d)), m_l(std::move(lmask)), m_r(std::move(rmask)) {
+    detail::check_same_size("disparity_mask", m_d.cols(), m_d.rows(), m_l.cols(), m_l.rows());
+  }
+
+  int32 cols() const { return m_d.cols(); }
+  int32 rows() const { return m_d.rows(); }
+  int32 planes() const { return 1; }
+  pixel_type operator()(int32 x, int32 y, int32 = 0) const { return masked(m_d(x, y), m_l(x, y), x, y); }
+
+  prerasterize_type prerasterize(BBox2i const& bbox) const {
+    return prerasterize_type(m_d.prerasterize(bbox), m_l.prerasterize(bbox), m_r);
+  }
+  /// The disparity and left mask pixel for pixel, the right mask anywhere.
+  MemoryReads reads_memory(MemoryLayout const& dest) const {
+    return view_reads_memory(m_d, dest) | view_reads_memory(m_l, dest) | reads_elsewhere(view_reads_memory(m_r, dest));
+  }
+
+private:
+  template <class MaskPx> pixel_type masked(pixel_type p, MaskPx const& l, int32 x, int32 y) const {
+    if (!is_valid(p)) return p;
+    using LCh = PixelChannelType_t<MaskPx>;
+    if (compound_select_channel<LCh>(l, 0) == LCh(0)) {
+      p.invalidate();
+      return p;
+    }
+    double const rx = std::round(double(x) + double(p.child()[0])), ry = std::round(double(y) + double(p.child()[1]));
+    if (!(rx >= 0 && ry >= 0 && rx < double(m_r.cols()) && ry < double(m_r.rows()))) {
+      p.invalidate();
+      return p;
+    }
+    auto const r = m_r(int32(rx), int32(ry));
+    using RCh = PixelChannelType_t<std::remove_cvref_t<decltype(r)>>;
+    if (compound_select_channel<RCh>(r, 0) == RCh(0)) p.invalidate();
+    return p;
+  }
+
+  DispT m_d;
+  LMaskT m_l;
+  RMaskT m_r;
+};
+
+template <DisparityView D, ImageViewConcept L, ImageViewConcept R>
+DisparityMaskView<D, L, R> disparity_mask(D const& disparity, L const& left_mask, R const& right_mask) {
+  return DisparityMaskView<D, L, R>(disparity, left_mask, right_mask);
+}
+
+/// Invalid where dx is outside [min.x, max.x] or dy outside [min.y, max.y] (ends included).
+/// ArgumentErr if min exceeds max or either is not finite.
+template <DisparityView V> auto disparity_range_mask(V const& disparity, Vector2f const& min, Vector2f const& max) {
+  detail::check_range("disparity_range_mask", min, max);
+  return per_pixel_filter(disparity, [min, max](view_pixel_t<V> p) {
+    auto const& c = p.child();
+    if (!(c[0] >= min[0] && c[0] <= max[0] && c[1] >= min[1] && c[1] <= max[1])) p.invalidate();
+    return p;
+  });
+}
+
+/// An erosion of disparity noise: a valid pixel stays valid when at least the share rej_thr
+/// of its (2 half_h + 1) x (2 half_v + 1) window (the pixel included, pixels beyond the image
+/// counting as invalid) is valid and within pix_thr of it in both dx and dy. ArgumentErr for
+/// half sizes <= 0, pix_thr < 0 or rej_thr outside [0, 1].
+template <DisparityView V>
+auto remove_outliers(V const& disparity, int32 half_h, int32 half_v, double pix_thr, double rej_thr) {
+  detail::check_outlier_args(half_h, half_v, pix_thr, rej_thr);
+  return per_pixel_accessor_filter(edge_extend(disparity, ZeroEdgeExtension()),
+                                   detail::RemoveOutliersFunc{half_h, half_v, pix_thr, rej_thr});
+}
+
+/// remove_outliers(d, half_h, half_v, pix_thr, rej_thr), then remove_outliers(·, 1, 1, 1.0,
+/// 0.75) for the single pixels left standing.
+template <DisparityView V>
+auto disparity_clean_up(V const& disparity, int32 half_h, int32 half_v, double pix_thr, double rej_thr) {
+  return remove_outliers(remove_outliers(disparity, half_h, half_v, pix_thr, rej_thr), 1, 1, 1.0, 0.75);
+}
+
+/// The guide's clean_up: disparity_clean_up with (Proposed) defaults pix_thr 1, rej_thr 0.75.
+template <DisparityView V>
+auto clean_up(V const& disparity, int32 half_h, int32 half_v, double pix_thr = 1.0, double rej_thr = 0.75) {
+  return disparity_clean_up(disparity, half_h, half_v, pix_thr, rej_thr);
+}
+
+/// The local contrast of a single-channel image: the unbiased standard deviation (the square
+/// root of the variance with n - 1) of the kern_w x kern_h window around each pixel (offsets
+/// -kern_w/2 .. kern_w - 1 - kern_w/2), beyond the edges extended by `edge` (zeros by
+/// default). Float pixels; threshold it to invalidate disparities of flat areas. ArgumentErr
+/// for non-positive kernel sizes.
+template <ImageViewConcept V, EdgeExtensionMode EdgeT = ZeroEdgeExtension>
+auto std_dev_image(V const& image, int32 kern_w, int32 kern_h, EdgeT edge = EdgeT()) {
+  static_assert(PixelNumChannels_v<view_pixel_t<V>> == 1, "std_dev_image takes single-channel images");
+  detail::check_kernel("std_dev_image", kern_w, kern_h);
+  return per_pixel_accessor_filter(edge_extend(image, edge), detail::StdDevFunc{kern_w, kern_h});
+}
+
+/// A transform functor: anything with Vector2 reverse(Vector2) (TransformFunctors.h).
+template <class T>
+concept ReverseTransform = requires(T const& t, Vector2 const& p) {
+  { t.reverse(p) } -> std::convertible_to<Vector2>;
+};
+
+/// The disparity against the original right image of a map correlated against
+/// transform(right, T): d' = T.reverse((x, y) + d) - (x, y). Invalid pixels stay invalid; a
+/// valid one whose reverse is not finite becomes invalid.
+template <DisparityView V, ReverseTransform T> auto transform_disparities(V const& disparity, T const& trans) {
+  using P = view_pixel_t<V>;
+  using C = PixelChannelType_t<UnmaskedPixelType_t<P>>;
+  return binary_per_pixel_filter(disparity, PixelIndexView(disparity), [trans](P p, Vector2 const& xy) {
+    if (!is_valid(p)) return p;
+    Vector2 const r = trans.reverse(Vector2(xy[0] + double(p.child()[0]), xy[1] + double(p.child()[1])));
+    p.child()[0] = C(r[0] - xy[0]);
+    p.child()[1] = C(r[1] - xy[1]);
+    if (!std::isfinite(r[0]) || !std::isfinite(r[1])) p.invalidate();
+    return p;
+  });
+}
+
+}  // namespace stereo
+}  // namespace vw
+
+#endif  // VW_STEREO_DISPARITYMAP_H
