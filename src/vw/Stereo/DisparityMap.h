@@ -25,6 +25,8 @@
 #define VW_STEREO_DISPARITYMAP_H
 
 #include <vw/Core/Exception.h>
+#include <vw/Core/ScratchArena.h>
+#include <vw/Image/BufferView.h>
 #include <vw/Image/Algorithms.h>
 #include <vw/Image/EdgeExtension.h>
 #include <vw/Image/ImageView.h>
@@ -84,29 +86,92 @@ struct RemoveOutliersFunc {
   }
 };
 
-/// The unbiased standard deviation of the kern_w x kern_h window whose top-left offset is
-/// (-kern_w / 2, -kern_h / 2); 0 for a one-pixel window.
-struct StdDevFunc {
-  int32 kern_w, kern_h;
-  BBox2i work_area() const { return BBox2i(-(kern_w / 2), -(kern_h / 2), kern_w, kern_h); }
-  template <class AccT> float operator()(AccT acc) const {
-    using Ch = PixelChannelType_t<std::remove_cvref_t<decltype(*acc)>>;
-    AccT const start = AccT(acc).advance(-(kern_w / 2), -(kern_h / 2));
-    auto for_window = [&](auto&& f) {
-      for (int32 j = 0; j < kern_h; ++j) {
-        AccT a = AccT(start).advance(0, j);
-        for (int32 i = 0; i < kern_w; ++i, a.next_col()) f(double(compound_select_channel<Ch>(*a, 0)));
+/// std_dev_image's view: the window sums of v and v^2 are separable, so each pixel costs
+/// kern_w + kern_h reads of column sums instead of kern_w x kern_h. Every sum is taken in a
+/// fixed order (down a column, then across the column sums) whatever the tile, so pixels do
+/// not depend on the tiling, and operator() gives the rasterized value. Sums are in double:
+/// exact for 8- and 16-bit images; the variance (s2 - s1^2 / n) / (n - 1) is clamped at 0.
+template <class ViewT> class StdDevView : public ImageViewBase<StdDevView<ViewT>> {
+  using Ch = PixelChannelType_t<view_pixel_t<ViewT>>;
+
+public:
+  using pixel_type = float;
+  using result_type = float;
+  using prerasterize_type = BufferView<float>;
+
+  StdDevView(ViewT extended, int32 kern_w, int32 kern_h) : m_v(std::move(extended)), m_w(kern_w), m_h(kern_h) {}
+
+  int32 cols() const { return m_v.cols(); }
+  int32 rows() const { return m_v.rows(); }
+  int32 planes() const { return m_v.planes(); }
+
+  float operator()(int32 x, int32 y, int32 p = 0) const {
+    double s1 = 0, s2 = 0;
+    for (int32 i = 0; i < m_w; ++i) {
+      double c1 = 0, c2 = 0;
+      for (int32 j = 0; j < m_h; ++j) {
+        double const v = value(m_v(x - m_w / 2 + i, y - m_h / 2 + j, p));
+        c1 += v;
+        c2 += v * v;
       }
-    };
-    double const n = double(kern_w) * double(kern_h);
-    if (n < 2) return 0.0f;
-    double sum = 0;
-    for_window([&](double v) { sum += v; });
-    double const mean = sum / n;
-    double ss = 0;
-    for_window([&](double v) { ss += (v - mean) * (v - mean); });
-    return float(std::sqrt(ss / (n - 1)));
+      s1 += c1;
+      s2 += c2;
+    }
+    return finish(s1, s2);
   }
+
+  /// The input pixels `out` reads: out grown by the window.
+  BBox2i source_bbox(BBox2i const& out) const {
+    if (out.empty()) return BBox2i();
+    return BBox2i(out.min().x() - m_w / 2, out.min().y() - m_h / 2, out.width() + m_w - 1, out.height() + m_h - 1);
+  }
+
+  prerasterize_type prerasterize(BBox2i const& bbox) const {
+    ImageView<float> out = vw::detail::scratch_image<float>(bbox.width(), bbox.height(), planes());
+    if (!bbox.empty()) {
+      BBox2i const need = source_bbox(bbox);
+      auto const src = make_buffer_view(m_v, need);
+      int32 const n = need.width();
+      ScratchArray<double> c1{std::size_t(n)}, c2{std::size_t(n)};
+      for (int32 p = 0; p < planes(); ++p)
+        for (int32 j = 0; j < bbox.height(); ++j) {
+          int32 const y = bbox.min().y() + j;
+          for (int32 k = 0; k < n; ++k) c1[k] = c2[k] = 0;
+          for (int32 r = 0; r < m_h; ++r) {
+            auto const row = src.row(y - m_h / 2 + r, p);
+            for (int32 k = 0; k < n; ++k) {
+              double const v = value(row[need.min().x() + k]);
+              c1[k] += v;
+              c2[k] += v * v;
+            }
+          }
+          float* const o = &out(0, j, p);
+          for (int32 i = 0; i < bbox.width(); ++i) {
+            double s1 = 0, s2 = 0;
+            for (int32 k = i; k < i + m_w; ++k) {
+              s1 += c1[k];
+              s2 += c2[k];
+            }
+            o[i] = finish(s1, s2);
+          }
+        }
+    }
+    return prerasterize_type(std::move(out), bbox.min().x(), bbox.min().y(), cols(), rows());
+  }
+
+  MemoryReads reads_memory(MemoryLayout const& dest) const { return reads_elsewhere(view_reads_memory(m_v, dest)); }
+
+private:
+  template <class P> static double value(P const& px) { return double(compound_select_channel<Ch>(px, 0)); }
+  float finish(double s1, double s2) const {
+    double const n = double(m_w) * double(m_h);
+    if (n < 2) return 0.0f;
+    double const var = (s2 - s1 * s1 / n) / (n - 1);
+    return var > 0 ? float(std::sqrt(var)) : 0.0f;
+  }
+
+  ViewT m_v;
+  int32 m_w, m_h;
 };
 }  // namespace detail
 
@@ -227,7 +292,8 @@ template <ImageViewConcept V, EdgeExtensionMode EdgeT = ZeroEdgeExtension>
 auto std_dev_image(V const& image, int32 kern_w, int32 kern_h, EdgeT edge = EdgeT()) {
   static_assert(PixelNumChannels_v<view_pixel_t<V>> == 1, "std_dev_image takes single-channel images");
   detail::check_kernel("std_dev_image", kern_w, kern_h);
-  return per_pixel_accessor_filter(edge_extend(image, edge), detail::StdDevFunc{kern_w, kern_h});
+  using E = EdgeExtensionView<V, EdgeT>;
+  return detail::StdDevView<E>(edge_extend(image, edge), kern_w, kern_h);
 }
 
 /// A transform functor: anything with Vector2 reverse(Vector2) (TransformFunctors.h).

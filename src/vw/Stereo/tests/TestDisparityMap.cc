@@ -190,6 +190,34 @@ TEST(DisparityMap, StdDevImageIsTheLocalUnbiasedStandardDeviation) {
   EXPECT_THROW(std_dev_image(im, 0, 3), ArgumentErr);
 }
 
+TEST(DisparityMap, StdDevImageMatchesTheTwoPassFormulaAtAnyTiling) {
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<float> u(0, 1);
+  ImageView<float> im(53, 41);
+  for (float& v : im) v = u(rng);
+  int const w = 7, h = 4;
+  auto const view = std_dev_image(im, w, h, ReflectEdgeExtension());
+  auto const ext = edge_extend(im, ReflectEdgeExtension());
+  for (int y = 0; y < im.rows(); y += 5)
+    for (int x = 0; x < im.cols(); x += 3) {
+      double sum = 0, ss = 0;
+      for (int j = -h / 2; j < h - h / 2; ++j)
+        for (int i = -w / 2; i < w - w / 2; ++i) sum += ext(x + i, y + j);
+      double const mean = sum / (w * h);
+      for (int j = -h / 2; j < h - h / 2; ++j)
+        for (int i = -w / 2; i < w - w / 2; ++i) ss += (ext(x + i, y + j) - mean) * (ext(x + i, y + j) - mean);
+      ASSERT_NEAR(view(x, y), std::sqrt(ss / (w * h - 1)), 1e-6) << x << "," << y;
+    }
+  for (Vector2i block : {Vector2i(1, 1), Vector2i(7, 5), Vector2i(64, 3), Vector2i(256, 256)})
+    for (int threads : {1, 2}) {
+      ImageView<float> out(im.cols(), im.rows());
+      rasterize(view, out, RasterizeOptions{threads, block, nullptr});
+      for (int y = 0; y < out.rows(); ++y)
+        for (int x = 0; x < out.cols(); ++x) ASSERT_EQ(out(x, y), view(x, y)) << x << "," << y << " " << block;
+    }
+  EXPECT_EQ(view.source_bbox(BBox2i(10, 10, 5, 5)), BBox2i(7, 8, 11, 8));
+}
+
 TEST(DisparityMap, TransformDisparitiesUndoesTheRightImagesTransform) {
   Disparity d = constant_disparity(4, 3, 2, 0);
   d(1, 1) = invalid(2, 0);
