@@ -1,0 +1,86 @@
+// The optimized block correlator (guide §12.2): box-filter cost accumulation, with output
+// identical to ReferenceCorrelator's pixel for pixel.
+//
+//   OptimizedCorrelator corr(BBox2i(-223, 0, 223, 0), Vector2i(9, 7), 1.0f, 1.3f, 1, CENSUS_CORRELATOR);
+//   ImageView<PixelMask<Vector2f>> d = corr(left, right, NullStereoPreprocessingFilter());
+//
+// The search range is inclusive at both ends (BBox2i(-50, -50, 100, 100) searches
+// [−50, 50]²); the result has left(x, y) + d = right(x + dx, y + dy), invalid where no match
+// was kept. A pixel is correlated where the kernel (plus the cost blur) fits inside the left
+// image, against the disparities for which it also fits inside the right image. A match is
+// rejected where every candidate costs the same (no texture), where the best does not beat
+// the best candidate more than one pixel away from it by the factor score_thr (≤ 1: off),
+// and where the right-to-left pass does not map back within xcorr_thr (< 0: off). Costs:
+// Correlate.h; the exact-integer definition they share with the reference:
+// detail/BlockMatch.h. Census costs use 3×3 codes unless set_census_window says otherwise.
+//
+// When the preprocessed images hold only 0 and 1 (SlogStereoPreprocessingFilter) and the
+// cost is ABS_DIFF, the bit-image correlator runs: XOR and popcount of packed bits, the same
+// result; set_bit_image(On/Off) forces either path (correlate's --bitimage/--nonbitimage).
+#ifndef VW_STEREO_OPTIMIZEDCORRELATOR_H
+#define VW_STEREO_OPTIMIZEDCORRELATOR_H
+
+#include <vw/Image/ImageView.h>
+#include <vw/Image/PixelMask.h>
+#include <vw/Math/BBox.h>
+#include <vw/Math/Vector.h>
+#include <vw/Stereo/Correlate.h>
+#include <vw/Stereo/detail/BlockMatch.h>
+
+namespace vw::stereo {
+
+using detail::BitImageMode;
+
+class OptimizedCorrelator {
+ public:
+  OptimizedCorrelator(BBox2i search, Vector2i kernel, float xcorr_thr, float score_thr, int cost_blur = 1,
+                      CorrelatorType type = ABS_DIFF_CORRELATOR);
+  /// A square kernel × kernel.
+  OptimizedCorrelator(BBox2i search, int kernel, float xcorr_thr, float score_thr, int cost_blur = 1,
+                      CorrelatorType type = ABS_DIFF_CORRELATOR);
+
+  /// The census / ternary census code window (odd sides; default 3×3) and the ternary band.
+  void set_census_window(Vector2i window, float ternary_epsilon = 0);
+  /// Auto (default): the bit-image path wherever it applies; On: required (ArgumentErr where
+  /// it cannot run); Off: never.
+  void set_bit_image(BitImageMode mode) { m_params.bit_image = mode; }
+  /// Worker threads (0, the default: Thread::default_num_threads()). The result is the same for any.
+  void set_threads(int threads) { m_params.threads = threads; }
+
+  BBox2i search_range() const { return m_params.search; }
+  Vector2i kernel_size() const { return m_params.kernel; }
+  float cross_corr_threshold() const { return m_xcorr_thr; }
+  detail::BlockMatchParams const& params() const { return m_params; }
+
+  /// Correlates two equal-size single-channel images after `preproc` (a Correlate.h filter).
+  template <ImageViewConcept L, ImageViewConcept R, class PreprocT>
+  ImageView<PixelMask<Vector2f>> operator()(L const& left, R const& right, PreprocT const& preproc) const {
+    check_inputs(left, right);
+    return correlate(preproc(left), preproc(right), nullptr, nullptr);
+  }
+  /// The same with masks (non-zero = valid): a disparity is invalid where the left mask is 0 or
+  /// the matched right pixel's mask is 0. Masks must have the images' size.
+  template <ImageViewConcept L, ImageViewConcept R, ImageViewConcept LM, ImageViewConcept RM, class PreprocT>
+  ImageView<PixelMask<Vector2f>> operator()(L const& left, R const& right, LM const& left_mask, RM const& right_mask,
+                                            PreprocT const& preproc) const {
+    check_inputs(left, right);
+    ImageView<uint8> const lm = detail::mask_uint8(left_mask), rm = detail::mask_uint8(right_mask);
+    return correlate(preproc(left), preproc(right), &lm, &rm);
+  }
+
+  /// The compiled core, on preprocessed images; masks may be null.
+  ImageView<PixelMask<Vector2f>> correlate(ImageView<float> const& left, ImageView<float> const& right,
+                                           ImageView<uint8> const* left_mask, ImageView<uint8> const* right_mask) const;
+
+ private:
+  template <class L, class R> static void check_inputs(L const& left, R const& right) {
+    detail::check_single_channel<L, R>("OptimizedCorrelator");
+    detail::check_pair("OptimizedCorrelator", left.cols(), left.rows(), right.cols(), right.rows());
+  }
+  detail::BlockMatchParams m_params;
+  float m_xcorr_thr;
+};
+
+}  // namespace vw::stereo
+
+#endif  // VW_STEREO_OPTIMIZEDCORRELATOR_H
