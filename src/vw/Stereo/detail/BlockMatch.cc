@@ -18,7 +18,6 @@
 
 #include <vw/Core/Exception.h>
 #include <vw/Core/ThreadPool.h>
-#include <vw/Core/detail/TargetClones.h>
 
 #include <bit>
 #include <limits>
@@ -27,363 +26,27 @@
 
 namespace vw::stereo::detail {
 namespace {
+namespace baseline {
+#include "BlockMatchEngine.inc"
+}  // namespace baseline
 
-// Population count written with shifts and masks, which the compiler vectorizes on 8-, 16-
-// and 32-bit lanes (std::popcount stays scalar without AVX-512).
-template <class T> inline T swar_popcount(T v) {
-  if constexpr (sizeof(T) == 8) {
-    return T(std::popcount(v));
-  } else {
-    v = T(v - ((v >> 1) & T(0x5555555555555555ull)));
-    v = T((v & T(0x3333333333333333ull)) + ((v >> 2) & T(0x3333333333333333ull)));
-    v = T((v + (v >> 4)) & T(0x0f0f0f0f0f0f0f0full));
-    if constexpr (sizeof(T) >= 2) v = T(v + (v >> 8));
-    if constexpr (sizeof(T) >= 4) v = T(v + (v >> 16));
-    return T(v & T(0x7f));
-  }
-}
-
-// The per-band result: best, worst and best non-adjacent costs of each pixel.
-struct BandState {
-  int32 cols, y0;
-  std::vector<int64> best, worst, alt;
-  std::vector<int32> bdx, bdy;
-  std::vector<uint8> has_alt;
-  BandState(int32 cols, int32 y0, int32 rows)
-      : cols(cols), y0(y0), best(size_t(cols) * rows, std::numeric_limits<int64>::max()),
-        worst(size_t(cols) * rows, std::numeric_limits<int64>::min()),
-        alt(size_t(cols) * rows, std::numeric_limits<int64>::max()), bdx(size_t(cols) * rows),
-        bdy(size_t(cols) * rows), has_alt(size_t(cols) * rows) {}
-  size_t at(int32 x, int32 y) const { return size_t(y - y0) * cols + x; }
-};
-
-// A right-image row with room for every dx on both sides: row(y)[x + dx] is readable for
-// x ∈ [0, cols) and dx ∈ [dx0, dx1] (the padding holds zeros, never a candidate).
-template <class T> struct PaddedRows {
-  int32 pad_before = 0, stride = 0;
-  std::vector<T> data;
-  PaddedRows(ImageView<T> const& image, int32 dx0, int32 dx1) {
-    pad_before = std::max(0, -dx0);
-    stride = image.cols() + pad_before + std::max(0, dx1);
-    data.assign(size_t(stride) * image.rows(), T(0));
-    for (int32 y = 0; y < image.rows(); ++y)
-      for (int32 x = 0; x < image.cols(); ++x) data[size_t(y) * stride + pad_before + x] = image(x, y);
-  }
-  T const* row(int32 y) const { return data.data() + size_t(y) * stride + pad_before; }
-};
-
-// The costs of one left pixel value against nx contiguous right values, and the row loops.
-enum class Term { Abs, Sqr, Product, Hamming };
-
-template <Term K, class Acc, class T> inline Acc term(T a, T b) {
-  if constexpr (K == Term::Abs) return Acc(a > b ? a - b : b - a);
-  else if constexpr (K == Term::Sqr) return Acc((int64(a) - b) * (int64(a) - b));
-  else if constexpr (K == Term::Product) return Acc(int64(a) * b);
-  else return Acc(swar_popcount(T(a ^ b)));
-}
-
-// colsum[x][d] += term(la[x], ra[x + dx0 + d]) − term(ls[x], rs[x + dx0 + d]); subtract rows
-// may be null (the first rows only add).
-template <Term K, class Acc, class T>
-inline void add_rows(Acc* colsum, int32 cols, int32 nx, int32 dx0, T const* la, T const* ra, T const* ls,
-                     T const* rs) {
-  for (int32 x = 0; x < cols; ++x) {
-    Acc* __restrict c = colsum + size_t(x) * nx;
-    T const a = la[x];
-    T const* __restrict r = ra + x + dx0;
-    if (ls) {
-      T const s = ls[x];
-      T const* __restrict q = rs + x + dx0;
-      for (int32 d = 0; d < nx; ++d) c[d] = Acc(c[d] + term<K, Acc>(a, r[d]) - term<K, Acc>(s, q[d]));
-    } else {
-      for (int32 d = 0; d < nx; ++d) c[d] = Acc(c[d] + term<K, Acc>(a, r[d]));
-    }
-  }
-}
-
-// out[x] = Σ_{i=−before..after} in[x + i] for x ∈ [first, last], rows of nx values.
-template <class Acc>
-inline void box_rows(Acc const* in, Acc* out, int32 nx, int32 before, int32 after, int32 first, int32 last) {
-  if (first > last) return;
-  Acc* __restrict o = out + size_t(first) * nx;
-  for (int32 d = 0; d < nx; ++d) o[d] = 0;
-  for (int32 i = first - before; i <= first + after; ++i) {
-    Acc const* __restrict v = in + size_t(i) * nx;
-    for (int32 d = 0; d < nx; ++d) o[d] = Acc(o[d] + v[d]);
-  }
-  for (int32 x = first + 1; x <= last; ++x) {
-    Acc const* __restrict prev = out + size_t(x - 1) * nx;
-    Acc const* __restrict enter = in + size_t(x + after) * nx;
-    Acc const* __restrict leave = in + size_t(x - 1 - before) * nx;
-    Acc* __restrict cur = out + size_t(x) * nx;
-    for (int32 d = 0; d < nx; ++d) cur[d] = Acc(prev[d] + enter[d] - leave[d]);
-  }
-}
-
-template <class Acc> inline void min_max(Acc const* v, int32 lo, int32 hi, Acc& mn, Acc& mx) {
-  Acc a = std::numeric_limits<Acc>::max(), b = 0;
-  for (int32 d = lo; d <= hi; ++d) {
-    a = v[d] < a ? v[d] : a;
-    b = v[d] > b ? v[d] : b;
-  }
-  mn = a, mx = b;
-}
-template <class Acc> inline Acc min_of(Acc const* v, int32 lo, int32 hi) {
-  Acc a = std::numeric_limits<Acc>::max();
-  for (int32 d = lo; d <= hi; ++d) a = v[d] < a ? v[d] : a;
-  return a;
-}
-template <class Acc> inline int32 first_index(Acc const* v, int32 lo, int32 hi, Acc value) {
-  for (int32 d = lo; d <= hi; ++d)
-    if (v[d] == value) return d;
-  return hi;
-}
-
-// Folds one cost row (output row y, disparity row dy) into the band's state. Pass 1 finds the
-// best and worst (and, for a single dy row, the non-adjacent best); pass 2 the non-adjacent
-// best of a 2-D search once the best is known.
-template <class Acc>
-inline void fold_row(Acc const* cost, Geometry const& g, int32 y, int32 dy, int pass, bool want_alt, BandState& st) {
-  int32 const nx = g.nx();
-  for (int32 x = g.xlo; x <= g.xhi; ++x) {
-    int32 const lo = g.dx_lo(x) - g.dx0, hi = g.dx_hi(x) - g.dx0;
-    if (lo > hi) continue;
-    Acc const* v = cost + size_t(x) * nx;
-    size_t const i = st.at(x, y);
-    if (pass == 1) {
-      Acc mn, mx;
-      min_max(v, lo, hi, mn, mx);
-      st.worst[i] = std::max(st.worst[i], int64(mx));
-      if (int64(mn) < st.best[i]) {
-        int32 const k = first_index(v, lo, hi, mn);
-        st.best[i] = int64(mn), st.bdx[i] = g.dx0 + k, st.bdy[i] = dy;
-        if (want_alt && g.ny() == 1) {
-          Acc a = std::numeric_limits<Acc>::max();
-          if (k - 2 >= lo) a = std::min(a, min_of(v, lo, k - 2));
-          if (k + 2 <= hi) a = std::min(a, min_of(v, k + 2, hi));
-          st.has_alt[i] = (k - 2 >= lo || k + 2 <= hi) ? 1 : 0;
-          st.alt[i] = int64(a);
-        }
-      }
-    } else {
-      if (st.best[i] == std::numeric_limits<int64>::max()) continue;
-      int32 const k = st.bdx[i] - g.dx0;
-      if (std::abs(dy - st.bdy[i]) > 1) {
-        st.alt[i] = std::min(st.alt[i], int64(min_of(v, lo, hi)));
-        st.has_alt[i] = 1;
-      } else {
-        if (k - 2 >= lo) st.alt[i] = std::min(st.alt[i], int64(min_of(v, lo, k - 2))), st.has_alt[i] = 1;
-        if (k + 2 <= hi) st.alt[i] = std::min(st.alt[i], int64(min_of(v, k + 2, hi))), st.has_alt[i] = 1;
-      }
-    }
-  }
-}
-
-// The column sums of one kernel row position, for the integer terms: la/ra the left and
-// (padded) right images.
-template <Term K, class Acc, class T> struct TermSource {
-  ImageView<T> const& left;
-  PaddedRows<T> const& right;
-  Geometry const& g;
-  T const* lrow(int32 y) const { return &left(0, y); }
-  void init(Acc* colsum, int32 yy, int32 dy) const {
-    std::fill(colsum, colsum + size_t(g.cols) * g.nx(), Acc(0));
-    for (int32 j = yy - g.ky0; j <= yy + g.ky1; ++j)
-      add_rows<K, Acc, T>(colsum, g.cols, g.nx(), g.dx0, lrow(j), right.row(j + dy), nullptr, nullptr);
-  }
-  void advance(Acc* colsum, int32 yy, int32 dy) const {
-    int32 const in = yy + g.ky1, out = yy - g.ky0 - 1;
-    add_rows<K, Acc, T>(colsum, g.cols, g.nx(), g.dx0, lrow(in), right.row(in + dy), lrow(out), right.row(out + dy));
-  }
-};
-
-// The bit-image column sums: words hold the kernel's column of bits (bit j = row y − ky0 + j).
-template <class Acc, class W> struct BitSource {
-  ImageView<W> const& left;
-  PaddedRows<W> const& right;
-  Geometry const& g;
-  void init(Acc* colsum, int32 yy, int32 dy) const { advance(colsum, yy, dy); }
-  void advance(Acc* colsum, int32 yy, int32 dy) const {
-    W const* la = &left(0, yy);
-    W const* ra = right.row(yy + dy);
-    int32 const nx = g.nx();
-    for (int32 x = 0; x < g.cols; ++x) {
-      Acc* __restrict c = colsum + size_t(x) * nx;
-      W const a = la[x];
-      W const* __restrict r = ra + x + g.dx0;
-      for (int32 d = 0; d < nx; ++d) c[d] = Acc(swar_popcount(W(a ^ r[d])));
-    }
-  }
-};
-
-// NCC: the per-pixel window sums Σl, Σl² of each image (valid where the kernel fits), and the
-// transform of a row of Σlr into costs.
-struct WindowSums {
-  ImageView<int64> s, s2;
-  WindowSums(ImageView<int32> const& image, Geometry const& g) : s(image.cols(), image.rows()), s2(image.cols(), image.rows()) {
-    for (int32 y = g.ky0; y < image.rows() - g.ky1; ++y)
-      for (int32 x = g.kx0; x < image.cols() - g.kx1; ++x) {
-        int64 a = 0, b = 0;
-        for (int32 j = -g.ky0; j <= g.ky1; ++j)
-          for (int32 i = -g.kx0; i <= g.kx1; ++i) {
-            int64 const v = image(x + i, y + j);
-            a += v, b += v * v;
-          }
-        s(x, y) = a, s2(x, y) = b;
-      }
-  }
-};
-
-struct NccTransform {
-  WindowSums const* left = nullptr;
-  WindowSums const* right = nullptr;
-  int64 n = 0;
-  // row[x][d] (Σlr, two's complement in uint64) -> ncc_cost, for x ∈ [kx0, cols − 1 − kx1].
-  void operator()(uint64* row, Geometry const& g, int32 yy, int32 dy) const {
-    int32 const nx = g.nx();
-    for (int32 x = g.kx0; x <= g.cols - 1 - g.kx1; ++x) {
-      uint64* v = row + size_t(x) * nx;
-      for (int32 d = 0; d < nx; ++d) {
-        int32 const xr = x + g.dx0 + d;
-        if (xr < g.kx0 || xr > g.cols - 1 - g.kx1) {
-          v[d] = 0;
-          continue;
-        }
-        v[d] = uint64(ncc_cost(n, int64(v[d]), left->s(x, yy), left->s2(x, yy), right->s(xr, yy + dy),
-                               right->s2(xr, yy + dy)));
-      }
-    }
-  }
-};
-
-// One band of output rows [ya, yb), every dy, one pass.
-template <class Acc, class Source>
-void sweep(Source const& src, NccTransform const* ncc, Geometry const& g, BlockMatchParams const& p, int32 ya,
-           int32 yb, int pass, bool want_alt, BandState& st) {
-  int32 const nx = g.nx(), kb = p.cost_blur;
-  size_t const row_size = size_t(g.cols) * nx;
-  std::vector<Acc> colsum(row_size), ring(row_size * kb), vsum(kb > 1 ? row_size : 0), blurred(kb > 1 ? row_size : 0);
-  for (int32 dy = g.dy0; dy <= g.dy1; ++dy) {
-    int32 const ys = std::max({ya, g.ylo, g.ylo - dy}), ye = std::min({yb - 1, g.yhi, g.yhi - dy});
-    if (ys > ye) continue;
-    int32 const c0 = ys - g.by0, c1 = ye + g.by1;  // the kernel-cost rows the blur reads
-    for (int32 yy = c0; yy <= c1; ++yy) {
-      if (yy == c0) src.init(colsum.data(), yy, dy);
-      else src.advance(colsum.data(), yy, dy);
-      Acc* crow = ring.data() + size_t((yy - c0) % kb) * row_size;
-      box_rows(colsum.data(), crow, nx, g.kx0, g.kx1, g.kx0, g.cols - 1 - g.kx1);
-      if constexpr (std::is_same_v<Acc, uint64>)
-        if (ncc) (*ncc)(crow, g, yy, dy);
-      if (yy - c0 < kb - 1) continue;
-      int32 const y = yy - g.by1;
-      Acc const* cost = crow;
-      if (kb > 1) {
-        for (int32 x = g.kx0; x <= g.cols - 1 - g.kx1; ++x) {
-          Acc* __restrict o = vsum.data() + size_t(x) * nx;
-          for (int32 d = 0; d < nx; ++d) o[d] = 0;
-          for (int32 r = 0; r < kb; ++r) {
-            Acc const* __restrict v = ring.data() + size_t(r) * row_size + size_t(x) * nx;
-            for (int32 d = 0; d < nx; ++d) o[d] = Acc(o[d] + v[d]);
-          }
-        }
-        box_rows(vsum.data(), blurred.data(), nx, g.bx0, g.bx1, g.xlo, g.xhi);
-        cost = blurred.data();
-      }
-      fold_row(cost, g, y, dy, pass, want_alt, st);
-    }
-  }
-}
-
-// Every band, both passes when a 2-D search needs the non-adjacent best, then the decision.
-template <class Acc, class Source>
-void run_bands(Source const& src, NccTransform const* ncc, Geometry const& g, BlockMatchParams const& p,
-               ImageView<PixelMask<Vector2f>>& out) {
-  bool const want_alt = p.score_thr > 1;
-  int32 const band = 48;
-  int32 const bands = (g.rows + band - 1) / band;
-  parallel_for(
-      size_t(bands),
-      [&](size_t b) {
-        int32 const ya = int32(b) * band, yb = std::min(g.rows, ya + band);
-        BandState st(g.cols, ya, yb - ya);
-        sweep<Acc>(src, ncc, g, p, ya, yb, 1, want_alt, st);
-        if (want_alt && g.ny() > 1) sweep<Acc>(src, ncc, g, p, ya, yb, 2, want_alt, st);
-        for (int32 y = ya; y < yb; ++y)
-          for (int32 x = 0; x < g.cols; ++x) {
-            size_t const i = st.at(x, y);
-            if (st.best[i] == std::numeric_limits<int64>::max()) continue;
-            if (keep_match(st.best[i], st.worst[i], st.has_alt[i] != 0, st.alt[i], p.score_thr))
-              out(x, y) = PixelMask<Vector2f>(Vector2f(float(st.bdx[i]), float(st.bdy[i])));
-          }
-      },
-      p.threads);
-}
-
-// The integer-term paths, one compiled function per (term, accumulator, pixel) type.
-template <Term K, class Acc, class T>
-void run_terms(ImageView<T> const& left, ImageView<T> const& right, NccTransform const* ncc, Geometry const& g,
-               BlockMatchParams const& p, ImageView<PixelMask<Vector2f>>& out) {
-  PaddedRows<T> const padded(right, g.dx0, g.dx1);
-  TermSource<K, Acc, T> const src{left, padded, g};
-  run_bands<Acc>(src, ncc, g, p, out);
-}
-
-template <class W>
-ImageView<W> pack_columns(ImageView<float> const& image, Geometry const& g) {
-  ImageView<W> out(image.cols(), image.rows());
-  for (int32 y = g.ky0; y < image.rows() - g.ky1; ++y)
-    for (int32 x = 0; x < image.cols(); ++x) {
-      W w = 0;
-      for (int32 j = 0; j < g.ky0 + g.ky1 + 1; ++j)
-        if (image(x, y - g.ky0 + j) != 0.0f) w = W(w | (W(1) << j));
-      out(x, y) = w;
-    }
-  return out;
-}
-
-template <class Acc, class W>
-void run_bits(ImageView<float> const& left, ImageView<float> const& right, Geometry const& g, BlockMatchParams const& p,
-              ImageView<PixelMask<Vector2f>>& out) {
-  ImageView<W> const lw = pack_columns<W>(left, g), rw = pack_columns<W>(right, g);
-  PaddedRows<W> const padded(rw, g.dx0, g.dx1);
-  BitSource<Acc, W> const src{lw, padded, g};
-  run_bands<Acc>(src, nullptr, g, p, out);
-}
-
-template <class Acc>
-void run_bits_width(ImageView<float> const& left, ImageView<float> const& right, Geometry const& g,
-                    BlockMatchParams const& p, ImageView<PixelMask<Vector2f>>& out) {
-  int32 const kh = p.kernel.y();
-  if (kh <= 8) run_bits<Acc, uint8>(left, right, g, p, out);
-  else if (kh <= 16) run_bits<Acc, uint16>(left, right, g, p, out);
-  else if (kh <= 32) run_bits<Acc, uint32>(left, right, g, p, out);
-  else run_bits<Acc, uint64>(left, right, g, p, out);
-}
-
-template <class T> ImageView<T> narrow_codes(ImageView<uint64> const& codes) {
-  ImageView<T> out(codes.cols(), codes.rows());
-  for (int32 y = 0; y < codes.rows(); ++y)
-    for (int32 x = 0; x < codes.cols(); ++x) out(x, y) = T(codes(x, y));
-  return out;
-}
-
-template <class Acc>
-void run_census(PreparedPair const& pp, int bits, Geometry const& g, BlockMatchParams const& p,
-                ImageView<PixelMask<Vector2f>>& out) {
-  if (bits <= 8) run_terms<Term::Hamming, Acc>(narrow_codes<uint8>(pp.left_code), narrow_codes<uint8>(pp.right_code), nullptr, g, p, out);
-  else if (bits <= 16) run_terms<Term::Hamming, Acc>(narrow_codes<uint16>(pp.left_code), narrow_codes<uint16>(pp.right_code), nullptr, g, p, out);
-  else if (bits <= 32) run_terms<Term::Hamming, Acc>(narrow_codes<uint32>(pp.left_code), narrow_codes<uint32>(pp.right_code), nullptr, g, p, out);
-  else run_terms<Term::Hamming, Acc>(pp.left_code, pp.right_code, nullptr, g, p, out);
-}
-
-// The largest sum a window can reach: per-term maximum × terms per cost.
-uint64 max_sum(uint64 term_max, BlockMatchParams const& p) {
-  return term_max * uint64(p.kernel.x()) * uint64(p.kernel.y()) * uint64(p.cost_blur) * uint64(p.cost_blur);
-}
+// The same engine compiled for AVX2 (GCC on x86-64), chosen at run time. Plain target
+// pragmas rather than an IFUNC, so it runs under the sanitizers too. No FMA: the NCC costs
+// are computed outside (ncc_cost) and every other operation is on integers.
+#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__)
+#define VW_BLOCK_MATCH_AVX2 1
+#pragma GCC push_options
+#pragma GCC target("avx2")
+namespace avx2 {
+#include "BlockMatchEngine.inc"
+}  // namespace avx2
+#pragma GCC pop_options
+#else
+#define VW_BLOCK_MATCH_AVX2 0
+#endif
 
 }  // namespace
 
-VW_TARGET_CLONES
 ImageView<PixelMask<Vector2f>> block_match(ImageView<float> const& left, ImageView<float> const& right,
                                            BlockMatchParams const& p) {
   check_block_match_params("OptimizedCorrelator", p);
@@ -398,32 +61,14 @@ ImageView<PixelMask<Vector2f>> block_match(ImageView<float> const& left, ImageVi
   if (p.bit_image == BitImageMode::On && !bits)
     vw_throw(ArgumentErr() << "OptimizedCorrelator: the bit-image correlator needs ABS_DIFF_CORRELATOR, a kernel at "
                               "most 64 rows high and images of 0 and 1 only (SlogStereoPreprocessingFilter)");
-  if (bits) {
-    if (max_sum(64, p) <= 0xffff) run_bits_width<uint16>(left, right, g, p, out);
-    else run_bits_width<uint32>(left, right, g, p, out);
+
+#if VW_BLOCK_MATCH_AVX2
+  if (__builtin_cpu_supports("avx2")) {
+    avx2::run_engine(left, right, bits, g, p, out);
     return out;
   }
-
-  PreparedPair const pp = prepare_pair(left, right, p);
-  switch (p.type) {
-    case ABS_DIFF_CORRELATOR:
-      if (max_sum(uint64(1) << 16, p) <= 0xffffffffull) run_terms<Term::Abs, uint32>(pp.left, pp.right, nullptr, g, p, out);
-      else run_terms<Term::Abs, uint64>(pp.left, pp.right, nullptr, g, p, out);
-      break;
-    case SQR_DIFF_CORRELATOR: run_terms<Term::Sqr, uint64>(pp.left, pp.right, nullptr, g, p, out); break;
-    case NORM_XCORR_CORRELATOR: {
-      WindowSums const ls(pp.left, g), rs(pp.right, g);
-      NccTransform const ncc{&ls, &rs, int64(p.kernel.x()) * p.kernel.y()};
-      run_terms<Term::Product, uint64>(pp.left, pp.right, &ncc, g, p, out);
-      break;
-    }
-    default: {
-      int const bits_per_code =
-          (p.census_window.x() * p.census_window.y() - 1) * (p.type == TERNARY_CENSUS_CORRELATOR ? 2 : 1);
-      if (max_sum(uint64(bits_per_code), p) <= 0xffff) run_census<uint16>(pp, bits_per_code, g, p, out);
-      else run_census<uint32>(pp, bits_per_code, g, p, out);
-    }
-  }
+#endif
+  baseline::run_engine(left, right, bits, g, p, out);
   return out;
 }
 

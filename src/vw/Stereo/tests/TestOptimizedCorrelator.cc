@@ -94,3 +94,113 @@ TEST(OptimizedCorrelator, EqualsTheReferenceForEveryCostKernelAndSearch) {
     }
   }
 }
+
+TEST(OptimizedCorrelator, BitImagePathEqualsTheFloatAbsDiffPath) {
+  ImageView<float> const left = random_texture(60, 40, 11);
+  ImageView<float> const right = shifted(left, -4, 1, 12);
+  SlogStereoPreprocessingFilter const slog(1.0);
+  for (Vector2i kernel : {Vector2i(7, 7), Vector2i(9, 5), Vector2i(6, 20)}) {
+    for (int blur : {1, 3}) {
+      SCOPED_TRACE(::testing::Message() << "kernel " << kernel << " blur " << blur);
+      OptimizedCorrelator bits(BBox2i(Vector2i(-7, -2), Vector2i(1, 2)), kernel, 1.0f, 1.1f, blur);
+      OptimizedCorrelator plain = bits;
+      bits.set_bit_image(BitImageMode::On);
+      plain.set_bit_image(BitImageMode::Off);
+      Disparity const a = bits(left, right, slog), b = plain(left, right, slog);
+      EXPECT_EQ(count_differences(a, b), 0);
+      EXPECT_GT(share_exact(a, -4, 1, 16), 0.9);
+      ReferenceCorrelator ref(-7, 1, -2, 2, kernel.x(), kernel.y(), false, 1.0, false, false, false);
+      ref.set_correlator_options(blur, ABS_DIFF_CORRELATOR);
+      ref.set_corr_score_threshold(1.1f);
+      EXPECT_EQ(count_differences(a, ref(left, right, slog)), 0);
+    }
+  }
+  // Forcing the bit path on images that are not 0/1, or on another cost, is refused.
+  OptimizedCorrelator forced(BBox2i(-4, 0, 4, 0), 5, -1.0f, 1.0f);
+  forced.set_bit_image(BitImageMode::On);
+  EXPECT_THROW(forced(left, right, NullStereoPreprocessingFilter()), ArgumentErr);
+  OptimizedCorrelator census(BBox2i(-4, 0, 4, 0), 5, -1.0f, 1.0f, 1, CENSUS_CORRELATOR);
+  census.set_bit_image(BitImageMode::On);
+  EXPECT_THROW(census(left, right, slog), ArgumentErr);
+}
+
+TEST(OptimizedCorrelator, LeftRightCheckRejectsOccludedMatches) {
+  // The right image is the left shifted by −5 except a band where it shows fresh texture: the
+  // left pixels seen there have no true match; the check must remove most of them.
+  ImageView<float> const left = random_texture(80, 40, 21);
+  ImageView<float> right = shifted(left, -5, 0, 22);
+  ImageView<float> const fresh = random_texture(80, 40, 23);
+  for (int y = 0; y < 40; ++y)
+    for (int x = 30; x < 40; ++x) right(x, y) = fresh(x, y);
+  BBox2i const search(-8, 0, 8, 0);
+  Disparity const off = OptimizedCorrelator(search, 5, -1.0f, 1.0f)(left, right, NullStereoPreprocessingFilter());
+  Disparity const on = OptimizedCorrelator(search, 5, 0.0f, 1.0f)(left, right, NullStereoPreprocessingFilter());
+  int wrong_off = 0, wrong_on = 0, right_on = 0;
+  for (int y = 2; y < 38; ++y)
+    for (int x = 10; x < 78; ++x) {
+      bool const good_off = off(x, y).valid() && off(x, y).child() == Vector2f(-5, 0);
+      bool const good_on = on(x, y).valid() && on(x, y).child() == Vector2f(-5, 0);
+      wrong_off += off(x, y).valid() && !good_off;
+      wrong_on += on(x, y).valid() && !good_on;
+      right_on += good_on;
+    }
+  EXPECT_GT(wrong_off, 100);           // without the check the occluded band matches somewhere
+  EXPECT_LT(wrong_on, wrong_off / 3);   // with it, most go (a random match is consistent by chance)
+  EXPECT_GT(right_on, 36 * 50);        // and the true matches stay
+  // The reference applies the same check.
+  ReferenceCorrelator ref(-8, 0, 0, 0, 5, 5, false, 0.0, false, false, false);
+  EXPECT_EQ(count_differences(on, ref(left, right, NullStereoPreprocessingFilter())), 0);
+}
+
+TEST(OptimizedCorrelator, MasksInvalidateLeftPixelsAndMatchesIntoTheRightMask) {
+  ImageView<float> const left = random_texture(50, 30, 31);
+  ImageView<float> const right = shifted(left, 3, 0, 32);
+  ImageView<uint8> lmask(50, 30), rmask(50, 30);
+  for (int y = 0; y < 30; ++y)
+    for (int x = 0; x < 50; ++x) {
+      lmask(x, y) = (x >= 10 && x < 14) ? 0 : 255;
+      rmask(x, y) = (x >= 30 && x < 33) ? 0 : 1;
+    }
+  OptimizedCorrelator corr(BBox2i(0, 0, 6, 0), 5, -1.0f, 1.0f);
+  Disparity const d = corr(left, right, lmask, rmask, NullStereoPreprocessingFilter());
+  Disparity const free = corr(left, right, NullStereoPreprocessingFilter());
+  for (int y = 2; y < 28; ++y)
+    for (int x = 2; x < 42; ++x) {
+      ASSERT_TRUE(free(x, y).valid()) << x << "," << y;
+      bool const masked = (x >= 10 && x < 14) || (x + 3 >= 30 && x + 3 < 33);
+      EXPECT_EQ(d(x, y).valid(), !masked) << x << "," << y;
+    }
+  ReferenceCorrelator ref(0, 6, 0, 0, 5, 5, false, -1.0, false, false, false);
+  EXPECT_EQ(count_differences(d, ref(left, right, lmask, rmask, NullStereoPreprocessingFilter())), 0);
+}
+
+TEST(OptimizedCorrelator, SameResultForAnyThreadCount) {
+  ImageView<float> const left = random_texture(200, 150, 41);
+  ImageView<float> const right = shifted(left, -6, 1, 42);
+  OptimizedCorrelator corr(BBox2i(-9, -2, 10, 3), Vector2i(7, 5), 1.0f, 1.05f, 3, CENSUS_CORRELATOR);
+  corr.set_threads(1);
+  Disparity const one = corr(left, right, NullStereoPreprocessingFilter());
+  EXPECT_GT(share_exact(one, -6, 1, 20), 0.99);
+  for (int threads : {2, 3, 8}) {
+    corr.set_threads(threads);
+    EXPECT_EQ(count_differences(one, corr(left, right, NullStereoPreprocessingFilter())), 0) << threads;
+  }
+}
+
+TEST(OptimizedCorrelator, RejectsBadInputWithArgumentErr) {
+  ImageView<float> const a(20, 20), b(21, 20);
+  OptimizedCorrelator corr(BBox2i(-2, 0, 2, 0), 3, -1.0f, 1.0f);
+  EXPECT_THROW(corr(a, b, NullStereoPreprocessingFilter()), ArgumentErr);
+  ImageView<PixelRGB<float>> const rgb(20, 20);
+  EXPECT_THROW(corr(rgb, rgb, NullStereoPreprocessingFilter()), ArgumentErr);
+  ImageView<uint8> const small_mask(10, 10);
+  EXPECT_THROW(corr(a, a, small_mask, small_mask, NullStereoPreprocessingFilter()), ArgumentErr);
+  EXPECT_THROW(OptimizedCorrelator(BBox2i(2, 0, -4, 0), 3, -1.0f, 1.0f), ArgumentErr);  // max < min
+  EXPECT_THROW(OptimizedCorrelator(BBox2i(-2, 0, 2, 0), 0, -1.0f, 1.0f), ArgumentErr);
+  EXPECT_THROW(OptimizedCorrelator(BBox2i(-2, 0, 2, 0), 3, -1.0f, 1.0f, 0), ArgumentErr);
+  EXPECT_THROW(OptimizedCorrelator(BBox2i(-2, 0, 2, 0), 3, -1.0f, 1.0f, 1, CorrelatorType(7)), ArgumentErr);
+  OptimizedCorrelator census(BBox2i(-2, 0, 2, 0), 3, -1.0f, 1.0f, 1, CENSUS_CORRELATOR);
+  EXPECT_THROW(census.set_census_window(Vector2i(4, 3)), ArgumentErr);
+  EXPECT_THROW(ReferenceCorrelator(0, 4, 0, 0, 3, 3, false, 1.0, false, false, false)(a, b, NullStereoPreprocessingFilter()),
+               ArgumentErr);
+}
