@@ -1,6 +1,6 @@
 // Block matching on Aloe (opencv-doc, 1282×1110, dx ∈ [−223, 0]), 2 threads:
-//   block/vw_census  OptimizedCorrelator, 3×3 census codes, 9×9 kernel, cost blur 3, LR check 1 px,
-//                    corr-score threshold 1.05
+//   block/vw_census  OptimizedCorrelator, 3×3 census codes, 15×15 kernel, corr-score threshold
+//                    1.05, no left/right check (like StereoBM: one pass and a uniqueness test)
 //   block/vw_slog    the same search on SLoG images (the bit-image path), 15×15, LR check 1 px
 //   block/cv_bm      cv::StereoBM, numDisparities 224, blockSize 9 (the peer, its defaults otherwise)
 // Before timing, each result is scored against the ground truth (bad > 2 px over pixels with
@@ -32,7 +32,7 @@ struct Inputs {
 Inputs* g_in = nullptr;
 
 OptimizedCorrelator census_correlator() {
-  OptimizedCorrelator c(BBox2i(-(kAloeRange - 1), 0, kAloeRange - 1, 0), 9, 1.0f, 1.05f, 3, CENSUS_CORRELATOR);
+  OptimizedCorrelator c(BBox2i(-(kAloeRange - 1), 0, kAloeRange - 1, 0), 15, -1.0f, 1.05f, 1, CENSUS_CORRELATOR);
   c.set_threads(kThreads);
   return c;
 }

@@ -20,15 +20,20 @@
 #include <vw/Core/ThreadPool.h>
 
 #include <bit>
+#if defined(__x86_64__)
+#include <immintrin.h>
+#endif
 #include <limits>
 #include <type_traits>
 #include <vector>
 
 namespace vw::stereo::detail {
 namespace {
+#define VW_BLOCK_MATCH_AVX2_COPY 0
 namespace baseline {
 #include "BlockMatchEngine.inc"
 }  // namespace baseline
+#undef VW_BLOCK_MATCH_AVX2_COPY
 
 // The same engine compiled for AVX2 (GCC on x86-64), chosen at run time. Plain target
 // pragmas rather than an IFUNC, so it runs under the sanitizers too. No FMA: the NCC costs
@@ -37,9 +42,11 @@ namespace baseline {
 #define VW_BLOCK_MATCH_AVX2 1
 #pragma GCC push_options
 #pragma GCC target("avx2")
+#define VW_BLOCK_MATCH_AVX2_COPY 1
 namespace avx2 {
 #include "BlockMatchEngine.inc"
 }  // namespace avx2
+#undef VW_BLOCK_MATCH_AVX2_COPY
 #pragma GCC pop_options
 #else
 #define VW_BLOCK_MATCH_AVX2 0

@@ -74,6 +74,46 @@ inline void add_rows(Acc* colsum, int32 ca, int32 cb, int32 nx, int32 dx0, T con
   }
 }
 
+#if VW_BLOCK_MATCH_AVX2_COPY
+// The AVX2 copy's census rows for 8-bit codes (3×3 census), the hot loop of the census
+// matcher: popcounts by nibble lookup (vpshufb), entering minus leaving as bytes, widened
+// once. The compiler's version of the generic loop shifts bytes through 16-bit lanes.
+inline __m256i popcount_bytes(__m256i v) {
+  __m256i const lut = _mm256_setr_epi8(0, 1, 1, 2, 1, 2, 2, 3, 1, 2, 2, 3, 2, 3, 3, 4, 0, 1, 1, 2, 1, 2, 2, 3, 1, 2, 2,
+                                       3, 2, 3, 3, 4);
+  __m256i const low = _mm256_set1_epi8(0x0f);
+  return _mm256_add_epi8(_mm256_shuffle_epi8(lut, _mm256_and_si256(v, low)),
+                         _mm256_shuffle_epi8(lut, _mm256_and_si256(_mm256_srli_epi16(v, 4), low)));
+}
+
+template <>
+inline void add_rows<Term::Hamming, uint16, uint8>(uint16* colsum, int32 ca, int32 cb, int32 nx, int32 dx0,
+                                                   uint8 const* la, uint8 const* ra, uint8 const* ls,
+                                                   uint8 const* rs) {
+  for (int32 x = ca; x < cb; ++x) {
+    uint16* c = colsum + size_t(x - ca) * nx;
+    __m256i const a = _mm256_set1_epi8(char(la[x]));
+    __m256i const s = _mm256_set1_epi8(char(ls ? ls[x] : 0));
+    uint8 const* r = ra + x + dx0;
+    uint8 const* q = ls ? rs + x + dx0 : nullptr;
+    int32 d = 0;
+    for (; d + 32 <= nx; d += 32) {
+      __m256i e = popcount_bytes(_mm256_xor_si256(a, _mm256_loadu_si256(reinterpret_cast<__m256i const*>(r + d))));
+      if (q)
+        e = _mm256_sub_epi8(e, popcount_bytes(_mm256_xor_si256(s, _mm256_loadu_si256(reinterpret_cast<__m256i const*>(q + d)))));
+      __m256i const lo = _mm256_cvtepi8_epi16(_mm256_castsi256_si128(e));
+      __m256i const hi = _mm256_cvtepi8_epi16(_mm256_extracti128_si256(e, 1));
+      __m256i* c0 = reinterpret_cast<__m256i*>(c + d);
+      __m256i* c1 = reinterpret_cast<__m256i*>(c + d + 16);
+      _mm256_storeu_si256(c0, _mm256_add_epi16(_mm256_loadu_si256(c0), lo));
+      _mm256_storeu_si256(c1, _mm256_add_epi16(_mm256_loadu_si256(c1), hi));
+    }
+    for (; d < nx; ++d)
+      c[d] = uint16(c[d] + term<Term::Hamming, uint16>(la[x], r[d]) - (q ? term<Term::Hamming, uint16>(ls[x], q[d]) : 0));
+  }
+}
+#endif
+
 // out[x] = Σ_{i=−before..after} in[x + i] for x ∈ [first, last], rows of nx values; column x
 // at index x − ca.
 template <class Acc>
@@ -95,31 +135,42 @@ inline void box_rows(Acc const* in, Acc* out, int32 ca, int32 nx, int32 before, 
   }
 }
 
-template <class Acc> inline void min_max(Acc const* v, int32 lo, int32 hi, Acc& mn, Acc& mx) {
-  Acc a = std::numeric_limits<Acc>::max(), b = 0;
-  for (int32 d = lo; d <= hi; ++d) {
-    a = v[d] < a ? v[d] : a;
-    b = v[d] > b ? v[d] : b;
-  }
-  mn = a, mx = b;
-}
 template <class Acc> inline Acc min_of(Acc const* v, int32 lo, int32 hi) {
   Acc a = std::numeric_limits<Acc>::max();
   for (int32 d = lo; d <= hi; ++d) a = v[d] < a ? v[d] : a;
   return a;
 }
-// The first d with v[d] == value: blocks of 16 tested at once (the compiler vectorizes the
-// fixed-length test), then the block searched.
-template <class Acc> inline int32 first_index(Acc const* v, int32 lo, int32 hi, Acc value) {
+// Minimum (its first index) and maximum of v[lo..hi] in one pass, with GCC vector extensions
+// (32-byte vectors: one AVX2 register, two SSE ones): each lane keeps its minimum and the
+// first index where it occurred; the lanes are merged at the end, smallest index among the
+// lanes holding the minimum. Indices are kept in the cost's own lane type, so nx must fit in it.
+template <class Acc> inline void min_index_max(Acc const* v, int32 lo, int32 hi, Acc& mn, int32& at, Acc& mx) {
+  constexpr int L = 32 / int(sizeof(Acc));
+  typedef Acc Vec __attribute__((vector_size(32)));
   int32 d = lo;
-  for (; d + 15 <= hi; d += 16) {
-    bool any = false;
-    for (int32 k = 0; k < 16; ++k) any |= v[d + k] == value;
-    if (any) break;
+  Acc best = std::numeric_limits<Acc>::max(), worst = 0;
+  int32 best_at = hi;
+  if (hi - lo + 1 >= 2 * L && uint64(hi) + L < uint64(std::numeric_limits<Acc>::max())) {
+    Vec vmin, vmax = Vec{} , vidx = Vec{}, step, cur;
+    for (int k = 0; k < L; ++k) vmin[k] = std::numeric_limits<Acc>::max(), cur[k] = Acc(lo + k), step[k] = Acc(L);
+    for (; d + L - 1 <= hi; d += L, cur += step) {
+      Vec x;
+      __builtin_memcpy(&x, v + d, sizeof(Vec));
+      auto const less = x < vmin;
+      vmin = less ? x : vmin;
+      vidx = less ? cur : vidx;
+      vmax = x > vmax ? x : vmax;
+    }
+    for (int k = 0; k < L; ++k) {
+      if (vmin[k] < best || (vmin[k] == best && int32(vidx[k]) < best_at)) best = vmin[k], best_at = int32(vidx[k]);
+      worst = std::max(worst, Acc(vmax[k]));
+    }
   }
-  for (; d <= hi; ++d)
-    if (v[d] == value) return d;
-  return hi;
+  for (; d <= hi; ++d) {
+    if (v[d] < best) best = v[d], best_at = d;
+    worst = std::max(worst, v[d]);
+  }
+  mn = best, at = best_at, mx = worst;
 }
 
 // Folds one cost row (output row y, disparity row dy) into the band's state. Pass 1 finds the
@@ -136,10 +187,10 @@ inline void fold_row(Acc const* cost, int32 ca, Geometry const& g, int32 y, int3
     size_t const i = st.at(x, y);
     if (pass == 1) {
       Acc mn, mx;
-      min_max(v, lo, hi, mn, mx);
+      int32 k;
+      min_index_max(v, lo, hi, mn, k, mx);
       st.worst[i] = std::max(st.worst[i], int64(mx));
       if (int64(mn) < st.best[i]) {
-        int32 const k = first_index(v, lo, hi, mn);
         st.best[i] = int64(mn), st.bdx[i] = g.dx0 + k, st.bdy[i] = dy;
         if (want_alt && g.ny() == 1) {
           Acc a = std::numeric_limits<Acc>::max();
@@ -250,16 +301,25 @@ void sweep(Source const& src, NccTransform const* ncc, Geometry const& g, BlockM
   int32 const cfirst = ca + g.kx0, clast = cb - 1 - g.kx1;  // kernel costs computed
   int32 const bfirst = std::max(g.xlo, xa), blast = std::min(g.xhi, xb - 1);
   size_t const row_size = size_t(cb - ca) * nx;
-  std::vector<Acc> colsum(row_size), ring(row_size * kb), vsum(kb > 1 ? row_size : 0), blurred(kb > 1 ? row_size : 0);
+  // Per-thread buffers, kept between tiles: fresh pages for every tile cost more than the work.
+  // Each is written before it is read (colsum by init, the others over the columns later read).
+  thread_local std::vector<Acc> colsum_buf, ring_buf, vsum_buf, blurred_buf;
+  for (auto* b : {&colsum_buf, &vsum_buf, &blurred_buf})
+    if (b->size() < row_size) b->resize(row_size);
+  if (ring_buf.size() < row_size * kb) ring_buf.resize(row_size * kb);
+  Acc* const colsum = colsum_buf.data();
+  Acc* const ring = ring_buf.data();
+  Acc* const vsum = vsum_buf.data();
+  Acc* const blurred = blurred_buf.data();
   for (int32 dy = g.dy0; dy <= g.dy1; ++dy) {
     int32 const ys = std::max({ya, g.ylo, g.ylo - dy}), ye = std::min({yb - 1, g.yhi, g.yhi - dy});
     if (ys > ye) continue;
     int32 const c0 = ys - g.by0, c1 = ye + g.by1;  // the kernel-cost rows the blur reads
     for (int32 yy = c0; yy <= c1; ++yy) {
-      if (yy == c0) src.init(colsum.data(), ca, cb, yy, dy);
-      else src.advance(colsum.data(), ca, cb, yy, dy);
-      Acc* crow = ring.data() + size_t((yy - c0) % kb) * row_size;
-      box_rows(colsum.data(), crow, ca, nx, g.kx0, g.kx1, cfirst, clast);
+      if (yy == c0) src.init(colsum, ca, cb, yy, dy);
+      else src.advance(colsum, ca, cb, yy, dy);
+      Acc* crow = ring + size_t((yy - c0) % kb) * row_size;
+      box_rows(colsum, crow, ca, nx, g.kx0, g.kx1, cfirst, clast);
       if constexpr (std::is_same_v<Acc, uint64>)
         if (ncc) (*ncc)(crow, ca, cfirst, clast, g, yy, dy);
       if (yy - c0 < kb - 1) continue;
@@ -267,15 +327,15 @@ void sweep(Source const& src, NccTransform const* ncc, Geometry const& g, BlockM
       Acc const* cost = crow;
       if (kb > 1) {
         for (int32 x = cfirst; x <= clast; ++x) {
-          Acc* __restrict o = vsum.data() + size_t(x - ca) * nx;
+          Acc* __restrict o = vsum + size_t(x - ca) * nx;
           for (int32 d = 0; d < nx; ++d) o[d] = 0;
           for (int32 r = 0; r < kb; ++r) {
-            Acc const* __restrict v = ring.data() + size_t(r) * row_size + size_t(x - ca) * nx;
+            Acc const* __restrict v = ring + size_t(r) * row_size + size_t(x - ca) * nx;
             for (int32 d = 0; d < nx; ++d) o[d] = Acc(o[d] + v[d]);
           }
         }
-        box_rows(vsum.data(), blurred.data(), ca, nx, g.bx0, g.bx1, bfirst, blast);
-        cost = blurred.data();
+        box_rows(vsum, blurred, ca, nx, g.bx0, g.bx1, bfirst, blast);
+        cost = blurred;
       }
       fold_row(cost, ca, g, y, dy, pass, want_alt, st);
     }
@@ -319,16 +379,20 @@ void run_terms(ImageView<T> const& left, ImageView<T> const& right, NccTransform
   run_bands<Acc>(src, ncc, g, p, out);
 }
 
+// Bit j of out(x, y) = image(x, y − ky0 + j) ≠ 0, for the rows where the kernel fits: one
+// shift and one new bit per row.
 template <class W>
 ImageView<W> pack_columns(ImageView<float> const& image, Geometry const& g) {
   ImageView<W> out(image.cols(), image.rows());
-  for (int32 y = g.ky0; y < image.rows() - g.ky1; ++y)
-    for (int32 x = 0; x < image.cols(); ++x) {
-      W w = 0;
-      for (int32 j = 0; j < g.ky0 + g.ky1 + 1; ++j)
-        if (image(x, y - g.ky0 + j) != 0.0f) w = W(w | (W(1) << j));
-      out(x, y) = w;
-    }
+  int32 const kh = g.ky0 + g.ky1 + 1;
+  std::vector<W> w(size_t(image.cols()), W(0));
+  for (int32 y = 0; y < image.rows(); ++y) {
+    // After row y, w[x] holds rows y − kh + 1 .. y: the window of output row y − ky1.
+    float const* in = &image(0, y);
+    for (int32 x = 0; x < image.cols(); ++x) w[x] = W((w[x] >> 1) | (W(in[x] != 0.0f ? 1 : 0) << (kh - 1)));
+    if (y - g.ky1 >= g.ky0)
+      for (int32 x = 0; x < image.cols(); ++x) out(x, y - g.ky1) = w[x];
+  }
   return out;
 }
 

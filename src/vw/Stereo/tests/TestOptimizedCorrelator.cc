@@ -204,3 +204,27 @@ TEST(OptimizedCorrelator, RejectsBadInputWithArgumentErr) {
   EXPECT_THROW(ReferenceCorrelator(0, 4, 0, 0, 3, 3, false, 1.0, false, false, false)(a, b, NullStereoPreprocessingFilter()),
                ArgumentErr);
 }
+
+// A search wider than the vector loops (32 or more disparities), so the vectorized column
+// updates and minimum search run, with ranges that are not a multiple of the vector width.
+TEST(OptimizedCorrelator, EqualsTheReferenceOnWideSearches) {
+  ImageView<float> const left = random_texture(150, 22, 51);
+  ImageView<float> const right = shifted(left, -37, 0, 52);
+  struct Wide {
+    CorrelatorType type;
+    bool slog;
+    BBox2i search;
+  };
+  for (Wide const& c : {Wide{CENSUS_CORRELATOR, false, range(-70, 3, 0, 0)}, Wide{ABS_DIFF_CORRELATOR, true, range(-66, 0, 0, 0)},
+                        Wide{ABS_DIFF_CORRELATOR, false, range(-45, 0, -1, 1)},
+                        Wide{TERNARY_CENSUS_CORRELATOR, false, range(-40, -3, 0, 0)}}) {
+    SCOPED_TRACE(::testing::Message() << correlator_type_name(c.type) << (c.slog ? " slog" : "") << " " << c.search);
+    ImageView<float> l = left, r = right;
+    if (c.slog) l = SlogStereoPreprocessingFilter(1.0)(left), r = SlogStereoPreprocessingFilter(1.0)(right);
+    Case const k{c.type, Vector2i(5, 3), c.search, 1, 1.02f};
+    Disparity const ref = reference_of(k, l, r, -1.0);
+    Disparity const opt = optimized_of(k, -1.0)(l, r, NullStereoPreprocessingFilter());
+    EXPECT_EQ(count_differences(ref, opt), 0);
+    EXPECT_GT(share_exact(opt, -37, 0, 0), 0.3);
+  }
+}
