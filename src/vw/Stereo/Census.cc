@@ -1,6 +1,7 @@
 #include <vw/Stereo/Census.h>
 
 #include <vw/Core/Exception.h>
+#include <vw/Core/detail/TargetClones.h>
 
 #include <algorithm>
 #include <sstream>
@@ -20,13 +21,22 @@ int32 checked_neighbours(char const* what, Vector2i window, int32 max_neighbours
   return neighbours;
 }
 
-// Runs code_of(centre, neighbour) -> bits over the window of every pixel, packing
-// bits_per_neighbour bits per neighbour, first neighbour in the highest bits. The rows of
-// the window are read from an edge-extended copy of the image, so the inner loop has no
-// bounds checks.
-template <class CodeF>
-ImageView<uint64> transform_with(ImageView<float> const& image, Vector2i window, int32 bits_per_neighbour,
-                                 CodeF code_of) {
+// One neighbour's bits for a row: code[x] = code[x] << b | bits(centre[x], neighbour[x]).
+// Neighbour by neighbour over whole rows, so that the loops vectorize.
+VW_TARGET_CLONES void census_row(uint64* code, float const* centre, float const* neighbour, int32 n) {
+  for (int32 x = 0; x < n; ++x) code[x] = (code[x] << 1) | uint64(neighbour[x] < centre[x]);
+}
+VW_TARGET_CLONES void ternary_row(uint64* code, float const* centre, float const* neighbour, int32 n, float eps) {
+  for (int32 x = 0; x < n; ++x) {
+    float const v = neighbour[x], c = centre[x];
+    code[x] = (code[x] << 2) | (v > c + eps ? uint64(1) : v < c - eps ? uint64(2) : uint64(0));
+  }
+}
+
+// Runs row_bits(code row, centre row, neighbour row) over the window's neighbours for every
+// row, first neighbour in the highest bits. The rows are read from an edge-extended copy of
+// the image, so the loops have no bounds checks.
+template <class RowF> ImageView<uint64> transform_with(ImageView<float> const& image, Vector2i window, RowF row_bits) {
   int32 const cols = image.cols(), rows = image.rows();
   ImageView<uint64> codes(cols, rows);
   if (cols == 0 || rows == 0) return codes;
@@ -40,17 +50,12 @@ ImageView<uint64> transform_with(ImageView<float> const& image, Vector2i window,
   }
   for (int32 y = 0; y < rows; ++y) {
     uint64* out = &codes(0, y);
-    for (int32 x = 0; x < cols; ++x) {
-      float const centre = padded[std::size_t(y + hy) * padded_cols + (x + hx)];
-      uint64 code = 0;
-      for (int32 dy = 0; dy < window.y(); ++dy) {
-        float const* row = padded.data() + std::size_t(y + dy) * padded_cols + x;
-        for (int32 dx = 0; dx < window.x(); ++dx) {
-          if (dy == hy && dx == hx) continue;
-          code = (code << bits_per_neighbour) | code_of(centre, row[dx]);
-        }
-      }
-      out[x] = code;
+    std::fill(out, out + cols, uint64(0));
+    float const* centre = padded.data() + std::size_t(y + hy) * padded_cols + hx;
+    for (int32 dy = 0; dy < window.y(); ++dy) {
+      float const* row = padded.data() + std::size_t(y + dy) * padded_cols;
+      for (int32 dx = 0; dx < window.x(); ++dx)
+        if (dy != hy || dx != hx) row_bits(out, centre, row + dx, cols);
     }
   }
   return codes;
@@ -60,15 +65,15 @@ ImageView<uint64> transform_with(ImageView<float> const& image, Vector2i window,
 
 ImageView<uint64> census_transform(ImageView<float> const& image, Vector2i window) {
   checked_neighbours("census_transform", window, 64);
-  return transform_with(image, window, 1, [](float centre, float v) { return uint64(v < centre); });
+  return transform_with(image, window, census_row);
 }
 
 ImageView<uint64> ternary_census_transform(ImageView<float> const& image, Vector2i window, float epsilon) {
   checked_neighbours("ternary_census_transform", window, 32);
   if (!(epsilon >= 0))
     vw_throw(ArgumentErr() << "ternary_census_transform: epsilon must be at least 0 (got " << epsilon << ")");
-  return transform_with(image, window, 2, [epsilon](float centre, float v) {
-    return v > centre + epsilon ? uint64(1) : v < centre - epsilon ? uint64(2) : uint64(0);
+  return transform_with(image, window, [epsilon](uint64* code, float const* centre, float const* v, int32 n) {
+    ternary_row(code, centre, v, n, epsilon);
   });
 }
 
