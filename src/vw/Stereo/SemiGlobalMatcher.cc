@@ -3,6 +3,7 @@
 #include <vw/Core/Thread.h>
 #include <vw/Image/Algorithms.h>
 #include <vw/Core/ThreadPool.h>
+#include <vw/Core/detail/TargetClones.h>
 #include <vw/Stereo/Census.h>
 #include <vw/Stereo/detail/SemiGlobalAggregate.h>
 
@@ -11,6 +12,7 @@
 #include <limits>
 #include <sstream>
 #include <vector>
+#include <memory>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
@@ -21,6 +23,44 @@ struct PhaseTimer {  // TEMP
   char const* name; std::chrono::steady_clock::time_point t0 = std::chrono::steady_clock::now();
   ~PhaseTimer() { if (std::getenv("SGM_TIMING")) std::fprintf(stderr, "  %-10s %7.2f ms\n", name, std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() * 1e3); }
 };
+
+// The smallest of s[0, w) (w a multiple of kLabelQuantum; phantom labels hold sums above
+// any real one), and the smallest outside [skip_lo, skip_hi] (0xFFFF if none).
+VW_TARGET_CLONES uint16 min_label_cost(uint16 const* s, int32 w) {
+  constexpr int32 Q = detail::kLabelQuantum;
+  uint16 acc[Q];
+  for (int32 k = 0; k < Q; ++k) acc[k] = s[k];
+  for (int32 i0 = Q; i0 < w; i0 += Q)
+    for (int32 k = 0; k < Q; ++k) acc[k] = std::min(acc[k], s[i0 + k]);
+  uint16 m = acc[0];
+  for (int32 k = 1; k < Q; ++k) m = std::min(m, acc[k]);
+  return m;
+}
+VW_TARGET_CLONES uint16 min_label_cost_outside(uint16 const* s, int32 w, int32 skip_lo, int32 skip_hi) {
+  constexpr int32 Q = detail::kLabelQuantum;
+  uint16 acc[Q];
+  for (int32 k = 0; k < Q; ++k) acc[k] = 0xFFFF;
+  for (int32 i0 = 0; i0 < w; i0 += Q) {
+    if (i0 + Q <= skip_lo || i0 > skip_hi) {
+      for (int32 k = 0; k < Q; ++k) acc[k] = std::min(acc[k], s[i0 + k]);
+    } else {  // the block holding the skipped labels
+      for (int32 k = 0; k < Q; ++k)
+        if (i0 + k < skip_lo || i0 + k > skip_hi) acc[k] = std::min(acc[k], s[i0 + k]);
+    }
+  }
+  uint16 m = acc[0];
+  for (int32 k = 1; k < Q; ++k) m = std::min(m, acc[k]);
+  return m;
+}
+// One left pixel's labels against the right pixels they land on (consecutive): each right
+// pixel keeps the smallest cost and its label (the first on a tie).
+VW_TARGET_CLONES void right_winners(uint16 const* s, int32 n, uint16* best, int32* back, int32 label0) {
+  for (int32 i = 0; i < n; ++i) {
+    bool const better = s[i] < best[i];
+    best[i] = better ? s[i] : best[i];
+    back[i] = better ? label0 + i : back[i];
+  }
+}
 
 using detail::LabelBox;
 using detail::RaggedVolume;
@@ -87,31 +127,32 @@ class LevelMatcher {
 public:
   LevelMatcher(ImageView<float> const& left, ImageView<float> const& right, ImageView<uint8> const& lmask,
                ImageView<uint8> const& rmask, Vector2i origin, BBox2i search, SemiGlobalOptions const& o,
-               SemiGlobalStats* stats)
+               SemiGlobalStats* stats, bool coarse)
       : m_left(left), m_right(right), m_lmask(lmask), m_rmask(rmask), m_origin(origin), m_search(search), m_o(o),
-        m_stats(stats), m_threads(thread_count(o)) {}
+        m_stats(stats), m_threads(thread_count(o)), m_coarse(coarse) {}
 
   LevelResult run(RaggedVolume const& volume) {
     check_memory(volume);
     { PhaseTimer t{"census"}; census(); }
     int64 const n = volume.labels();
-    std::vector<uint8> cost(static_cast<std::size_t>(n));
-    { PhaseTimer t{"costs"}; costs(volume, cost.data()); }
-    std::vector<uint16> sum(static_cast<std::size_t>(n));
-    std::vector<uint16> scratch(m_threads >= 2 ? std::size_t(n) : 0);
+    // Uninitialized: every value is written before it is read.
+    std::unique_ptr<uint8[]> cost = std::make_unique_for_overwrite<uint8[]>(std::size_t(n));
+    { PhaseTimer t{"costs"}; costs(volume, cost.get()); }
+    std::unique_ptr<uint16[]> sum = std::make_unique_for_overwrite<uint16[]>(std::size_t(n));
+    std::unique_ptr<uint16[]> scratch;
+    if (m_threads >= 2) scratch = std::make_unique_for_overwrite<uint16[]>(std::size_t(n));
     detail::AggregateParams p;
-    p.paths = m_o.paths;
+    p.paths = m_coarse ? 4 : m_o.paths;  // a coarser level only guides the ranges
     p.mgm = m_o.mgm;
     p.p1 = uint16(m_o.p1);
     p.p2 = uint16(m_o.p2);
     p.p2_gradient_scale = m_o.p2_gradient_scale;
     ImageView<float> intensity;
     if (m_o.p2_gradient_scale > 0) intensity = normalized(m_left);
-    { PhaseTimer t{"aggregate"}; detail::aggregate_costs(volume, cost.data(), intensity, p, m_threads, sum.data(),
-                            scratch.empty() ? nullptr : scratch.data()); }
-    std::vector<uint16>().swap(scratch);
-    std::vector<uint8>().swap(cost);
-    return select(volume, sum.data());
+    { PhaseTimer t{"aggregate"}; detail::aggregate_costs(volume, cost.get(), intensity, p, m_threads, sum.get(), scratch.get()); }
+    scratch.reset();
+    cost.reset();
+    return select(volume, sum.get());
   }
 
 private:
@@ -203,12 +244,25 @@ private:
         },
         m_threads); }
     { PhaseTimer t{"lr"}; if (m_o.lr_threshold >= 0) lr_check(v, sum, one_d, res); }
-    if (m_lmask.cols() != 0)
+    if (m_lmask.cols() != 0)  // before the filters, so masked pixels give them nothing
       for (int32 y = 0; y < rows; ++y)
         for (int32 x = 0; x < cols; ++x)
           if (!m_lmask(x, y)) res.disparity(x, y).invalidate();
     { PhaseTimer t{"median"}; if (m_o.median) res.disparity = median3(res.disparity, one_d); }
     { PhaseTimer t{"speckle"}; if (m_o.speckle_size > 0) speckle(res.disparity); }
+    // The masks, last, on the final values: a masked left pixel, or a match that (rounded)
+    // lands on a masked right pixel, is invalid.
+    if (m_lmask.cols() != 0 || m_rmask.cols() != 0)
+      for (int32 y = 0; y < rows; ++y)
+        for (int32 x = 0; x < cols; ++x) {
+          PixelMask<Vector2f>& d = res.disparity(x, y);
+          if (!d.valid()) continue;
+          int32 const xr = x + int32(std::lround(d.child().x())) - m_origin.x();
+          int32 const yr = y + int32(std::lround(d.child().y())) - m_origin.y();
+          bool const inside = xr >= 0 && yr >= 0 && xr < m_right.cols() && yr < m_right.rows();
+          if ((m_lmask.cols() != 0 && !m_lmask(x, y)) || (m_rmask.cols() != 0 && (!inside || !m_rmask(xr, yr))))
+            d.invalidate();
+        }
     for (int32 y = 0; y < rows; ++y)
       for (int32 x = 0; x < cols; ++x) {
         PixelMask<Vector2f> const& d = res.disparity(x, y);
@@ -224,21 +278,29 @@ private:
     uint16 const* s = sum + v.start(x, y);
     int32 const w = b.stride();
     int32 bi = 0, bj = 0;
-    uint16 bc = s[0];
-    for (int32 j = 0; j < b.ny; ++j)
-      for (int32 i = 0; i < b.nx; ++i)
-        if (s[int64(j) * w + i] < bc) bc = s[int64(j) * w + i], bi = i, bj = j;
-    res.guide[std::size_t(y) * v.cols + x] = Vector2i(b.x0 + bi, b.y0 + bj);
+    uint16 bc;
     uint32 second = std::numeric_limits<uint32>::max();
-    for (int32 j = 0; j < b.ny; ++j) {
-      uint16 const* sj = s + int64(j) * w;
-      if (std::abs(j - bj) > 1) {
-        for (int32 i = 0; i < b.nx; ++i) second = std::min<uint32>(second, sj[i]);
-      } else {
-        for (int32 i = 0; i < bi - 1; ++i) second = std::min<uint32>(second, sj[i]);
-        for (int32 i = bi + 2; i < b.nx; ++i) second = std::min<uint32>(second, sj[i]);
+    if (b.ny == 1) {
+      bc = min_label_cost(s, w);
+      while (s[bi] != bc) ++bi;
+      uint16 const other = min_label_cost_outside(s, w, bi - 1, bi + 1);
+      if (other != 0xFFFF && other < detail::kPhantomSum) second = other;
+    } else {
+      bc = s[0];
+      for (int32 j = 0; j < b.ny; ++j)
+        for (int32 i = 0; i < b.nx; ++i)
+          if (s[int64(j) * w + i] < bc) bc = s[int64(j) * w + i], bi = i, bj = j;
+      for (int32 j = 0; j < b.ny; ++j) {
+        uint16 const* sj = s + int64(j) * w;
+        if (std::abs(j - bj) > 1) {
+          for (int32 i = 0; i < b.nx; ++i) second = std::min<uint32>(second, sj[i]);
+        } else {
+          for (int32 i = 0; i < bi - 1; ++i) second = std::min<uint32>(second, sj[i]);
+          for (int32 i = bi + 2; i < b.nx; ++i) second = std::min<uint32>(second, sj[i]);
+        }
       }
     }
+    res.guide[std::size_t(y) * v.cols + x] = Vector2i(b.x0 + bi, b.y0 + bj);
     PixelMask<Vector2f> out;
     if (second == std::numeric_limits<uint32>::max() || float(bc) <= (1.0f - m_o.uniqueness) * float(second)) {
       int64 const best = int64(bj) * w + bi;
@@ -263,7 +325,7 @@ private:
   void lr_check(RaggedVolume const& v, uint16 const* sum, bool one_d, LevelResult& res) const {
     int32 const rc = m_right.cols(), rr = m_right.rows();
     std::vector<uint16> best(std::size_t(rc) * rr, std::numeric_limits<uint16>::max());
-    std::vector<Vector2i> back(std::size_t(rc) * rr);
+    std::vector<int32> back_x(std::size_t(rc) * rr), back_y(one_d ? 0 : std::size_t(rc) * rr);
     auto scan_row = [&](int32 y) {
       for (int32 x = 0; x < v.cols; ++x) {
         LabelBox const& b = v.at(x, y);
@@ -271,12 +333,17 @@ private:
         for (int32 j = 0; j < b.ny; ++j) {
           int32 const yr = y + b.y0 + j - m_origin.y();
           if (yr < 0 || yr >= rr) continue;
-          for (int32 i = 0; i < b.nx; ++i) {
-            int32 const xr = x + b.x0 + i - m_origin.x();
-            if (xr < 0 || xr >= rc) continue;
-            std::size_t const k = std::size_t(yr) * rc + xr;
-            uint16 const c = s[int64(j) * b.stride() + i];
-            if (c < best[k]) best[k] = c, back[k] = Vector2i(b.x0 + i, b.y0 + j);
+          int32 const xr0 = x + b.x0 - m_origin.x();
+          int32 const lo = std::clamp(-xr0, 0, b.nx), hi = std::clamp(rc - xr0, lo, b.nx);
+          if (hi == lo) continue;
+          std::size_t const k = std::size_t(yr) * rc + (xr0 + lo);
+          if (one_d) {
+            right_winners(s + int64(j) * b.stride() + lo, hi - lo, &best[k], &back_x[k], b.x0 + lo);
+          } else {
+            for (int32 i = lo; i < hi; ++i) {
+              uint16 const c = s[int64(j) * b.stride() + i];
+              if (c < best[k + (i - lo)]) best[k + (i - lo)] = c, back_x[k + (i - lo)] = b.x0 + i, back_y[k + (i - lo)] = b.y0 + j;
+            }
           }
         }
       }
@@ -294,7 +361,8 @@ private:
         bool keep = xr >= 0 && yr >= 0 && xr < rc && yr < rr;
         if (keep) {
           std::size_t const k = std::size_t(yr) * rc + xr;
-          keep = std::abs(back[k].x() - w.x()) <= m_o.lr_threshold && std::abs(back[k].y() - w.y()) <= m_o.lr_threshold &&
+          int32 const by = one_d ? m_search.min().y() : back_y[k];
+          keep = std::abs(back_x[k] - w.x()) <= m_o.lr_threshold && std::abs(by - w.y()) <= m_o.lr_threshold &&
                  (m_rmask.cols() == 0 || m_rmask(xr, yr));
         }
         if (!keep) d.invalidate();
@@ -406,6 +474,7 @@ private:
   SemiGlobalOptions const& m_o;
   SemiGlobalStats* m_stats;
   int m_threads;
+  bool m_coarse;
   ImageView<uint64> m_lc, m_rc;
   uint8 m_outside = 0;
 };
@@ -446,7 +515,8 @@ RaggedVolume ranges_from_coarse(int32 cols, int32 rows, LevelResult const& coars
 }
 
 LevelResult match_level(ImageView<float> left, ImageView<float> right, ImageView<uint8> lmask, ImageView<uint8> rmask,
-                        Vector2i origin, BBox2i search, int levels, SemiGlobalOptions const& o, SemiGlobalStats* stats) {
+                        Vector2i origin, BBox2i search, int levels, SemiGlobalOptions const& o, SemiGlobalStats* stats,
+                        bool coarse = false) {
   RaggedVolume v;
   if (levels == 0) {
     v.cols = left.cols();
@@ -470,14 +540,14 @@ LevelResult match_level(ImageView<float> left, ImageView<float> right, ImageView
     ImageView<float> const cl = half(left);
     LevelResult const coarse = match_level(cl, half(r), lmask.cols() ? half_mask(lmask) : ImageView<uint8>(),
                                            rm.cols() ? half_mask(rm) : ImageView<uint8>(), corigin, csearch,
-                                           levels - 1, o, nullptr /* the finest level's memory is the one kept */);
+                                           levels - 1, o, stats, true);
     v = ranges_from_coarse(left.cols(), left.rows(), coarse, cl.cols(), cl.rows(), search, o.range_margin);
     if (stats) stats->levels = levels;
   }
   SemiGlobalStats level_stats;
-  LevelResult res = LevelMatcher(left, right, lmask, rmask, origin, search, o, &level_stats).run(v);
+  LevelResult res = LevelMatcher(left, right, lmask, rmask, origin, search, o, &level_stats, coarse).run(v);
   if (stats) {
-    stats->labels = v.labels();
+    if (!coarse) stats->labels = v.labels();
     stats->peak_bytes = std::max(stats->peak_bytes, level_stats.peak_bytes);
   }
   return res;

@@ -273,6 +273,7 @@ private:
           sj[i] = uint16(sj[i] + v);
           lmin = std::min(lmin, v);
         }
+        for (int32 i = nx; i < w; ++i) sj[i] = uint16(sj[i] + kInf);  // phantoms, as in 1-D
       }
     }
     m_cur[k].min[x] = lmin;

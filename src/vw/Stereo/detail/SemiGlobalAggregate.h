@@ -16,6 +16,9 @@ namespace vw::stereo::detail {
 /// scalar tails); the padding labels, "phantoms", have the cost kPhantomCost and never win.
 inline constexpr int32 kLabelQuantum = 16;
 inline constexpr uint8 kPhantomCost = 255;
+/// The summed cost of a phantom label is at least this (4 or 8 paths of INF, modulo 2^16),
+/// above any real sum (< 8 x kMaxPathCost).
+inline constexpr uint16 kPhantomSum = 65528;
 
 /// The labels of one pixel: dx in [x0, x0 + nx), dy in [y0, y0 + ny), stored dy-major in
 /// rows of stride() labels.
