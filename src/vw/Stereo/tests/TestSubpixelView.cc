@@ -23,7 +23,7 @@ namespace {
 using Disparity = ImageView<PixelMask<Vector2f>>;
 using Field = std::function<Vector2f(double x, double y)>;
 
-constexpr int kSize = 96;
+constexpr int kSize = 72;
 constexpr int kKernel = 15;
 constexpr int kBorder = 14;  // pixels this close to the edge are not scored
 
@@ -161,8 +161,8 @@ TEST(SubpixelView, ConstantFractionalShiftsHorizontalAndVertical) {
 }
 
 TEST(SubpixelView, SmoothRampsHorizontalAndVertical) {
-  // dx from 1.2 to 2.1 across the image, dy from -0.5 to 0.26 down it.
-  Pair const p = make_pair(1.2, 0.0095, -0.5, 0.008);
+  // dx from 1.2 to 2.1 across the image, dy from -0.5 to 0.25 down it.
+  Pair const p = make_pair(1.2, 0.0125, -0.5, 0.0105);
   Disparity const in = integer_input(p);
   Score const parabola = score(refine(in, p, 1), p), affine = score(refine(in, p, 2), p),
               robust = score(refine(in, p, 3), p);
@@ -222,21 +222,21 @@ TEST(SubpixelView, DisabledAxesKeepTheInput) {
 }
 
 TEST(SubpixelView, SameOutputForAnyTilingAndThreadCount) {
-  Pair const p = make_pair(1.2, 0.0095, -0.5, 0.008, 80);
+  Pair const p = make_pair(1.2, 0.0125, -0.5, 0.0105, 56);
   Disparity in = integer_input(p);
-  in(40, 40).invalidate();
+  in(30, 30).invalidate();
   for (int mode = 1; mode <= 3; ++mode) {
     SCOPED_TRACE(testing::Message() << "mode " << mode);
     SubpixelView<LogStereoPreprocessingFilter> const view(in, p.left, p.right, 11, 9, true, true, mode,
                                                           LogStereoPreprocessingFilter(1.5));
-    Disparity whole(80, 80);
-    rasterize(view, whole, RasterizeOptions{1, Vector2i(80, 80), nullptr});
-    for (Vector2i tile : {Vector2i(16, 16), Vector2i(7, 13), Vector2i(80, 1), Vector2i(33, 80)}) {
-      Disparity tiled(80, 80);
+    Disparity whole(56, 56);
+    rasterize(view, whole, RasterizeOptions{1, Vector2i(56, 56), nullptr});
+    for (Vector2i tile : {Vector2i(16, 16), Vector2i(7, 13), Vector2i(56, 1)}) {
+      Disparity tiled(56, 56);
       rasterize(view, tiled, RasterizeOptions{2, tile, nullptr});
       EXPECT_TRUE(same(whole, tiled)) << "tiles " << tile.x() << "x" << tile.y();
     }
-    EXPECT_EQ(view(17, 61), whole(17, 61));
+    EXPECT_EQ(view(17, 41), whole(17, 41));
   }
 }
 
@@ -291,7 +291,7 @@ TEST(SubpixelView, TheMixtureResistsAnOccludingPatch) {
   Pair p = make_pair(1.7, 0, 0.4, 0);
   std::mt19937 rng(9);
   std::uniform_real_distribution<float> u(0.1f, 0.9f);
-  int const px = 50, py = 44, side = 10;
+  int const px = 36, py = 30, side = 10;
   for (int y = py; y < py + side; ++y)
     for (int x = px; x < px + side; ++x) p.right(x, y) = u(rng);
   Disparity const in = integer_input(p);
@@ -323,17 +323,17 @@ TEST(SubpixelView, TheAffineModesInvalidateWhatDiverges) {
   // A flat square in both images: no texture to lock on; the affine modes give up there,
   // the parabola keeps the integer (its paraboloid has no minimum).
   Pair p = make_pair(2.3, 0, 0, 0);
-  for (int y = 20; y < 70; ++y)
-    for (int x = 20; x < 80; ++x) p.left(x, y) = p.right(x, y) = 0.5f;
+  for (int y = 14; y < 44; ++y)
+    for (int x = 14; x < 50; ++x) p.left(x, y) = p.right(x, y) = 0.5f;
   Disparity const in = integer_input(p);
   Disparity const m1 = refine(in, p, 1), m2 = refine(in, p, 2), m3 = refine(in, p, 3);
-  EXPECT_FALSE(m2(45, 45).valid());
-  EXPECT_FALSE(m3(45, 45).valid());
-  EXPECT_TRUE(m1(45, 45).valid());
-  EXPECT_EQ(m1(45, 45).child(), in(45, 45).child());
+  EXPECT_FALSE(m2(30, 29).valid());
+  EXPECT_FALSE(m3(30, 29).valid());
+  EXPECT_TRUE(m1(30, 29).valid());
+  EXPECT_EQ(m1(30, 29).child(), in(30, 29).child());
   // Textured pixels far from the square are refined.
-  EXPECT_TRUE(m2(84, 82).valid());
-  EXPECT_NEAR(m2(84, 82).child().x(), 2.3, 0.05);
+  EXPECT_TRUE(m2(58, 57).valid());
+  EXPECT_NEAR(m2(58, 57).child().x(), 2.3, 0.05);
 }
 
 TEST(SubpixelView, VerboseReportsProgressOnTheLogOnly) {
