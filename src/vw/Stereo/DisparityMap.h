@@ -26,6 +26,7 @@
 
 #include <vw/Core/Exception.h>
 #include <vw/Core/ScratchArena.h>
+#include <vw/Core/ThreadPool.h>
 #include <vw/Image/BufferView.h>
 #include <vw/Image/Algorithms.h>
 #include <vw/Image/EdgeExtension.h>
@@ -41,6 +42,7 @@
 #include <concepts>
 #include <type_traits>
 #include <utility>
+#include <vector>
 
 namespace vw {
 namespace stereo {
@@ -176,13 +178,29 @@ private:
 }  // namespace detail
 
 /// The bounding box of the valid disparities: min() is the smallest (dx, dy), max() the
-/// largest, component by component. An empty BBox2() when no pixel is valid.
+/// largest, component by component. An empty BBox2() when no pixel is valid. Read in bands
+/// of rows in parallel, so a map on disk is never held whole.
 template <DisparityView V> BBox2 get_disparity_range(V const& disparity) {
-  using U = UnmaskedPixelType_t<view_pixel_t<V>>;
-  if (count_valid_pixels(disparity) == 0) return BBox2();
-  U lo, hi;
-  min_max_pixel_values(disparity, lo, hi);
-  return BBox2(Vector2(double(lo[0]), double(lo[1])), Vector2(double(hi[0]), double(hi[1])));
+  constexpr int32 band = 128;
+  int32 const cols = disparity.cols(), rows = disparity.rows();
+  std::vector<BBox2> ranges(std::size_t(rows > 0 ? (rows + band - 1) / band : 0));
+  parallel_for(ranges.size(), [&](std::size_t k) {
+    BBox2i const b(0, int32(k) * band, cols, std::min(band, rows - int32(k) * band));
+    auto const src = disparity.prerasterize(b);
+    BBox2 r;
+    for (int32 y = b.min().y(); y < b.max().y(); ++y) {
+      auto const row = src.row(y, 0);
+      for (int32 x = 0; x < cols; ++x) {
+        auto const p = row[x];
+        if (is_valid(p)) r.grow(Vector2(double(p.child()[0]), double(p.child()[1])));
+      }
+    }
+    ranges[k] = r;
+  });
+  BBox2 range;
+  for (BBox2 const& r : ranges)
+    if (!r.empty()) range.grow(r);
+  return range;
 }
 
 /// Where the disparity map has values: valid pixels (200, 200, 200), invalid (255, 0, 0).

@@ -61,6 +61,12 @@ TEST(DisparityMap, RangeIsComponentWiseOverValidPixels) {
   BBox2 const r = get_disparity_range(d);
   EXPECT_EQ(r.min(), Vector2(-5, -1.5));
   EXPECT_EQ(r.max(), Vector2(7, 2));
+  Disparity tall = constant_disparity(3, 700, 0, 0);  // several bands of rows, merged
+  tall(1, 650) = Px(Vector2f(-4, 0));
+  tall(2, 300) = Px(Vector2f(0, 9));
+  tall(0, 500) = invalid(-99, 99);
+  EXPECT_EQ(get_disparity_range(tall).min(), Vector2(-4, 0));
+  EXPECT_EQ(get_disparity_range(tall).max(), Vector2(0, 9));
   EXPECT_TRUE(get_disparity_range(Disparity(3, 3)).empty());  // nothing valid
 }
 
@@ -267,6 +273,9 @@ TEST_F(DisparityFileTest, WriteImageGivesAThreeChannelFloatTiffThatReadsBack) {
   read_image(back, path("run-D.tif"));
   expect_same_disparities(back, d);
   expect_same_disparities(DiskImageView<Px>(path("run-D.tif")), d);
+  BBox2 const range = get_disparity_range(DiskImageView<Px>(path("run-D.tif")));  // in bands
+  EXPECT_EQ(range.min(), get_disparity_range(d).min());
+  EXPECT_EQ(range.max(), get_disparity_range(d).max());
   // A lazy map is streamed to the file tile by tile, and its file reads back the same.
   auto const lazy = disparity_clean_up(DiskImageView<Px>(path("run-D.tif")), 2, 2, 1.0, 0.5);
   ImageWriteOptions tiled;
