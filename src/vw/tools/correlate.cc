@@ -24,10 +24,12 @@
 #include <vw/Stereo/Correlate.h>
 #include <vw/Stereo/CorrelatorView.h>
 #include <vw/Stereo/DisparityMap.h>
+#include <vw/Stereo/ReferenceCorrelator.h>
 #include <vw/Stereo/SemiGlobalMatcher.h>
 #include <vw/Stereo/SubpixelView.h>
 
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <optional>
 #include <string>
@@ -90,7 +92,7 @@ std::string path_stem(std::string const& path) {
 
 /// A uint8 mask (255 valid) of where the image holds data: edge_mask's validity.
 template <class V> auto valid_mask(V const& view) {
-  return per_pixel_filter([](auto const& p) { return uint8(p.valid() ? 255 : 0); }, edge_mask(view));
+  return per_pixel_filter(edge_mask(view), [](auto const& p) { return uint8(p.valid() ? 255 : 0); });
 }
 
 /// Runs body with the preprocessing filter the options choose: --log > 0 replaces SLoG;
@@ -108,20 +110,27 @@ ImageViewRef<Disparity> disparity_view(CorrelateSettings const& s, ImageViewRef<
   return with_filter(s, [&](auto filter) -> ImageViewRef<Disparity> {
     using Filter = decltype(filter);
     ImageViewRef<Disparity> integer;
-    if (s.algorithm == "block") {
+    if (s.reference) {  // the oracle: the whole image in memory, no tiles
+      BBox2i const r = s.search();
+      stereo::ReferenceCorrelator correlator(r.min().x(), r.max().x(), r.min().y(), r.max().y(), s.xkernel, s.ykernel,
+                                             false, s.lrthresh, false, false, false);
+      correlator.set_correlator_options(s.cost_blur, CorrelatorType(s.correlator_type));
+      correlator.set_corr_score_threshold(float(s.csthresh));
+      integer = correlator(ImageView<Gray>(left), ImageView<Gray>(right), ImageView<uint8>(lmask),
+                           ImageView<uint8>(rmask), filter);
+    } else if (s.algorithm == "block") {
       stereo::CorrelatorView<Gray, uint8, Filter> view(left, right, lmask, rmask, filter, s.pyramid);
       view.set_search_range(s.search());
       view.set_kernel_size(Vector2i(s.xkernel, s.ykernel));
       view.set_correlator_options(s.cost_blur, CorrelatorType(s.correlator_type));
       view.set_cross_corr_threshold(float(s.lrthresh));
       view.set_corr_score_threshold(float(s.csthresh));
-      view.set_reference(s.reference);
-      if (s.bitimage || s.nonbitimage) view.set_bit_image(s.bitimage);
+      if (s.bitimage || s.nonbitimage) view.set_bit_image(s.bitimage ? stereo::BitImageMode::On : stereo::BitImageMode::Off);
       integer = view;
     } else {
       stereo::SemiGlobalOptions options;
       options.mgm = s.algorithm == "mgm";
-      options.lr_threshold = s.lrthresh;
+      options.lr_threshold = s.lrthresh < 0 ? -1 : int(std::lround(s.lrthresh));
       if (s.max_memory_mb > 0) options.max_memory_mb = s.max_memory_mb;
       integer = stereo::semi_global_view(left, right, lmask, rmask, s.search(), options);
     }
@@ -153,11 +162,11 @@ Matrix3x3 alignment_from_matches(std::string const& match_file) {
 void write_preview(std::string const& file, std::string const& disparity_file, int component, BBox2 const& range) {
   DiskImageView<Disparity> const d(disparity_file);
   double const lo = range.min()[component], span = std::max(range.max()[component] - lo, 1e-9);
-  auto preview = per_pixel_filter([=](Disparity const& p) {
+  auto preview = per_pixel_filter(d, [=](Disparity const& p) {
     if (!p.valid()) return PixelGray<uint8>(0);
     double const t = std::clamp((p.child()[component] - lo) / span, 0.0, 1.0);
     return PixelGray<uint8>(uint8(std::lround(1 + 254 * t)));
-  }, d);
+  });
   write_image(file, preview);
 }
 
@@ -227,6 +236,9 @@ int correlate(int argc, char** argv) {
     vw_throw(ArgumentErr() << "the images differ in size: " << s.left << " is " << left.cols() << "x" << left.rows()
                            << ", " << s.right << " is " << right_file.cols() << "x" << right_file.rows());
   OutputFiles outputs;
+  // A prefix such as run/out writes into run/, made if missing (as the Ames Stereo Pipeline does).
+  std::filesystem::path const out_dir = std::filesystem::path(s.prefix).parent_path();
+  if (!out_dir.empty()) std::filesystem::create_directories(out_dir);
   ImageViewRef<Gray> right = right_file;
   std::optional<Matrix3x3> alignment;
   std::string const match_file = path_stem(s.left) + "__" + std::filesystem::path(s.right).stem().string() + ".match";
