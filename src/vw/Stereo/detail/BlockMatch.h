@@ -38,7 +38,7 @@ struct BlockMatchParams {
   Vector2i kernel{9, 9};
   int cost_blur = 1;             ///< box side over which each cost slice is summed (1 = none)
   CorrelatorType type = ABS_DIFF_CORRELATOR;
-  double score_thr = 1;          ///< keep iff best non-adjacent cost ≥ score_thr × best (≤ 1: off)
+  double score_thr = 1;          ///< keep iff best non-adjacent cost > score_thr × best (≤ 1: off)
   Vector2i census_window{3, 3};  ///< the census and ternary census code window
   float ternary_epsilon = 0;     ///< the ternary census "similar" band
   int threads = 0;               ///< 0: Thread::default_num_threads()
@@ -107,7 +107,8 @@ int64 ncc_cost(int64 n, int64 slr, int64 sl, int64 sl2, int64 sr, int64 sr2);
 /// not adjacent to the best (has_alt false when there is none).
 inline bool keep_match(int64 best, int64 worst, bool has_alt, int64 alt, double score_thr) {
   if (best == worst) return false;
-  if (score_thr > 1 && has_alt) return double(alt) >= score_thr * double(best);
+  // Strict, so that two perfect matches (both costs 0) are ambiguous too.
+  if (score_thr > 1 && has_alt) return double(alt) > score_thr * double(best);
   return true;
 }
 

@@ -21,10 +21,10 @@ void check_block_match_params(char const* what, BlockMatchParams const& p) {
   if (p.type == NORM_XCORR_CORRELATOR && int64(p.kernel.x()) * p.kernel.y() > 65535)
     vw_throw(ArgumentErr() << what << ": NORM_XCORR_CORRELATOR takes kernels of at most 65535 pixels (got "
                            << p.kernel.x() << "x" << p.kernel.y() << ")");
-  if (p.type == CENSUS_CORRELATOR || p.type == TERNARY_CENSUS_CORRELATOR) {
+  {
     // Census.h checks the window when the codes are made; check here so the message comes first.
     int32 const n = p.census_window.x() * p.census_window.y() - 1;
-    int32 const limit = p.type == CENSUS_CORRELATOR ? 64 : 32;
+    int32 const limit = p.type == TERNARY_CENSUS_CORRELATOR ? 32 : 64;
     if (p.census_window.x() < 1 || p.census_window.y() < 1 || p.census_window.x() % 2 == 0 ||
         p.census_window.y() % 2 == 0 || n > limit)
       vw_throw(ArgumentErr() << what << ": census window " << p.census_window.x() << "x" << p.census_window.y()
