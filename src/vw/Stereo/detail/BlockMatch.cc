@@ -19,6 +19,7 @@
 #include <vw/Core/Exception.h>
 #include <vw/Core/ThreadPool.h>
 
+#include <atomic>
 #include <bit>
 #if defined(__x86_64__)
 #include <immintrin.h>
@@ -52,7 +53,17 @@ namespace avx2 {
 #define VW_BLOCK_MATCH_AVX2 0
 #endif
 
+std::atomic<bool> g_force_baseline{false};
 }  // namespace
+
+void set_block_match_baseline(bool force) { g_force_baseline.store(force); }
+bool block_match_has_avx2() {
+#if VW_BLOCK_MATCH_AVX2
+  return __builtin_cpu_supports("avx2");
+#else
+  return false;
+#endif
+}
 
 ImageView<PixelMask<Vector2f>> block_match(ImageView<float> const& left, ImageView<float> const& right,
                                            BlockMatchParams const& p) {
@@ -70,7 +81,7 @@ ImageView<PixelMask<Vector2f>> block_match(ImageView<float> const& left, ImageVi
                               "most 64 rows high and images of 0 and 1 only (SlogStereoPreprocessingFilter)");
 
 #if VW_BLOCK_MATCH_AVX2
-  if (__builtin_cpu_supports("avx2")) {
+  if (!g_force_baseline.load(std::memory_order_relaxed) && __builtin_cpu_supports("avx2")) {
     avx2::run_engine(left, right, bits, g, p, out);
     return out;
   }

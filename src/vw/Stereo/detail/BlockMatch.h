@@ -115,6 +115,10 @@ inline bool keep_match(int64 best, int64 worst, bool has_alt, int64 alt, double 
 /// The optimized matcher, one direction (left to right), over prepared preprocessed images.
 ImageView<PixelMask<Vector2f>> block_match(ImageView<float> const& left, ImageView<float> const& right,
                                            BlockMatchParams const& p);
+/// Tests: run the baseline copy of the engine even where AVX2 is there (false: the best).
+void set_block_match_baseline(bool force);
+/// Whether block_match runs its AVX2 copy on this CPU (when not forced to the baseline).
+bool block_match_has_avx2();
 /// The brute-force oracle, one direction.
 ImageView<PixelMask<Vector2f>> reference_block_match(ImageView<float> const& left, ImageView<float> const& right,
                                                      BlockMatchParams const& p);

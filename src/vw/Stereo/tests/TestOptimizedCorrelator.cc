@@ -58,9 +58,21 @@ OptimizedCorrelator optimized_of(Case const& c, double xcorr) {
 BBox2i range(int x0, int x1, int y0, int y1) { return BBox2i(Vector2i(x0, y0), Vector2i(x1, y1)); }
 }  // namespace
 
+// Runs body once per copy of the engine the CPU runs (the baseline, and AVX2 where present).
+template <class F> void for_each_engine(F body) {
+  for (bool baseline : {false, true}) {
+    if (!baseline && !stereo::detail::block_match_has_avx2()) continue;
+    SCOPED_TRACE(baseline ? "baseline engine" : "AVX2 engine");
+    stereo::detail::set_block_match_baseline(baseline);
+    body();
+  }
+  stereo::detail::set_block_match_baseline(false);
+}
+
 // Random textures (partly correlated: the right image is the left shifted, plus noise) so the
 // matches are neither all trivial nor all ties.
 TEST(OptimizedCorrelator, EqualsTheReferenceForEveryCostKernelAndSearch) {
+  for_each_engine([] {
   ImageView<float> const left = random_texture(41, 33, 7);
   ImageView<float> right = shifted(left, -2, 1, 8);
   ImageView<float> const noise = random_texture(41, 33, 9);
@@ -93,6 +105,7 @@ TEST(OptimizedCorrelator, EqualsTheReferenceForEveryCostKernelAndSearch) {
       EXPECT_GT(valid, 50);  // the comparison is not between two empty maps
     }
   }
+  });
 }
 
 TEST(OptimizedCorrelator, BitImagePathEqualsTheFloatAbsDiffPath) {
@@ -208,6 +221,7 @@ TEST(OptimizedCorrelator, RejectsBadInputWithArgumentErr) {
 // A search wider than the vector loops (32 or more disparities), so the vectorized column
 // updates and minimum search run, with ranges that are not a multiple of the vector width.
 TEST(OptimizedCorrelator, EqualsTheReferenceOnWideSearches) {
+  for_each_engine([] {
   ImageView<float> const left = random_texture(150, 22, 51);
   ImageView<float> const right = shifted(left, -37, 0, 52);
   struct Wide {
@@ -227,4 +241,5 @@ TEST(OptimizedCorrelator, EqualsTheReferenceOnWideSearches) {
     EXPECT_EQ(count_differences(ref, opt), 0);
     EXPECT_GT(share_exact(opt, -37, 0, 0), 0.3);
   }
+  });
 }
