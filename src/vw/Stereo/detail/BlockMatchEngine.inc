@@ -112,24 +112,47 @@ inline void add_rows<Term::Hamming, uint16, uint8>(uint16* colsum, int32 ca, int
       c[d] = uint16(c[d] + term<Term::Hamming, uint16>(la[x], r[d]) - (q ? term<Term::Hamming, uint16>(ls[x], q[d]) : 0));
   }
 }
+
+// The same with byte column sums: no widening at all.
+template <>
+inline void add_rows<Term::Hamming, uint8, uint8>(uint8* colsum, int32 ca, int32 cb, int32 nx, int32 dx0,
+                                                  uint8 const* la, uint8 const* ra, uint8 const* ls, uint8 const* rs) {
+  for (int32 x = ca; x < cb; ++x) {
+    uint8* c = colsum + size_t(x - ca) * nx;
+    __m256i const a = _mm256_set1_epi8(char(la[x]));
+    __m256i const s = _mm256_set1_epi8(char(ls ? ls[x] : 0));
+    uint8 const* r = ra + x + dx0;
+    uint8 const* q = ls ? rs + x + dx0 : nullptr;
+    int32 d = 0;
+    for (; d + 32 <= nx; d += 32) {
+      __m256i e = popcount_bytes(_mm256_xor_si256(a, _mm256_loadu_si256(reinterpret_cast<__m256i const*>(r + d))));
+      if (q)
+        e = _mm256_sub_epi8(e, popcount_bytes(_mm256_xor_si256(s, _mm256_loadu_si256(reinterpret_cast<__m256i const*>(q + d)))));
+      __m256i* cd = reinterpret_cast<__m256i*>(c + d);
+      _mm256_storeu_si256(cd, _mm256_add_epi8(_mm256_loadu_si256(cd), e));
+    }
+    for (; d < nx; ++d)
+      c[d] = uint8(c[d] + term<Term::Hamming, uint8>(la[x], r[d]) - (q ? term<Term::Hamming, uint8>(ls[x], q[d]) : 0));
+  }
+}
 #endif
 
 // out[x] = Σ_{i=−before..after} in[x + i] for x ∈ [first, last], rows of nx values; column x
 // at index x − ca.
-template <class Acc>
-inline void box_rows(Acc const* in, Acc* out, int32 ca, int32 nx, int32 before, int32 after, int32 first,
+template <class In, class Acc>
+inline void box_rows(In const* in, Acc* out, int32 ca, int32 nx, int32 before, int32 after, int32 first,
                      int32 last) {
   if (first > last) return;
   Acc* __restrict o = out + size_t(first - ca) * nx;
   for (int32 d = 0; d < nx; ++d) o[d] = 0;
   for (int32 i = first - before; i <= first + after; ++i) {
-    Acc const* __restrict v = in + size_t(i - ca) * nx;
+    In const* __restrict v = in + size_t(i - ca) * nx;
     for (int32 d = 0; d < nx; ++d) o[d] = Acc(o[d] + v[d]);
   }
   for (int32 x = first + 1; x <= last; ++x) {
     Acc const* __restrict prev = out + size_t(x - 1 - ca) * nx;
-    Acc const* __restrict enter = in + size_t(x + after - ca) * nx;
-    Acc const* __restrict leave = in + size_t(x - 1 - before - ca) * nx;
+    In const* __restrict enter = in + size_t(x + after - ca) * nx;
+    In const* __restrict leave = in + size_t(x - 1 - before - ca) * nx;
     Acc* __restrict cur = out + size_t(x - ca) * nx;
     for (int32 d = 0; d < nx; ++d) cur[d] = Acc(prev[d] + enter[d] - leave[d]);
   }
@@ -216,24 +239,28 @@ inline void fold_row(Acc const* cost, int32 ca, Geometry const& g, int32 y, int3
 
 // The column sums of one kernel row position, for the integer terms: la/ra the left and
 // (padded) right images.
-template <Term K, class Acc, class T> struct TermSource {
+// Col, the column sums' type, may be narrower than the costs' (uint8 for 3×3 census codes
+// over at most 31 rows): the sums wrap exactly as long as the true ones fit.
+template <Term K, class Col, class T> struct TermSource {
+  using column_type = Col;
   ImageView<T> const& left;
   PaddedRows<T> const& right;
   Geometry const& g;
   T const* lrow(int32 y) const { return &left(0, y); }
-  void init(Acc* colsum, int32 ca, int32 cb, int32 yy, int32 dy) const {
-    std::fill(colsum, colsum + size_t(cb - ca) * g.nx(), Acc(0));
+  void init(Col* colsum, int32 ca, int32 cb, int32 yy, int32 dy) const {
+    std::fill(colsum, colsum + size_t(cb - ca) * g.nx(), Col(0));
     for (int32 j = yy - g.ky0; j <= yy + g.ky1; ++j)
-      add_rows<K, Acc, T>(colsum, ca, cb, g.nx(), g.dx0, lrow(j), right.row(j + dy), nullptr, nullptr);
+      add_rows<K, Col, T>(colsum, ca, cb, g.nx(), g.dx0, lrow(j), right.row(j + dy), nullptr, nullptr);
   }
-  void advance(Acc* colsum, int32 ca, int32 cb, int32 yy, int32 dy) const {
+  void advance(Col* colsum, int32 ca, int32 cb, int32 yy, int32 dy) const {
     int32 const in = yy + g.ky1, out = yy - g.ky0 - 1;
-    add_rows<K, Acc, T>(colsum, ca, cb, g.nx(), g.dx0, lrow(in), right.row(in + dy), lrow(out), right.row(out + dy));
+    add_rows<K, Col, T>(colsum, ca, cb, g.nx(), g.dx0, lrow(in), right.row(in + dy), lrow(out), right.row(out + dy));
   }
 };
 
 // The bit-image column sums: words hold the kernel's column of bits (bit j = row y − ky0 + j).
 template <class Acc, class W> struct BitSource {
+  using column_type = Acc;
   ImageView<W> const& left;
   PaddedRows<W> const& right;
   Geometry const& g;
@@ -303,11 +330,14 @@ void sweep(Source const& src, NccTransform const* ncc, Geometry const& g, BlockM
   size_t const row_size = size_t(cb - ca) * nx;
   // Per-thread buffers, kept between tiles: fresh pages for every tile cost more than the work.
   // Each is written before it is read (colsum by init, the others over the columns later read).
-  thread_local std::vector<Acc> colsum_buf, ring_buf, vsum_buf, blurred_buf;
-  for (auto* b : {&colsum_buf, &vsum_buf, &blurred_buf})
+  using Col = typename Source::column_type;
+  thread_local std::vector<Col> colsum_buf;
+  thread_local std::vector<Acc> ring_buf, vsum_buf, blurred_buf;
+  if (colsum_buf.size() < row_size) colsum_buf.resize(row_size);
+  for (auto* b : {&vsum_buf, &blurred_buf})
     if (b->size() < row_size) b->resize(row_size);
   if (ring_buf.size() < row_size * kb) ring_buf.resize(row_size * kb);
-  Acc* const colsum = colsum_buf.data();
+  Col* const colsum = colsum_buf.data();
   Acc* const ring = ring_buf.data();
   Acc* const vsum = vsum_buf.data();
   Acc* const blurred = blurred_buf.data();
@@ -371,11 +401,11 @@ void run_bands(Source const& src, NccTransform const* ncc, Geometry const& g, Bl
 }
 
 // The integer-term paths, one compiled function per (term, accumulator, pixel) type.
-template <Term K, class Acc, class T>
+template <Term K, class Acc, class T, class Col = Acc>
 void run_terms(ImageView<T> const& left, ImageView<T> const& right, NccTransform const* ncc, Geometry const& g,
                BlockMatchParams const& p, ImageView<PixelMask<Vector2f>>& out) {
   PaddedRows<T> const padded(right, g.dx0, g.dx1);
-  TermSource<K, Acc, T> const src{left, padded, g};
+  TermSource<K, Col, T> const src{left, padded, g};
   run_bands<Acc>(src, ncc, g, p, out);
 }
 
@@ -425,7 +455,9 @@ template <class T> ImageView<T> narrow_codes(ImageView<uint64> const& codes) {
 template <class Acc>
 void run_census(PreparedPair const& pp, int bits, Geometry const& g, BlockMatchParams const& p,
                 ImageView<PixelMask<Vector2f>>& out) {
-  if (bits <= 8) run_terms<Term::Hamming, Acc>(narrow_codes<uint8>(pp.left_code), narrow_codes<uint8>(pp.right_code), nullptr, g, p, out);
+  if (bits <= 8 && 8 * p.kernel.y() <= 255)
+    run_terms<Term::Hamming, Acc, uint8, uint8>(narrow_codes<uint8>(pp.left_code), narrow_codes<uint8>(pp.right_code), nullptr, g, p, out);
+  else if (bits <= 8) run_terms<Term::Hamming, Acc>(narrow_codes<uint8>(pp.left_code), narrow_codes<uint8>(pp.right_code), nullptr, g, p, out);
   else if (bits <= 16) run_terms<Term::Hamming, Acc>(narrow_codes<uint16>(pp.left_code), narrow_codes<uint16>(pp.right_code), nullptr, g, p, out);
   else if (bits <= 32) run_terms<Term::Hamming, Acc>(narrow_codes<uint32>(pp.left_code), narrow_codes<uint32>(pp.right_code), nullptr, g, p, out);
   else run_terms<Term::Hamming, Acc>(pp.left_code, pp.right_code, nullptr, g, p, out);
