@@ -7,8 +7,9 @@
 //   corr_view.set_correlator_options(1, ABS_DIFF_CORRELATOR);
 //   ImageView<PixelMask<Vector2f>> disparity_map = corr_view;   // computed tile by tile
 //
-// The map is computed on a fixed grid of blocks of kBlockSize² pixels aligned to (0, 0),
-// whatever region the rasterizer asks for: a block reads only zero-extended crops of its
+// The map is computed on a fixed grid of square blocks aligned to (0, 0) (block_side():
+// 256 pixels, a multiple of 256 up to 1024 for a wide search range, whose crops would
+// otherwise be mostly margin), whatever region the rasterizer asks for: a block reads only zero-extended crops of its
 // inputs (the left one the block grown by the kernel and the cost blur; the right one the
 // same shifted by the search range's start and grown by the range), correlates them
 // (PyramidCorrelator, or OptimizedCorrelator without the pyramid), and keeps the block's
@@ -34,6 +35,7 @@
 #include <vw/Stereo/OptimizedCorrelator.h>
 #include <vw/Stereo/PyramidCorrelator.h>
 
+#include <algorithm>
 #include <memory>
 #include <mutex>
 #include <sstream>
@@ -161,8 +163,13 @@ public:
   using prerasterize_type = BufferView<pixel_type>;
   /// Square tiles: the rasterizer's 256² squares fall on the blocks.
   static constexpr TileHint tile_hint = TileHint::squares;
-  /// The side of the blocks the map is computed in.
-  static constexpr int32 kBlockSize = 256;
+  /// The side of the blocks the map is computed in: 256, or for a search range wider than
+  /// 128 the multiple of 256 at least twice the range's extent (at most 1024), so a block's
+  /// right crop (the block grown by the range) is not mostly margin.
+  int32 block_side() const {
+    int32 const extent = std::max(m_settings.search_range.width(), m_settings.search_range.height());
+    return 256 * std::clamp((2 * extent + 255) / 256, 1, 4);
+  }
 
   template <ViewConvertibleTo<ImagePixelT> L, ViewConvertibleTo<ImagePixelT> R, ViewConvertibleTo<MaskPixelT> LM,
             ViewConvertibleTo<MaskPixelT> RM>
@@ -256,7 +263,7 @@ private:
     Lazy& lazy = *m_lazy;
     std::call_once(lazy.once, [&] {
       lazy.view = std::make_unique<Cached>(Blocks(m_left, m_right, m_lmask, m_rmask, m_preproc, m_settings),
-                                           Vector2i(kBlockSize, kBlockSize));
+                                           Vector2i(block_side(), block_side()));
     });
     return *lazy.view;
   }

@@ -187,7 +187,7 @@ Disparity PyramidCorrelator::correlate(detail::PyramidInput const& in) const {
   };
   // The patch a level is cut into: large enough that the kernel margins of its crops stay
   // a fraction of it.
-  int32 const patch = std::max(64, 4 * std::max(m_kernel.x(), m_kernel.y()));
+  int32 const patch = std::max(128, 4 * std::max(m_kernel.x(), m_kernel.y()));
   // Margins of the crops: the kernel's reach and the cost blur's, on every side.
   Vector2i const reach = m_kernel + Vector2i(m_cost_blur, m_cost_blur);
 

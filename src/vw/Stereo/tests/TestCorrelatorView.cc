@@ -4,10 +4,13 @@
 #include <vw/Image/Manipulation.h>
 #include <vw/Image/Rasterize.h>
 
+#include "AloeSupport.h"
 #include "PyramidTestSupport.h"
 
 #include <gtest/gtest.h>
 
+#include <chrono>
+#include <cstdio>
 #include <mutex>
 
 using namespace vw;
@@ -152,14 +155,14 @@ TEST(CorrelatorView, SizeMismatchOrSeveralChannelsIsAnArgumentError) {
 
 // Each run builds a new view, so no block comes from the cache of an earlier one.
 TEST(CorrelatorView, SameMapForAnyTileSizeAndThreadCount) {
-  // Two disparities (a step at right column 300), over 3 × 2 blocks.
-  auto const pair = shifted_pair(560, 300, [](int x) { return x < 300 ? -9 : -3; }, 1);
+  // Two disparities (a step at right column 200), over 2 × 2 blocks.
+  auto const pair = shifted_pair(400, 300, [](int x) { return x < 200 ? -9 : -3; }, 1);
   auto run = [&](bool pyramid, Vector2i tile, int threads) {
     CorrelatorView<PixelGray<float>, uint8, LogStereoPreprocessingFilter> view(
-        pair.left, pair.right, all_valid(560, 300), all_valid(560, 300), LogStereoPreprocessingFilter(1.0), pyramid);
+        pair.left, pair.right, all_valid(400, 300), all_valid(400, 300), LogStereoPreprocessingFilter(1.0), pyramid);
     view.set_search_range(BBox2i(-16, -3, 32, 6));
     view.set_kernel_size(Vector2i(9, 9));
-    Disparity out(560, 300);
+    Disparity out(400, 300);
     RasterizeOptions options;
     options.tile_size = tile;
     options.num_threads = threads;
@@ -168,13 +171,13 @@ TEST(CorrelatorView, SameMapForAnyTileSizeAndThreadCount) {
   };
   for (bool pyramid : {true, false}) {
     Disparity const reference = run(pyramid, Vector2i(0, 0), 2);
-    EXPECT_GT(share_equal(reference, BBox2i(40, 20, 220, 260), -9, 1), 0.99) << pyramid;
-    EXPECT_GT(share_equal(reference, BBox2i(320, 20, 200, 260), -3, 1), 0.99) << pyramid;
+    EXPECT_GT(share_equal(reference, BBox2i(30, 20, 150, 260), -9, 1), 0.99) << pyramid;
+    EXPECT_GT(share_equal(reference, BBox2i(220, 20, 150, 260), -3, 1), 0.99) << pyramid;
     struct Run {
       Vector2i tile;
       int threads;
     };
-    for (Run r : {Run{Vector2i(64, 64), 1}, Run{Vector2i(100, 37), 2}, Run{Vector2i(560, 300), 1}, Run{Vector2i(0, 16), 2}})
+    for (Run r : {Run{Vector2i(64, 64), 1}, Run{Vector2i(100, 37), 2}, Run{Vector2i(400, 300), 1}, Run{Vector2i(0, 16), 2}})
       EXPECT_TRUE(identical(run(pyramid, r.tile, r.threads), reference)) << r.tile << " " << r.threads;
   }
 }
@@ -241,4 +244,28 @@ TEST(CorrelatorView, ReadsOnlyTheNeededRegions) {
   Vector2i const reach(9 + 1, 9 + 1);
   EXPECT_EQ(llog.touched, BBox2i(block.min() - reach, block.max() + reach));
   EXPECT_EQ(rlog.touched, BBox2i(block.min() + Vector2i(-20, -4) - reach, block.max() + Vector2i(20, 4) + reach + Vector2i(1, 1)));
+}
+
+// The view (with its pyramid) on opencv-doc's Aloe pair over the 224 disparities
+// (figures printed; the bounds only catch a broken view).
+TEST(CorrelatorView, AloeScore) {
+  if (!stereo::test::aloe_available()) GTEST_SKIP() << "opencv-doc's Aloe pair is not in the test data";
+  stereo::test::AloePair const aloe = stereo::test::load_aloe();
+  int const cols = aloe.left.cols(), rows = aloe.left.rows();
+  {
+    CorrelatorView<PixelGray<float>, uint8, LogStereoPreprocessingFilter> view(
+        aloe.left, aloe.right, all_valid(cols, rows), all_valid(cols, rows), LogStereoPreprocessingFilter(1.0));
+    view.set_search_range(BBox2i(-(stereo::test::kAloeRange - 1), 0, stereo::test::kAloeRange - 1, 0));
+    view.set_kernel_size(Vector2i(9, 9));
+    view.set_cross_corr_threshold(1);
+    view.set_corr_score_threshold(1);
+    auto const start = std::chrono::steady_clock::now();
+    Disparity const d = view;
+    double const ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+    stereo::test::DisparityScore const s = stereo::test::score_against_truth(d, aloe.truth, stereo::test::kAloeRange);
+    std::printf("Aloe CorrelatorView (LoG 1, 9x9 abs-diff, lrthresh 1): bad>2px %.1f %%, density %.1f %%, %.0f ms\n",
+                100 * s.bad, 100 * s.density, ms);
+    EXPECT_LT(s.bad, 0.35);
+    EXPECT_GT(s.density, 0.5);
+  }
 }
