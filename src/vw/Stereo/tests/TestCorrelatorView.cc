@@ -155,14 +155,14 @@ TEST(CorrelatorView, SizeMismatchOrSeveralChannelsIsAnArgumentError) {
 
 // Each run builds a new view, so no block comes from the cache of an earlier one.
 TEST(CorrelatorView, SameMapForAnyTileSizeAndThreadCount) {
-  // Two disparities (a step at right column 200), over 2 × 2 blocks.
-  auto const pair = shifted_pair(400, 300, [](int x) { return x < 200 ? -9 : -3; }, 1);
+  // Two disparities (a step at right column 150), over 2 × 2 blocks.
+  auto const pair = shifted_pair(300, 280, [](int x) { return x < 150 ? -9 : -3; }, 1);
   auto run = [&](bool pyramid, Vector2i tile, int threads) {
     CorrelatorView<PixelGray<float>, uint8, LogStereoPreprocessingFilter> view(
-        pair.left, pair.right, all_valid(400, 300), all_valid(400, 300), LogStereoPreprocessingFilter(1.0), pyramid);
+        pair.left, pair.right, all_valid(300, 280), all_valid(300, 280), LogStereoPreprocessingFilter(1.0), pyramid);
     view.set_search_range(BBox2i(-16, -3, 32, 6));
     view.set_kernel_size(Vector2i(9, 9));
-    Disparity out(400, 300);
+    Disparity out(300, 280);
     RasterizeOptions options;
     options.tile_size = tile;
     options.num_threads = threads;
@@ -171,31 +171,32 @@ TEST(CorrelatorView, SameMapForAnyTileSizeAndThreadCount) {
   };
   for (bool pyramid : {true, false}) {
     Disparity const reference = run(pyramid, Vector2i(0, 0), 2);
-    EXPECT_GT(share_equal(reference, BBox2i(30, 20, 150, 260), -9, 1), 0.99) << pyramid;
-    EXPECT_GT(share_equal(reference, BBox2i(220, 20, 150, 260), -3, 1), 0.99) << pyramid;
+    EXPECT_GT(share_equal(reference, BBox2i(30, 20, 110, 240), -9, 1), 0.99) << pyramid;
+    EXPECT_GT(share_equal(reference, BBox2i(170, 20, 110, 240), -3, 1), 0.99) << pyramid;
     struct Run {
       Vector2i tile;
       int threads;
     };
-    for (Run r : {Run{Vector2i(64, 64), 1}, Run{Vector2i(100, 37), 2}, Run{Vector2i(400, 300), 1}, Run{Vector2i(0, 16), 2}})
+    for (Run r : {Run{Vector2i(64, 64), 1}, Run{Vector2i(100, 37), 2}, Run{Vector2i(300, 280), 1}, Run{Vector2i(0, 16), 2}})
       EXPECT_TRUE(identical(run(pyramid, r.tile, r.threads), reference)) << r.tile << " " << r.threads;
   }
 }
 
 TEST(CorrelatorView, PyramidAgreesWithTheOptimizedCorrelator) {
-  auto const pair = shifted_pair(520, 300, [](int x) { return x < 260 ? 14 : 4; }, -2);
+  // Over 2 × 2 blocks, a step at right column 150.
+  auto const pair = shifted_pair(320, 290, [](int x) { return x < 150 ? 14 : 4; }, -2);
   auto run = [&](bool pyramid) {
     CorrelatorView<PixelGray<float>, uint8, NullStereoPreprocessingFilter> view(
-        pair.left, pair.right, all_valid(520, 300), all_valid(520, 300), NullStereoPreprocessingFilter(), pyramid);
-    view.set_search_range(BBox2i(-20, -10, 40, 20));
+        pair.left, pair.right, all_valid(320, 290), all_valid(320, 290), NullStereoPreprocessingFilter(), pyramid);
+    view.set_search_range(BBox2i(-20, -4, 40, 8));
     view.set_kernel_size(Vector2i(11, 11));
     return Disparity(view);
   };
   Disparity const p = run(true), o = run(false);
   long same = 0, total = 0;
-  for (int y = 20; y < 280; ++y)
-    for (int x = 30; x < 490; ++x) {
-      if (x >= 235 && x < 270) continue;  // the step and its occlusion
+  for (int y = 20; y < 270; ++y)
+    for (int x = 30; x < 290; ++x) {
+      if (x >= 125 && x < 160) continue;  // the step and its occlusion
       ++total;
       same += p(x, y).valid() == o(x, y).valid() && (!p(x, y).valid() || p(x, y).child() == o(x, y).child());
     }
@@ -212,7 +213,7 @@ TEST(CorrelatorView, MasksAreRespected) {
   for (bool pyramid : {true, false}) {
     CorrelatorView<PixelGray<float>, uint8, NullStereoPreprocessingFilter> view(
         pair.left, pair.right, lmask, rmask, NullStereoPreprocessingFilter(), pyramid);
-    view.set_search_range(BBox2i(-16, -8, 32, 16));
+    view.set_search_range(BBox2i(-12, -4, 24, 8));
     view.set_kernel_size(Vector2i(9, 9));
     Disparity const d = view;
     for (int y = 250; y < 280; ++y)
@@ -226,6 +227,29 @@ TEST(CorrelatorView, MasksAreRespected) {
         }
     EXPECT_GT(share_equal(d, BBox2i(100, 100, 100, 100), 6, 0), 0.99) << pyramid;
   }
+}
+
+// The SLoG bit-image path on or off gives the same map; On where it cannot run is an error.
+TEST(CorrelatorView, BitImageOnAndOffAgree) {
+  auto const pair = shifted_pair(200, 150, 5, -1);
+  for (bool pyramid : {true, false}) {
+    auto run = [&](BitImageMode mode) {
+      CorrelatorView<PixelGray<float>, uint8, SlogStereoPreprocessingFilter> view(
+          pair.left, pair.right, all_valid(200, 150), all_valid(200, 150), SlogStereoPreprocessingFilter(1.0), pyramid);
+      view.set_search_range(BBox2i(-8, -4, 16, 8));
+      view.set_kernel_size(Vector2i(11, 11));
+      view.set_bit_image(mode);
+      EXPECT_EQ(view.bit_image(), mode);
+      return Disparity(view);
+    };
+    Disparity const on = run(BitImageMode::On);
+    EXPECT_GT(share_equal(on, BBox2i(20, 20, 160, 110), 5, -1), 0.99) << pyramid;
+    EXPECT_TRUE(identical(on, run(BitImageMode::Off))) << pyramid;
+  }
+  CorrelatorView<PixelGray<float>, uint8, LogStereoPreprocessingFilter> log_view(
+      pair.left, pair.right, all_valid(200, 150), all_valid(200, 150), LogStereoPreprocessingFilter(1.0));
+  log_view.set_bit_image(BitImageMode::On);
+  EXPECT_THROW(Disparity d = log_view, ArgumentErr);
 }
 
 // A map of a 40000 × 30000 pair is read only around the region asked for.
