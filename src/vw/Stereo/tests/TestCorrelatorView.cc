@@ -1,6 +1,8 @@
 #include <vw/Stereo/CorrelatorView.h>
 
 #include <vw/Core/Exception.h>
+#include <vw/FileIO/DiskImageView.h>
+#include <vw/FileIO/ReadWrite.h>
 #include <vw/Image/Manipulation.h>
 #include <vw/Image/Rasterize.h>
 
@@ -11,6 +13,7 @@
 
 #include <chrono>
 #include <cstdio>
+#include <filesystem>
 #include <mutex>
 
 using namespace vw;
@@ -92,11 +95,15 @@ private:
 };
 }  // namespace
 
-// The guide's example (§12.2), as written.
+// The guide's example (§12.2), as written, on images read from disk.
 TEST(CorrelatorView, TheGuidesExample) {
   auto const pair = shifted_pair(260, 200, -11, 3);
-  ImageView<PixelGray<float>> const& left_disk_image = pair.left;
-  ImageView<PixelGray<float>> const& right_disk_image = pair.right;
+  std::filesystem::path const dir = std::filesystem::temp_directory_path() / "vw_correlator_view_guide";
+  std::filesystem::create_directories(dir);
+  write_image((dir / "left.tif").string(), pair.left);
+  write_image((dir / "right.tif").string(), pair.right);
+  DiskImageView<PixelGray<float>> left_disk_image((dir / "left.tif").string());
+  DiskImageView<PixelGray<float>> right_disk_image((dir / "right.tif").string());
   ImageView<uint8> left_mask = all_valid(260, 200), right_mask = all_valid(260, 200);
   BBox2i search_range(-20, -6, 40, 12);
 
@@ -112,6 +119,7 @@ TEST(CorrelatorView, TheGuidesExample) {
   ASSERT_EQ(disparity_map.cols(), 260);
   ASSERT_EQ(disparity_map.rows(), 200);
   EXPECT_GT(share_equal(disparity_map, BBox2i(40, 30, 180, 140), -11, 3), 0.99);
+  std::filesystem::remove_all(dir);
 }
 
 TEST(CorrelatorView, DefaultsAndSetters) {
