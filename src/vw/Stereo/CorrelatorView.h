@@ -12,7 +12,8 @@
 // otherwise be mostly margin), whatever region the rasterizer asks for: a block reads only zero-extended crops of its
 // inputs (the left one the block grown by the kernel and the cost blur; the right one the
 // same shifted by the search range's start and grown by the range), correlates them
-// (PyramidCorrelator, or OptimizedCorrelator without the pyramid), and keeps the block's
+// (PyramidCorrelator, or OptimizedCorrelator or ReferenceCorrelator over the whole range:
+// set_algorithm), and keeps the block's
 // pixels. Because a pyramid's result depends on the crop it sees, a pixel's value thus
 // depends only on its block: the output is the same for any thread count and tile size.
 // Blocks are kept in vw_system_cache(), so tiles that do not fall on blocks reuse them.
@@ -34,6 +35,7 @@
 #include <vw/Stereo/Correlate.h>
 #include <vw/Stereo/OptimizedCorrelator.h>
 #include <vw/Stereo/PyramidCorrelator.h>
+#include <vw/Stereo/ReferenceCorrelator.h>
 
 #include <algorithm>
 #include <memory>
@@ -42,6 +44,11 @@
 #include <string>
 
 namespace vw::stereo {
+
+/// Which correlator a CorrelatorView runs on each block: PyramidCorrelator (the default),
+/// OptimizedCorrelator over the whole range, or the slow ReferenceCorrelator (the same map
+/// as OPTIMIZED; correlate's --reference).
+enum class CorrelatorAlgorithm { PYRAMID, OPTIMIZED, REFERENCE };
 
 namespace detail {
 
@@ -53,7 +60,7 @@ struct CorrelatorSettings {
   CorrelatorType type = ABS_DIFF_CORRELATOR;
   float cross_corr_threshold = 2.0f;
   float corr_score_threshold = 1.3f;
-  bool do_pyramid = true;
+  CorrelatorAlgorithm algorithm = CorrelatorAlgorithm::PYRAMID;
   int pyramid_levels = 4;
   BitImageMode bit_image = BitImageMode::Auto;
   std::string debug_prefix;
@@ -110,7 +117,7 @@ public:
                                    << "\n";
     BBox2 const crop_range(0, 0, s.search_range.width(), s.search_range.height());
     ImageView<pixel_type> d;  // in the crops' coordinates: bbox.min() is at reach
-    if (s.do_pyramid) {
+    if (s.algorithm == CorrelatorAlgorithm::PYRAMID) {
       PyramidCorrelator corr(crop_range, s.kernel, s.cross_corr_threshold, s.corr_score_threshold, s.cost_blur,
                              s.type, s.pyramid_levels);
       if (!s.debug_prefix.empty()) {
@@ -126,12 +133,21 @@ public:
     } else {
       // OptimizedCorrelator takes equal-size images: the left crop grows to the right's size.
       BBox2i const lbig(lbox.min(), lbox.min() + rbox.size());
-      OptimizedCorrelator corr(BBox2i(crop_range), s.kernel, s.cross_corr_threshold, s.corr_score_threshold,
-                               s.cost_blur, s.type);
-      corr.set_threads(1);
-      corr.set_bit_image(s.bit_image);
-      d = corr(read_zero_extended(m_left, lbig), read_zero_extended(m_right, rbox), read_zero_extended(m_lmask, lbig),
-               read_zero_extended(m_rmask, rbox), m_preproc);
+      auto const l = read_zero_extended(m_left, lbig), r = read_zero_extended(m_right, rbox);
+      auto const lm = read_zero_extended(m_lmask, lbig), rm = read_zero_extended(m_rmask, rbox);
+      if (s.algorithm == CorrelatorAlgorithm::OPTIMIZED) {
+        OptimizedCorrelator corr(BBox2i(crop_range), s.kernel, s.cross_corr_threshold, s.corr_score_threshold,
+                                 s.cost_blur, s.type);
+        corr.set_threads(1);
+        corr.set_bit_image(s.bit_image);
+        d = corr(l, r, lm, rm, m_preproc);
+      } else {
+        ReferenceCorrelator corr(0, s.search_range.width(), 0, s.search_range.height(), s.kernel.x(), s.kernel.y(),
+                                 false, s.cross_corr_threshold, false, false, false);
+        corr.set_correlator_options(s.cost_blur, s.type);
+        corr.set_corr_score_threshold(s.corr_score_threshold);
+        d = corr(l, r, lm, rm, m_preproc);
+      }
     }
     ImageView<pixel_type> out(bbox.width(), bbox.height());
     for (int32 y = 0; y < bbox.height(); ++y)
@@ -185,7 +201,7 @@ public:
                              << m_right.cols() << "x" << m_right.rows() << ", left mask " << m_lmask.cols() << "x"
                              << m_lmask.rows() << ", right mask " << m_rmask.cols() << "x" << m_rmask.rows()
                              << ": all four must be the same size");
-    m_settings.do_pyramid = do_pyramid;
+    m_settings.algorithm = do_pyramid ? CorrelatorAlgorithm::PYRAMID : CorrelatorAlgorithm::OPTIMIZED;
     reset();
   }
 
@@ -225,9 +241,12 @@ public:
   float corr_score_threshold() const { return m_settings.corr_score_threshold; }
   /// Writes each block's pyramid levels as <prefix>-x0-x1_y0-y1-level<k>-H/V.png; "" = off.
   void set_debug_mode(std::string const& prefix) { m_settings.debug_prefix = prefix, reset(); }
-  /// PyramidCorrelator (true, the default) or OptimizedCorrelator over the whole range.
-  void set_pyramid(bool on) { m_settings.do_pyramid = on, reset(); }
-  bool pyramid() const { return m_settings.do_pyramid; }
+  /// The correlator run on each block (the constructor's do_pyramid: PYRAMID or OPTIMIZED).
+  void set_algorithm(CorrelatorAlgorithm a) { m_settings.algorithm = a, reset(); }
+  CorrelatorAlgorithm algorithm() const { return m_settings.algorithm; }
+  /// set_algorithm(PYRAMID) or set_algorithm(OPTIMIZED).
+  void set_pyramid(bool on) { set_algorithm(on ? CorrelatorAlgorithm::PYRAMID : CorrelatorAlgorithm::OPTIMIZED); }
+  bool pyramid() const { return m_settings.algorithm == CorrelatorAlgorithm::PYRAMID; }
   /// Auto (default): the SLoG bit-image correlator wherever it applies (ABS_DIFF on 0/1
   /// images); On: required (ArgumentErr when a block cannot use it); Off: never. The same result.
   void set_bit_image(BitImageMode mode) { m_settings.bit_image = mode, reset(); }

@@ -237,6 +237,24 @@ TEST(CorrelatorView, MasksAreRespected) {
   }
 }
 
+// The reference correlator through the view gives the optimized one's map.
+TEST(CorrelatorView, ReferenceAlgorithmEqualsOptimized) {
+  auto const pair = shifted_pair(90, 70, 3, -1);
+  auto run = [&](CorrelatorAlgorithm a) {
+    CorrelatorView<PixelGray<float>, uint8, LogStereoPreprocessingFilter> view(
+        pair.left, pair.right, all_valid(90, 70), all_valid(90, 70), LogStereoPreprocessingFilter(1.0));
+    view.set_algorithm(a);
+    EXPECT_EQ(view.algorithm(), a);
+    view.set_search_range(BBox2i(-4, -2, 8, 4));
+    view.set_kernel_size(Vector2i(7, 7));
+    view.set_correlator_options(2, SQR_DIFF_CORRELATOR);
+    return Disparity(view);
+  };
+  Disparity const opt = run(CorrelatorAlgorithm::OPTIMIZED);
+  EXPECT_GT(share_equal(opt, BBox2i(10, 10, 70, 50), 3, -1), 0.99);
+  EXPECT_TRUE(identical(run(CorrelatorAlgorithm::REFERENCE), opt));
+}
+
 // The SLoG bit-image path on or off gives the same map; On where it cannot run is an error.
 TEST(CorrelatorView, BitImageOnAndOffAgree) {
   auto const pair = shifted_pair(200, 150, 5, -1);
