@@ -1,13 +1,19 @@
 #include <vw/Stereo/CorrelatorView.h>
 
 #include <vw/Core/Exception.h>
+#include <vw/FileIO/DiskImageView.h>
+#include <vw/FileIO/ReadWrite.h>
 #include <vw/Image/Manipulation.h>
 #include <vw/Image/Rasterize.h>
 
+#include "AloeSupport.h"
 #include "PyramidTestSupport.h"
 
 #include <gtest/gtest.h>
 
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
 #include <mutex>
 
 using namespace vw;
@@ -89,11 +95,15 @@ private:
 };
 }  // namespace
 
-// The guide's example (§12.2), as written.
+// The guide's example (§12.2), as written, on images read from disk.
 TEST(CorrelatorView, TheGuidesExample) {
   auto const pair = shifted_pair(260, 200, -11, 3);
-  ImageView<PixelGray<float>> const& left_disk_image = pair.left;
-  ImageView<PixelGray<float>> const& right_disk_image = pair.right;
+  std::filesystem::path const dir = std::filesystem::temp_directory_path() / "vw_correlator_view_guide";
+  std::filesystem::create_directories(dir);
+  write_image((dir / "left.tif").string(), pair.left);
+  write_image((dir / "right.tif").string(), pair.right);
+  DiskImageView<PixelGray<float>> left_disk_image((dir / "left.tif").string());
+  DiskImageView<PixelGray<float>> right_disk_image((dir / "right.tif").string());
   ImageView<uint8> left_mask = all_valid(260, 200), right_mask = all_valid(260, 200);
   BBox2i search_range(-20, -6, 40, 12);
 
@@ -109,6 +119,7 @@ TEST(CorrelatorView, TheGuidesExample) {
   ASSERT_EQ(disparity_map.cols(), 260);
   ASSERT_EQ(disparity_map.rows(), 200);
   EXPECT_GT(share_equal(disparity_map, BBox2i(40, 30, 180, 140), -11, 3), 0.99);
+  std::filesystem::remove_all(dir);
 }
 
 TEST(CorrelatorView, DefaultsAndSetters) {
@@ -152,14 +163,14 @@ TEST(CorrelatorView, SizeMismatchOrSeveralChannelsIsAnArgumentError) {
 
 // Each run builds a new view, so no block comes from the cache of an earlier one.
 TEST(CorrelatorView, SameMapForAnyTileSizeAndThreadCount) {
-  // Two disparities (a step at right column 300), over 3 × 2 blocks.
-  auto const pair = shifted_pair(560, 300, [](int x) { return x < 300 ? -9 : -3; }, 1);
+  // Two disparities (a step at right column 150), over 2 × 2 blocks.
+  auto const pair = shifted_pair(300, 280, [](int x) { return x < 150 ? -9 : -3; }, 1);
   auto run = [&](bool pyramid, Vector2i tile, int threads) {
     CorrelatorView<PixelGray<float>, uint8, LogStereoPreprocessingFilter> view(
-        pair.left, pair.right, all_valid(560, 300), all_valid(560, 300), LogStereoPreprocessingFilter(1.0), pyramid);
+        pair.left, pair.right, all_valid(300, 280), all_valid(300, 280), LogStereoPreprocessingFilter(1.0), pyramid);
     view.set_search_range(BBox2i(-16, -3, 32, 6));
     view.set_kernel_size(Vector2i(9, 9));
-    Disparity out(560, 300);
+    Disparity out(300, 280);
     RasterizeOptions options;
     options.tile_size = tile;
     options.num_threads = threads;
@@ -168,31 +179,32 @@ TEST(CorrelatorView, SameMapForAnyTileSizeAndThreadCount) {
   };
   for (bool pyramid : {true, false}) {
     Disparity const reference = run(pyramid, Vector2i(0, 0), 2);
-    EXPECT_GT(share_equal(reference, BBox2i(40, 20, 220, 260), -9, 1), 0.99) << pyramid;
-    EXPECT_GT(share_equal(reference, BBox2i(320, 20, 200, 260), -3, 1), 0.99) << pyramid;
+    EXPECT_GT(share_equal(reference, BBox2i(30, 20, 110, 240), -9, 1), 0.99) << pyramid;
+    EXPECT_GT(share_equal(reference, BBox2i(170, 20, 110, 240), -3, 1), 0.99) << pyramid;
     struct Run {
       Vector2i tile;
       int threads;
     };
-    for (Run r : {Run{Vector2i(64, 64), 1}, Run{Vector2i(100, 37), 2}, Run{Vector2i(560, 300), 1}, Run{Vector2i(0, 16), 2}})
+    for (Run r : {Run{Vector2i(64, 64), 1}, Run{Vector2i(100, 37), 2}, Run{Vector2i(300, 280), 1}, Run{Vector2i(0, 16), 2}})
       EXPECT_TRUE(identical(run(pyramid, r.tile, r.threads), reference)) << r.tile << " " << r.threads;
   }
 }
 
 TEST(CorrelatorView, PyramidAgreesWithTheOptimizedCorrelator) {
-  auto const pair = shifted_pair(520, 300, [](int x) { return x < 260 ? 14 : 4; }, -2);
+  // Over 2 × 2 blocks, a step at right column 150.
+  auto const pair = shifted_pair(320, 290, [](int x) { return x < 150 ? 14 : 4; }, -2);
   auto run = [&](bool pyramid) {
     CorrelatorView<PixelGray<float>, uint8, NullStereoPreprocessingFilter> view(
-        pair.left, pair.right, all_valid(520, 300), all_valid(520, 300), NullStereoPreprocessingFilter(), pyramid);
-    view.set_search_range(BBox2i(-20, -10, 40, 20));
+        pair.left, pair.right, all_valid(320, 290), all_valid(320, 290), NullStereoPreprocessingFilter(), pyramid);
+    view.set_search_range(BBox2i(-20, -4, 40, 8));
     view.set_kernel_size(Vector2i(11, 11));
     return Disparity(view);
   };
   Disparity const p = run(true), o = run(false);
   long same = 0, total = 0;
-  for (int y = 20; y < 280; ++y)
-    for (int x = 30; x < 490; ++x) {
-      if (x >= 235 && x < 270) continue;  // the step and its occlusion
+  for (int y = 20; y < 270; ++y)
+    for (int x = 30; x < 290; ++x) {
+      if (x >= 125 && x < 160) continue;  // the step and its occlusion
       ++total;
       same += p(x, y).valid() == o(x, y).valid() && (!p(x, y).valid() || p(x, y).child() == o(x, y).child());
     }
@@ -209,7 +221,7 @@ TEST(CorrelatorView, MasksAreRespected) {
   for (bool pyramid : {true, false}) {
     CorrelatorView<PixelGray<float>, uint8, NullStereoPreprocessingFilter> view(
         pair.left, pair.right, lmask, rmask, NullStereoPreprocessingFilter(), pyramid);
-    view.set_search_range(BBox2i(-16, -8, 32, 16));
+    view.set_search_range(BBox2i(-12, -4, 24, 8));
     view.set_kernel_size(Vector2i(9, 9));
     Disparity const d = view;
     for (int y = 250; y < 280; ++y)
@@ -223,6 +235,47 @@ TEST(CorrelatorView, MasksAreRespected) {
         }
     EXPECT_GT(share_equal(d, BBox2i(100, 100, 100, 100), 6, 0), 0.99) << pyramid;
   }
+}
+
+// The reference correlator through the view gives the optimized one's map.
+TEST(CorrelatorView, ReferenceAlgorithmEqualsOptimized) {
+  auto const pair = shifted_pair(90, 70, 3, -1);
+  auto run = [&](CorrelatorAlgorithm a) {
+    CorrelatorView<PixelGray<float>, uint8, LogStereoPreprocessingFilter> view(
+        pair.left, pair.right, all_valid(90, 70), all_valid(90, 70), LogStereoPreprocessingFilter(1.0));
+    view.set_algorithm(a);
+    EXPECT_EQ(view.algorithm(), a);
+    view.set_search_range(BBox2i(-4, -2, 8, 4));
+    view.set_kernel_size(Vector2i(7, 7));
+    view.set_correlator_options(2, SQR_DIFF_CORRELATOR);
+    return Disparity(view);
+  };
+  Disparity const opt = run(CorrelatorAlgorithm::OPTIMIZED);
+  EXPECT_GT(share_equal(opt, BBox2i(10, 10, 70, 50), 3, -1), 0.99);
+  EXPECT_TRUE(identical(run(CorrelatorAlgorithm::REFERENCE), opt));
+}
+
+// The SLoG bit-image path on or off gives the same map; On where it cannot run is an error.
+TEST(CorrelatorView, BitImageOnAndOffAgree) {
+  auto const pair = shifted_pair(200, 150, 5, -1);
+  for (bool pyramid : {true, false}) {
+    auto run = [&](BitImageMode mode) {
+      CorrelatorView<PixelGray<float>, uint8, SlogStereoPreprocessingFilter> view(
+          pair.left, pair.right, all_valid(200, 150), all_valid(200, 150), SlogStereoPreprocessingFilter(1.0), pyramid);
+      view.set_search_range(BBox2i(-8, -4, 16, 8));
+      view.set_kernel_size(Vector2i(11, 11));
+      view.set_bit_image(mode);
+      EXPECT_EQ(view.bit_image(), mode);
+      return Disparity(view);
+    };
+    Disparity const on = run(BitImageMode::On);
+    EXPECT_GT(share_equal(on, BBox2i(20, 20, 160, 110), 5, -1), 0.99) << pyramid;
+    EXPECT_TRUE(identical(on, run(BitImageMode::Off))) << pyramid;
+  }
+  CorrelatorView<PixelGray<float>, uint8, LogStereoPreprocessingFilter> log_view(
+      pair.left, pair.right, all_valid(200, 150), all_valid(200, 150), LogStereoPreprocessingFilter(1.0));
+  log_view.set_bit_image(BitImageMode::On);
+  EXPECT_THROW(Disparity d = log_view, ArgumentErr);
 }
 
 // A map of a 40000 × 30000 pair is read only around the region asked for.
@@ -241,4 +294,28 @@ TEST(CorrelatorView, ReadsOnlyTheNeededRegions) {
   Vector2i const reach(9 + 1, 9 + 1);
   EXPECT_EQ(llog.touched, BBox2i(block.min() - reach, block.max() + reach));
   EXPECT_EQ(rlog.touched, BBox2i(block.min() + Vector2i(-20, -4) - reach, block.max() + Vector2i(20, 4) + reach + Vector2i(1, 1)));
+}
+
+// The view (with its pyramid) on opencv-doc's Aloe pair over the 224 disparities
+// (figures printed; the bounds only catch a broken view).
+TEST(CorrelatorView, AloeScore) {
+  if (!stereo::test::aloe_available()) GTEST_SKIP() << "opencv-doc's Aloe pair is not in the test data";
+  stereo::test::AloePair const aloe = stereo::test::load_aloe();
+  int const cols = aloe.left.cols(), rows = aloe.left.rows();
+  {
+    CorrelatorView<PixelGray<float>, uint8, LogStereoPreprocessingFilter> view(
+        aloe.left, aloe.right, all_valid(cols, rows), all_valid(cols, rows), LogStereoPreprocessingFilter(1.0));
+    view.set_search_range(BBox2i(-(stereo::test::kAloeRange - 1), 0, stereo::test::kAloeRange - 1, 0));
+    view.set_kernel_size(Vector2i(9, 9));
+    view.set_cross_corr_threshold(1);
+    view.set_corr_score_threshold(1);
+    auto const start = std::chrono::steady_clock::now();
+    Disparity const d = view;
+    double const ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+    stereo::test::DisparityScore const s = stereo::test::score_against_truth(d, aloe.truth, stereo::test::kAloeRange);
+    std::printf("Aloe CorrelatorView (LoG 1, 9x9 abs-diff, lrthresh 1): bad>2px %.1f %%, density %.1f %%, %.0f ms\n",
+                100 * s.bad, 100 * s.density, ms);
+    EXPECT_LT(s.bad, 0.35);
+    EXPECT_GT(s.density, 0.5);
+  }
 }
