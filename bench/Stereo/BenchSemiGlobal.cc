@@ -1,6 +1,7 @@
 // Semi-global matching on opencv-doc's Aloe pair (1282x1110, dx in [-223, 0]), 2 threads:
-//   aloe/vw_sgm    semi_global_matching, default options (8 paths, 9x7 census, coarse-to-fine)
-//   aloe/vw_mgm    the same with MGM
+//   aloe/vw_sgm    semi_global_matching, default options (4 paths, 9x7 census, coarse-to-fine)
+//   aloe/vw_sgm8   the same with 8 paths
+//   aloe/vw_mgm    the same with MGM (4 paths)
 //   aloe/cv_sgbm   cv::StereoSGBM, MODE_SGBM_3WAY, 5x5 blocks, P1 = 8*25, P2 = 32*25 (the peer)
 // Before timing, each is scored against the ground truth (bad > 2 px over x >= 224, density);
 // ours must stay below the 14.5 % at >= 73 % density (the agreement checks). The
@@ -43,10 +44,14 @@ struct Inputs {
   ImageView<uint8> truth;
 } g_in;
 
-SemiGlobalOptions options(bool mgm) {
+enum Kind { kSgm, kSgm8, kMgm };
+char const* const kNames[] = {"aloe/vw_sgm", "aloe/vw_sgm8", "aloe/vw_mgm"};
+
+SemiGlobalOptions options(int kind) {
   SemiGlobalOptions o;
   o.threads = kThreads;
-  o.mgm = mgm;
+  o.mgm = kind == kMgm;
+  if (kind == kSgm8) o.paths = 8;
   return o;
 }
 
@@ -62,8 +67,8 @@ ImageView<float> peer_disparity(cv::Mat const& d16) {
   return out;
 }
 
-void vw_sgm(benchmark::State& state, bool mgm) {
-  SemiGlobalOptions const o = options(mgm);
+void vw_sgm(benchmark::State& state, int kind) {
+  SemiGlobalOptions const o = options(kind);
   for (auto _ : state) benchmark::DoNotOptimize(semi_global_matching(g_in.left, g_in.right, kSearch, o));
 }
 
@@ -170,10 +175,10 @@ bool prepare() {
     }
   g_in.truth = aloe.truth;
   std::printf("Aloe, bad > 2 px and density over x >= %d with ground truth:\n", kAloeRange);
-  for (bool mgm : {false, true}) {
+  for (int kind : {kSgm, kSgm8, kMgm}) {
     DisparityScore const s =
-        score_against_truth(semi_global_matching(g_in.left, g_in.right, kSearch, options(mgm)), g_in.truth, kAloeRange);
-    std::string const name = mgm ? "aloe/vw_mgm" : "aloe/vw_sgm";
+        score_against_truth(semi_global_matching(g_in.left, g_in.right, kSearch, options(kind)), g_in.truth, kAloeRange);
+    std::string const name = kNames[kind];
     std::printf("  %-14s bad %5.2f %%, density %5.2f %%\n", name.c_str(), 100 * s.bad, 100 * s.density);
     vw::bench::record_agreement(name + ": bad > 2 px (%)", 100 * s.bad, 14.5);
     vw::bench::record_agreement(name + ": 73 - density (%)", 73 - 100 * s.density, 0);
@@ -190,16 +195,16 @@ bool prepare() {
 
 int main(int argc, char** argv) {
   using vw::bench::checked;
-  vw::bench::register_threaded("aloe/vw_sgm", kThreads,
-                               [](benchmark::State& s, int) { checked("aloe/vw_sgm: bad > 2 px (%)", vw_sgm)(s, false); });
-  vw::bench::register_threaded("aloe/vw_mgm", kThreads,
-                               [](benchmark::State& s, int) { checked("aloe/vw_mgm: bad > 2 px (%)", vw_sgm)(s, true); });
+  for (int kind : {kSgm, kSgm8, kMgm})
+    vw::bench::register_threaded(kNames[kind], kThreads, [kind](benchmark::State& s, int) {
+      checked(std::string(kNames[kind]) + ": bad > 2 px (%)", vw_sgm)(s, kind);
+    });
   vw::bench::register_threaded("aloe/cv_sgbm", kThreads, [](benchmark::State& s, int) { cv_sgbm(s); });
   return vw::bench::run_main(argc, argv, prepare, [](vw::bench::RatioReporter const& rep) {
     std::printf("\n%-36s %9s %9s %8s %8s   %s\n", "ratio = time(vw) / time(cv_sgbm)", "vw_ms", "cv_ms", "median",
                 "fastest", "goal");
     std::string const peer = vw::bench::threads_name("aloe/cv_sgbm", kThreads);
-    for (char const* what : {"aloe/vw_sgm", "aloe/vw_mgm"}) {
+    for (char const* what : kNames) {
       std::string const name = vw::bench::threads_name(what, kThreads);
       if (auto const r = rep.ratio(name, peer); r.ok())
         std::printf("%-36s %9.1f %9.1f %8.3f %8.3f   %s\n", name.c_str(), r.num, r.den, r.median, r.fastest, "<= 1.0");

@@ -19,10 +19,6 @@
 
 namespace vw::stereo {
 namespace {
-struct PhaseTimer {  // TEMP
-  char const* name; std::chrono::steady_clock::time_point t0 = std::chrono::steady_clock::now();
-  ~PhaseTimer() { if (std::getenv("SGM_TIMING")) std::fprintf(stderr, "  %-10s %7.2f ms\n", name, std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() * 1e3); }
-};
 
 // The smallest of s[0, w) (w a multiple of kLabelQuantum; phantom labels hold sums above
 // any real one), and the smallest outside [skip_lo, skip_hi] (0xFFFF if none).
@@ -38,16 +34,17 @@ VW_TARGET_CLONES uint16 min_label_cost(uint16 const* s, int32 w) {
 }
 VW_TARGET_CLONES uint16 min_label_cost_outside(uint16 const* s, int32 w, int32 skip_lo, int32 skip_hi) {
   constexpr int32 Q = detail::kLabelQuantum;
+  // Skipped lanes read as 0xFFFF: index - skip_lo, unsigned, is at most skip_hi - skip_lo
+  // exactly for them (all in uint16, so that the loop vectorizes).
+  uint16 const lo = uint16(skip_lo), span = uint16(skip_hi - skip_lo);
   uint16 acc[Q];
   for (int32 k = 0; k < Q; ++k) acc[k] = 0xFFFF;
-  for (int32 i0 = 0; i0 < w; i0 += Q) {
-    if (i0 + Q <= skip_lo || i0 > skip_hi) {
-      for (int32 k = 0; k < Q; ++k) acc[k] = std::min(acc[k], s[i0 + k]);
-    } else {  // the block holding the skipped labels
-      for (int32 k = 0; k < Q; ++k)
-        if (i0 + k < skip_lo || i0 + k > skip_hi) acc[k] = std::min(acc[k], s[i0 + k]);
+  for (int32 i0 = 0; i0 < w; i0 += Q)
+    for (int32 k = 0; k < Q; ++k) {
+      uint16 const rel = uint16(uint16(i0 + k) - lo);
+      uint16 const hide = rel <= span ? uint16(0xFFFF) : uint16(0);
+      acc[k] = std::min(acc[k], uint16(s[i0 + k] | hide));
     }
-  }
   uint16 m = acc[0];
   for (int32 k = 1; k < Q; ++k) m = std::min(m, acc[k]);
   return m;
@@ -133,11 +130,11 @@ public:
 
   LevelResult run(RaggedVolume const& volume) {
     check_memory(volume);
-    { PhaseTimer t{"census"}; census(); }
+    { census(); }
     int64 const n = volume.labels();
     // Uninitialized: every value is written before it is read.
     std::unique_ptr<uint8[]> cost = std::make_unique_for_overwrite<uint8[]>(std::size_t(n));
-    { PhaseTimer t{"costs"}; costs(volume, cost.get()); }
+    { costs(volume, cost.get()); }
     std::unique_ptr<uint16[]> sum = std::make_unique_for_overwrite<uint16[]>(std::size_t(n));
     std::unique_ptr<uint16[]> scratch;
     if (m_threads >= 2) scratch = std::make_unique_for_overwrite<uint16[]>(std::size_t(n));
@@ -149,7 +146,7 @@ public:
     p.p2_gradient_scale = m_o.p2_gradient_scale;
     ImageView<float> intensity;
     if (m_o.p2_gradient_scale > 0) intensity = normalized(m_left);
-    { PhaseTimer t{"aggregate"}; detail::aggregate_costs(volume, cost.get(), intensity, p, m_threads, sum.get(), scratch.get()); }
+    { detail::aggregate_costs(volume, cost.get(), intensity, p, m_threads, sum.get(), scratch.get()); }
     scratch.reset();
     cost.reset();
     return select(volume, sum.get());
@@ -236,20 +233,21 @@ private:
     res.disparity.set_size(cols, rows);
     res.guide.resize(std::size_t(cols) * rows);
     bool const one_d = m_search.height() == 0;
-    { PhaseTimer t{"wta"}; parallel_for(
+    { parallel_for(
         std::size_t(rows),
         [&](std::size_t yi) {
           int32 const y = int32(yi);
           for (int32 x = 0; x < cols; ++x) winner(v, sum, x, y, res);
         },
         m_threads); }
-    { PhaseTimer t{"lr"}; if (m_o.lr_threshold >= 0) lr_check(v, sum, one_d, res); }
+    { if (m_o.lr_threshold >= 0) lr_check(v, sum, one_d, res); }
     if (m_lmask.cols() != 0)  // before the filters, so masked pixels give them nothing
       for (int32 y = 0; y < rows; ++y)
         for (int32 x = 0; x < cols; ++x)
           if (!m_lmask(x, y)) res.disparity(x, y).invalidate();
-    { PhaseTimer t{"median"}; if (m_o.median) res.disparity = median3(res.disparity, one_d); }
-    { PhaseTimer t{"speckle"}; if (m_o.speckle_size > 0) speckle(res.disparity); }
+    { if (m_o.median) res.disparity = median3(res.disparity, one_d); }
+    // A coarser level only guides the finer ranges, which the speckles barely widen.
+    { if (m_o.speckle_size > 0 && !m_coarse) speckle(res.disparity); }
     // The masks, last, on the final values: a masked left pixel, or a match that (rounded)
     // lands on a masked right pixel, is invalid.
     if (m_lmask.cols() != 0 || m_rmask.cols() != 0)
@@ -591,6 +589,9 @@ void check_semi_global_options(char const* what, SemiGlobalOptions const& o) {
     vw_throw(ArgumentErr() << what << ": block_size must be at least 16 and block_margin at least 0");
   if (!(o.max_memory_mb > 0)) vw_throw(ArgumentErr() << what << ": max_memory_mb must be positive");
   if (o.speckle_size < 0) vw_throw(ArgumentErr() << what << ": speckle_size must be >= 0");
+  // The census window, checked by the transforms themselves on a one-pixel image.
+  (void)(o.ternary_census ? ternary_census_transform(ImageView<float>(1, 1), o.census_window, o.ternary_epsilon)
+                          : census_transform(ImageView<float>(1, 1), o.census_window));
 }
 
 namespace detail {
@@ -599,9 +600,6 @@ ImageView<PixelMask<Vector2f>> semi_global_core(ImageView<float> const& left, Im
                                                 ImageView<uint8> const& right_mask, Vector2i right_origin,
                                                 BBox2i search, SemiGlobalOptions const& options,
                                                 SemiGlobalStats* stats) {
-  // Census windows are checked here (by the transforms) before any work.
-  (void)(options.ternary_census ? ternary_census_transform(ImageView<float>(1, 1), options.census_window, options.ternary_epsilon)
-                                : census_transform(ImageView<float>(1, 1), options.census_window));
   if (left.cols() == 0 || left.rows() == 0) return ImageView<PixelMask<Vector2f>>(left.cols(), left.rows());
   int const levels = options.pyramid_levels >= 0 ? options.pyramid_levels : auto_levels(search, left.cols(), left.rows());
   SemiGlobalStats local;

@@ -1,7 +1,7 @@
 // Semi-global matching (Hirschmüller 2008) and more-global matching (MGM, Facciolo et al.
 // 2015) on census costs, beyond the guide.
 //
-//   SemiGlobalOptions opt;                     // 8 paths, 9x7 census, coarse-to-fine ranges
+//   SemiGlobalOptions opt;                     // 4 paths, 9x7 census, coarse-to-fine ranges
 //   opt.mgm = true;
 //   ImageView<PixelMask<Vector2f>> d = semi_global_matching(left, right, BBox2i(-64, 0, 64, 0), opt);
 //   write_image("D.tif", semi_global_view(left_file, right_file, search, opt));   // any size
@@ -13,9 +13,11 @@
 // Pipeline: census codes of both images; the image is first matched at 1/2^k resolution
 // (full range there), and each finer level searches, per pixel, the min..max of the coarser
 // disparities around it ± range_margin, so the cost volume is ragged and its size follows
-// the true disparity spread. Then the path costs are summed over 8 (or 4) directions,
+// the true disparity spread. Then the path costs are summed over 4 (or 8) directions,
 // winner-take-all with a uniqueness ratio, sub-pixel fit on the summed costs, left/right
-// check against the right image's winners in the same volume, 3x3 median and speckle filter.
+// check against the right image's winners in the same volume, speckle filter (and
+// optionally a 3x3 median). On Aloe 4 paths without the median are both the faster and the
+// more accurate choice (docs/stereo.md has the figures); 8 paths and the median are options.
 #ifndef VW_STEREO_SEMIGLOBALMATCHER_H
 #define VW_STEREO_SEMIGLOBALMATCHER_H
 
@@ -44,7 +46,7 @@ namespace vw::stereo {
 enum class SemiGlobalSubpixel { none, parabola, equiangular };
 
 struct SemiGlobalOptions {
-  int paths = 8;                     ///< 8 or 4 scan directions
+  int paths = 4;                     ///< 4 (horizontal, vertical) or 8 (and the diagonals)
   bool mgm = false;                  ///< more-global matching: each step averages two neighbours
   Vector2i census_window{9, 7};      ///< odd sides; at most 64 neighbours (32 for ternary)
   bool ternary_census = false;       ///< ternary codes (needs a window of ≤ 32 neighbours, e.g. 7x3)
@@ -56,7 +58,7 @@ struct SemiGlobalOptions {
   float uniqueness = 0.05f;          ///< keep d if its cost ≤ (1 − uniqueness) × the best non-adjacent
   SemiGlobalSubpixel subpixel = SemiGlobalSubpixel::equiangular;
   int lr_threshold = 1;              ///< left/right check tolerance in pixels; < 0 disables it
-  bool median = true;                ///< 3x3 median of the valid disparities
+  bool median = false;               ///< 3x3 median of the valid disparities
   int speckle_size = 100;            ///< drop connected regions of fewer pixels; 0 disables
   float speckle_range = 1.0f;        ///< neighbours differing by at most this are connected
   int pyramid_levels = -1;           ///< coarser levels (each 1/2); -1 = until the range is ≤ 48
@@ -219,8 +221,9 @@ private:
         m_state->blocks.emplace(key, future);
         m_state->order.push_back(key);
         compute = true;
-        // Keep about two block rows: a tiled writer visits blocks row by row.
-        std::size_t const keep = std::size_t(2 * ((cols() + m_options.block_size - 1) / m_options.block_size) + 4);
+        // Keep about one block row: a tiled writer visits the blocks row by row, each of its
+        // tile rows crossing the same blocks.
+        std::size_t const keep = std::size_t((cols() + m_options.block_size - 1) / m_options.block_size + 4);
         while (m_state->order.size() > keep) {
           m_state->blocks.erase(m_state->order.front());
           m_state->order.pop_front();

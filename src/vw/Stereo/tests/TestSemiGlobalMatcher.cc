@@ -85,6 +85,7 @@ bool same(ImageView<PixelMask<Vector2f>> const& a, ImageView<PixelMask<Vector2f>
 SemiGlobalOptions small_options() {
   SemiGlobalOptions o;
   o.speckle_size = 20;
+  o.median = true;
   return o;
 }
 
@@ -140,12 +141,12 @@ TEST(SemiGlobalMatcher, CoarseToFineStoresOnlyTheLocalSpread) {
   EXPECT_LE(stats.labels, 20L * 160 * 96);
 }
 
-TEST(SemiGlobalMatcher, FourPathsAndMgm) {
+TEST(SemiGlobalMatcher, EightPathsAndMgm) {
   Pair const p = shifted_pair(120, 80, -6, 0, 5);
-  SemiGlobalOptions sgm4 = small_options(), mgm = small_options();
-  sgm4.paths = 4;
+  SemiGlobalOptions sgm8 = small_options(), mgm = small_options();
+  sgm8.paths = 8;
   mgm.mgm = true;
-  ImageView<PixelMask<Vector2f>> const a = semi_global_matching(p.left, p.right, BBox2i(-12, 0, 12, 0), sgm4);
+  ImageView<PixelMask<Vector2f>> const a = semi_global_matching(p.left, p.right, BBox2i(-12, 0, 12, 0), sgm8);
   ImageView<PixelMask<Vector2f>> const b = semi_global_matching(p.left, p.right, BBox2i(-12, 0, 12, 0), mgm);
   ImageView<PixelMask<Vector2f>> const c = semi_global_matching(p.left, p.right, BBox2i(-12, 0, 12, 0), small_options());
   for (auto const* d : {&a, &b, &c}) {
@@ -153,7 +154,7 @@ TEST(SemiGlobalMatcher, FourPathsAndMgm) {
     EXPECT_GT(s.density, 0.95);
     EXPECT_LT(s.mean_error, 0.1);
   }
-  // MGM sums other path costs than SGM: the sub-pixel offsets differ somewhere.
+  // MGM and the diagonals sum other path costs: the sub-pixel offsets differ somewhere.
   EXPECT_FALSE(same(b, c));
   EXPECT_FALSE(same(a, c));
 }
@@ -173,7 +174,7 @@ TEST(SemiGlobalMatcher, MgmIsSmootherOnNoise) {
     return n;
   };
   SemiGlobalOptions o;
-  o.lr_threshold = -1, o.uniqueness = 0, o.median = false, o.speckle_size = 0;
+  o.lr_threshold = -1, o.uniqueness = 0, o.speckle_size = 0;
   long const sgm = jumps(semi_global_matching(l, r, BBox2i(-20, 0, 20, 0), o));
   o.mgm = true;
   long const mgm = jumps(semi_global_matching(l, r, BBox2i(-20, 0, 20, 0), o));
