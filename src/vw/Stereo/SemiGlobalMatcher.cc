@@ -69,7 +69,7 @@ int thread_count(SemiGlobalOptions const& o) { return o.threads > 0 ? o.threads 
 /// finer level centres its search on (the checked one where valid, else the raw winner).
 struct LevelResult {
   Disparity disparity;
-  std::vector<Vector2i> guide;
+  detail::ZeroedBuffer<Vector2i> guide;
 };
 
 // ---- Pyramid ---------------------------------------------------------------------------
@@ -132,12 +132,9 @@ public:
     check_memory(volume);
     { census(); }
     int64 const n = volume.labels();
-    // Uninitialized: every value is written before it is read.
-    std::unique_ptr<uint8[]> cost = std::make_unique_for_overwrite<uint8[]>(std::size_t(n));
-    { costs(volume, cost.get()); }
-    std::unique_ptr<uint16[]> sum = std::make_unique_for_overwrite<uint16[]>(std::size_t(n));
-    std::unique_ptr<uint16[]> scratch;
-    if (m_threads >= 2) scratch = std::make_unique_for_overwrite<uint16[]>(std::size_t(n));
+    detail::ZeroedBuffer<uint8> cost(static_cast<std::size_t>(n));
+    costs(volume, cost.data());
+    detail::ZeroedBuffer<uint16> sum(static_cast<std::size_t>(n)), scratch(m_threads >= 2 ? std::size_t(n) : 0);
     detail::AggregateParams p;
     p.paths = m_coarse ? 4 : m_o.paths;  // a coarser level only guides the ranges
     p.mgm = m_o.mgm;
@@ -146,10 +143,10 @@ public:
     p.p2_gradient_scale = m_o.p2_gradient_scale;
     ImageView<float> intensity;
     if (m_o.p2_gradient_scale > 0) intensity = normalized(m_left);
-    { detail::aggregate_costs(volume, cost.get(), intensity, p, m_threads, sum.get(), scratch.get()); }
+    detail::aggregate_costs(volume, cost.data(), intensity, p, m_threads, sum.data(), scratch.empty() ? nullptr : scratch.data());
     scratch.reset();
     cost.reset();
-    return select(volume, sum.get());
+    return select(volume, sum.data());
   }
 
 private:
@@ -231,7 +228,7 @@ private:
     int32 const cols = v.cols, rows = v.rows;
     LevelResult res;
     res.disparity.set_size(cols, rows);
-    res.guide.resize(std::size_t(cols) * rows);
+    res.guide = detail::ZeroedBuffer<Vector2i>(std::size_t(cols) * rows);
     bool const one_d = m_search.height() == 0;
     { parallel_for(
         std::size_t(rows),
@@ -261,13 +258,16 @@ private:
           if ((m_lmask.cols() != 0 && !m_lmask(x, y)) || (m_rmask.cols() != 0 && (!inside || !m_rmask(xr, yr))))
             d.invalidate();
         }
-    for (int32 y = 0; y < rows; ++y)
-      for (int32 x = 0; x < cols; ++x) {
-        PixelMask<Vector2f> const& d = res.disparity(x, y);
-        if (d.valid())
-          res.guide[std::size_t(y) * cols + x] =
-              Vector2i(int32(std::lround(d.child().x())), int32(std::lround(d.child().y())));
-      }
+    parallel_for(
+        std::size_t(rows),
+        [&](std::size_t y) {
+          for (int32 x = 0; x < cols; ++x) {
+            PixelMask<Vector2f> const& d = res.disparity(x, int32(y));
+            if (d.valid())
+              res.guide[y * cols + x] = Vector2i(int32(std::lround(d.child().x())), int32(std::lround(d.child().y())));
+          }
+        },
+        m_threads);
     return res;
   }
 
@@ -322,8 +322,9 @@ private:
   // threshold (in whole pixels).
   void lr_check(RaggedVolume const& v, uint16 const* sum, bool one_d, LevelResult& res) const {
     int32 const rc = m_right.cols(), rr = m_right.rows();
-    std::vector<uint16> best(std::size_t(rc) * rr, std::numeric_limits<uint16>::max());
-    std::vector<int32> back_x(std::size_t(rc) * rr), back_y(one_d ? 0 : std::size_t(rc) * rr);
+    detail::ZeroedBuffer<uint16> best(std::size_t(rc) * rr);
+    std::fill(best.begin(), best.end(), std::numeric_limits<uint16>::max());
+    detail::ZeroedBuffer<int32> back_x(std::size_t(rc) * rr), back_y(one_d ? 0 : std::size_t(rc) * rr);
     auto scan_row = [&](int32 y) {
       for (int32 x = 0; x < v.cols; ++x) {
         LabelBox const& b = v.at(x, y);
@@ -350,7 +351,8 @@ private:
       parallel_for(std::size_t(v.rows), [&](std::size_t y) { scan_row(int32(y)); }, m_threads);
     else
       for (int32 y = 0; y < v.rows; ++y) scan_row(y);
-    for (int32 y = 0; y < v.rows; ++y)
+    parallel_for(std::size_t(v.rows), [&](std::size_t yi) {
+      int32 const y = int32(yi);
       for (int32 x = 0; x < v.cols; ++x) {
         PixelMask<Vector2f>& d = res.disparity(x, y);
         if (!d.valid()) continue;
@@ -365,6 +367,7 @@ private:
         }
         if (!keep) d.invalidate();
       }
+    }, m_threads);
   }
 
   // The median of each valid pixel's valid 3x3 neighbours, per component (dy only for a
@@ -428,8 +431,8 @@ private:
   void speckle(Disparity& d) const {
     int32 const cols = d.cols(), rows = d.rows();
     std::size_t const n = std::size_t(cols) * rows;
-    std::vector<float> dx(n), dy(n);
-    std::vector<uint8> state(n);  // 0 invalid, 1 valid and unvisited, 2 visited
+    detail::ZeroedBuffer<float> dx(n), dy(n);
+    detail::ZeroedBuffer<uint8> state(n);  // 0 invalid, 1 valid and unvisited, 2 visited
     for (int32 y = 0; y < rows; ++y)
       for (int32 x = 0; x < cols; ++x) {
         std::size_t const k = std::size_t(y) * cols + x;
@@ -480,9 +483,10 @@ private:
 // The label boxes of a fine level from the coarser level's guide: per pixel the min..max of
 // the doubled guide over the 3x3 coarse pixels around it, ± margin, within the search.
 RaggedVolume ranges_from_coarse(int32 cols, int32 rows, LevelResult const& coarse, int32 ccols, int32 crows,
-                                BBox2i search, int32 margin) {
-  std::vector<Vector2i> lo(coarse.guide.size()), hi(coarse.guide.size());
-  for (int32 y = 0; y < crows; ++y)
+                                BBox2i search, int32 margin, int threads) {
+  detail::ZeroedBuffer<Vector2i> lo(coarse.guide.size()), hi(coarse.guide.size());
+  parallel_for(std::size_t(crows), [&](std::size_t yi) {
+    int32 const y = int32(yi);
     for (int32 x = 0; x < ccols; ++x) {
       Vector2i a(std::numeric_limits<int32>::max(), std::numeric_limits<int32>::max()), b(-a.x(), -a.y());
       for (int32 j = std::max(0, y - 1); j <= std::min(crows - 1, y + 1); ++j)
@@ -494,13 +498,15 @@ RaggedVolume ranges_from_coarse(int32 cols, int32 rows, LevelResult const& coars
       lo[std::size_t(y) * ccols + x] = a;
       hi[std::size_t(y) * ccols + x] = b;
     }
+  }, threads);
   RaggedVolume v;
   v.cols = cols;
   v.rows = rows;
-  v.box.resize(std::size_t(cols) * rows);
+  v.box = detail::ZeroedBuffer<LabelBox>(std::size_t(cols) * rows);
   int32 const sx0 = search.min().x(), sx1 = search.max().x(), sy0 = search.min().y(), sy1 = search.max().y();
   bool const one_d = sy0 == sy1;
-  for (int32 y = 0; y < rows; ++y)
+  parallel_for(std::size_t(rows), [&](std::size_t yi) {
+    int32 const y = int32(yi);
     for (int32 x = 0; x < cols; ++x) {
       std::size_t const k = std::size_t(std::min(y / 2, crows - 1)) * ccols + std::min(x / 2, ccols - 1);
       int32 const x0 = std::clamp(2 * lo[k].x() - margin, sx0, sx1), x1 = std::clamp(2 * hi[k].x() + margin, x0, sx1);
@@ -508,6 +514,7 @@ RaggedVolume ranges_from_coarse(int32 cols, int32 rows, LevelResult const& coars
       int32 const y1 = one_d ? sy0 : std::clamp(2 * hi[k].y() + margin, y0, sy1);
       v.box[std::size_t(y) * cols + x] = LabelBox{x0, y0, x1 - x0 + 1, y1 - y0 + 1};
     }
+  }, threads);
   v.finish();
   return v;
 }
@@ -519,8 +526,8 @@ LevelResult match_level(ImageView<float> left, ImageView<float> right, ImageView
   if (levels == 0) {
     v.cols = left.cols();
     v.rows = left.rows();
-    v.box.assign(std::size_t(v.cols) * v.rows,
-                 LabelBox{search.min().x(), search.min().y(), search.width() + 1, search.height() + 1});
+    v.box = detail::ZeroedBuffer<LabelBox>(std::size_t(v.cols) * v.rows);
+    for (LabelBox& b : v.box) b = LabelBox{search.min().x(), search.min().y(), search.width() + 1, search.height() + 1};
     v.finish();
   } else {
     // Make the right image's origin even, so that both halve onto one grid.
@@ -539,7 +546,8 @@ LevelResult match_level(ImageView<float> left, ImageView<float> right, ImageView
     LevelResult const coarse = match_level(cl, half(r), lmask.cols() ? half_mask(lmask) : ImageView<uint8>(),
                                            rm.cols() ? half_mask(rm) : ImageView<uint8>(), corigin, csearch,
                                            levels - 1, o, stats, true);
-    v = ranges_from_coarse(left.cols(), left.rows(), coarse, cl.cols(), cl.rows(), search, o.range_margin);
+    v = ranges_from_coarse(left.cols(), left.rows(), coarse, cl.cols(), cl.rows(), search, o.range_margin,
+                           thread_count(o));
     if (stats) stats->levels = levels;
   }
   SemiGlobalStats level_stats;

@@ -316,7 +316,7 @@ namespace vw::stereo::detail {
 HWY_EXPORT(RunScan);
 
 void RaggedVolume::finish() {
-  offset.resize(box.size() + 1);
+  offset = ZeroedBuffer<int64>(box.size() + 1);
   int64 total = 0;
   for (std::size_t i = 0; i < box.size(); ++i) offset[i] = total, total += box[i].size();
   offset[box.size()] = total;
@@ -329,13 +329,17 @@ VW_POPCNT_CLONES void census_cost_run(uint64 code, uint64 const* right, int32 n,
 void aggregate_costs(RaggedVolume const& volume, uint8 const* cost, ImageView<float> const& intensity,
                      AggregateParams const& params, int threads, uint16* sum, uint16* scratch) {
   std::size_t const n = std::size_t(volume.labels());
-  std::fill(sum, sum + n, uint16(0));
   if (threads >= 2 && scratch) {
-    std::fill(scratch, scratch + n, uint16(0));
     parallel_for(
         2, [&](std::size_t g) { HWY_DYNAMIC_DISPATCH(RunScan)(volume, cost, intensity, params, g == 1, g == 0 ? sum : scratch); },
         2);
-    for (std::size_t i = 0; i < n; ++i) sum[i] = uint16(sum[i] + scratch[i]);
+    std::size_t const chunk = std::size_t(1) << 20;
+    parallel_for(
+        (n + chunk - 1) / chunk,
+        [&](std::size_t c) {
+          for (std::size_t i = c * chunk; i < std::min(n, (c + 1) * chunk); ++i) sum[i] = uint16(sum[i] + scratch[i]);
+        },
+        threads);
   } else {
     HWY_DYNAMIC_DISPATCH(RunScan)(volume, cost, intensity, params, false, sum);
     HWY_DYNAMIC_DISPATCH(RunScan)(volume, cost, intensity, params, true, sum);

@@ -6,11 +6,34 @@
 #define VW_STEREO_DETAIL_SEMIGLOBALAGGREGATE_H
 
 #include <vw/FundamentalTypes.h>
+#include <vw/Image/ImageBuffer.h>
 #include <vw/Image/ImageView.h>
 
-#include <vector>
+#include <cstddef>
+#include <memory>
 
 namespace vw::stereo::detail {
+
+/// n values of a type for which all-zero bytes are a value, zero-filled, from the image
+/// allocator: from 4 MiB up on huge pages, which cost far less to touch than 4 KiB ones
+/// (the volumes here are touched once per matching, so first-touch faults mattered).
+template <class T> class ZeroedBuffer {
+public:
+  ZeroedBuffer() = default;
+  explicit ZeroedBuffer(std::size_t n) : m_mem(n ? vw::detail::allocate_zeroed_pixels(n * sizeof(T)) : nullptr), m_n(n) {}
+  T* data() const { return static_cast<T*>(m_mem.get()); }
+  T& operator[](std::size_t i) const { return data()[i]; }
+  std::size_t size() const { return m_n; }
+  bool empty() const { return m_n == 0; }
+  T* begin() const { return data(); }
+  T* end() const { return data() + m_n; }
+  T& back() const { return data()[m_n - 1]; }
+  void reset() { m_mem.reset(), m_n = 0; }
+
+private:
+  std::shared_ptr<void> m_mem;
+  std::size_t m_n = 0;
+};
 
 /// Labels are stored in rows of a multiple of this many (the vector loops then have no
 /// scalar tails); the padding labels, "phantoms", have the cost kPhantomCost and never win.
@@ -32,8 +55,8 @@ struct LabelBox {
 /// The label boxes of a cols x rows image and where each pixel's labels start.
 struct RaggedVolume {
   int32 cols = 0, rows = 0;
-  std::vector<LabelBox> box;    ///< per pixel, row-major
-  std::vector<int64> offset;    ///< per pixel, plus the total at the end
+  ZeroedBuffer<LabelBox> box;   ///< per pixel, row-major
+  ZeroedBuffer<int64> offset;   ///< per pixel, plus the total at the end
   int64 labels() const { return offset.empty() ? 0 : offset.back(); }
   LabelBox const& at(int32 x, int32 y) const { return box[std::size_t(y) * cols + x]; }
   int64 start(int32 x, int32 y) const { return offset[std::size_t(y) * cols + x]; }
@@ -52,10 +75,10 @@ struct AggregateParams {
 /// eight of them sum below 65536 when cost_max + p2 < kMaxPathCost.
 inline constexpr int kMaxPathCost = 8000;
 
-/// Sums the path costs of every label into sum (one uint16 per label, overwritten). The
+/// Sums the path costs of every label into sum (one uint16 per label, zero on entry). The
 /// paths are scanned in two groups (forward: top-down, left to right; backward: the
 /// reverse); with threads >= 2 the groups run at once, the backward one into `scratch`
-/// (labels() values, may be null for one thread). Integer sums: the result does not
+/// (labels() values, zero on entry, may be null for one thread). Integer sums: the result does not
 /// depend on the thread count. intensity (same size, may be empty) drives the adaptive P2.
 void aggregate_costs(RaggedVolume const& volume, uint8 const* cost, ImageView<float> const& intensity,
                      AggregateParams const& params, int threads, uint16* sum, uint16* scratch);
