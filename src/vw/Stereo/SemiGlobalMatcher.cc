@@ -19,10 +19,6 @@
 
 namespace vw::stereo {
 namespace {
-struct PhaseTimer {  // TEMP
-  char const* name; std::chrono::steady_clock::time_point t0 = std::chrono::steady_clock::now();
-  ~PhaseTimer() { if (std::getenv("SGM_TIMING")) std::fprintf(stderr, "  %-10s %7.2f ms\n", name, std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() * 1e3); }
-};
 
 // The smallest of s[0, w) (w a multiple of kLabelQuantum; phantom labels hold sums above
 // any real one), and the smallest outside [skip_lo, skip_hi] (0xFFFF if none).
@@ -38,16 +34,17 @@ VW_TARGET_CLONES uint16 min_label_cost(uint16 const* s, int32 w) {
 }
 VW_TARGET_CLONES uint16 min_label_cost_outside(uint16 const* s, int32 w, int32 skip_lo, int32 skip_hi) {
   constexpr int32 Q = detail::kLabelQuantum;
+  // Skipped lanes read as 0xFFFF: index - skip_lo, unsigned, is at most skip_hi - skip_lo
+  // exactly for them (all in uint16, so that the loop vectorizes).
+  uint16 const lo = uint16(skip_lo), span = uint16(skip_hi - skip_lo);
   uint16 acc[Q];
   for (int32 k = 0; k < Q; ++k) acc[k] = 0xFFFF;
-  for (int32 i0 = 0; i0 < w; i0 += Q) {
-    if (i0 + Q <= skip_lo || i0 > skip_hi) {
-      for (int32 k = 0; k < Q; ++k) acc[k] = std::min(acc[k], s[i0 + k]);
-    } else {  // the block holding the skipped labels
-      for (int32 k = 0; k < Q; ++k)
-        if (i0 + k < skip_lo || i0 + k > skip_hi) acc[k] = std::min(acc[k], s[i0 + k]);
+  for (int32 i0 = 0; i0 < w; i0 += Q)
+    for (int32 k = 0; k < Q; ++k) {
+      uint16 const rel = uint16(uint16(i0 + k) - lo);
+      uint16 const hide = rel <= span ? uint16(0xFFFF) : uint16(0);
+      acc[k] = std::min(acc[k], uint16(s[i0 + k] | hide));
     }
-  }
   uint16 m = acc[0];
   for (int32 k = 1; k < Q; ++k) m = std::min(m, acc[k]);
   return m;
@@ -72,7 +69,7 @@ int thread_count(SemiGlobalOptions const& o) { return o.threads > 0 ? o.threads 
 /// finer level centres its search on (the checked one where valid, else the raw winner).
 struct LevelResult {
   Disparity disparity;
-  std::vector<Vector2i> guide;
+  detail::ZeroedBuffer<Vector2i> guide;
 };
 
 // ---- Pyramid ---------------------------------------------------------------------------
@@ -133,14 +130,11 @@ public:
 
   LevelResult run(RaggedVolume const& volume) {
     check_memory(volume);
-    { PhaseTimer t{"census"}; census(); }
+    { census(); }
     int64 const n = volume.labels();
-    // Uninitialized: every value is written before it is read.
-    std::unique_ptr<uint8[]> cost = std::make_unique_for_overwrite<uint8[]>(std::size_t(n));
-    { PhaseTimer t{"costs"}; costs(volume, cost.get()); }
-    std::unique_ptr<uint16[]> sum = std::make_unique_for_overwrite<uint16[]>(std::size_t(n));
-    std::unique_ptr<uint16[]> scratch;
-    if (m_threads >= 2) scratch = std::make_unique_for_overwrite<uint16[]>(std::size_t(n));
+    detail::ZeroedBuffer<uint8> cost(static_cast<std::size_t>(n));
+    costs(volume, cost.data());
+    detail::ZeroedBuffer<uint16> sum(static_cast<std::size_t>(n)), scratch(m_threads >= 2 ? std::size_t(n) : 0);
     detail::AggregateParams p;
     p.paths = m_coarse ? 4 : m_o.paths;  // a coarser level only guides the ranges
     p.mgm = m_o.mgm;
@@ -149,10 +143,10 @@ public:
     p.p2_gradient_scale = m_o.p2_gradient_scale;
     ImageView<float> intensity;
     if (m_o.p2_gradient_scale > 0) intensity = normalized(m_left);
-    { PhaseTimer t{"aggregate"}; detail::aggregate_costs(volume, cost.get(), intensity, p, m_threads, sum.get(), scratch.get()); }
+    detail::aggregate_costs(volume, cost.data(), intensity, p, m_threads, sum.data(), scratch.empty() ? nullptr : scratch.data());
     scratch.reset();
     cost.reset();
-    return select(volume, sum.get());
+    return select(volume, sum.data());
   }
 
 private:
@@ -234,22 +228,23 @@ private:
     int32 const cols = v.cols, rows = v.rows;
     LevelResult res;
     res.disparity.set_size(cols, rows);
-    res.guide.resize(std::size_t(cols) * rows);
+    res.guide = detail::ZeroedBuffer<Vector2i>(std::size_t(cols) * rows);
     bool const one_d = m_search.height() == 0;
-    { PhaseTimer t{"wta"}; parallel_for(
+    { parallel_for(
         std::size_t(rows),
         [&](std::size_t yi) {
           int32 const y = int32(yi);
           for (int32 x = 0; x < cols; ++x) winner(v, sum, x, y, res);
         },
         m_threads); }
-    { PhaseTimer t{"lr"}; if (m_o.lr_threshold >= 0) lr_check(v, sum, one_d, res); }
+    { if (m_o.lr_threshold >= 0) lr_check(v, sum, one_d, res); }
     if (m_lmask.cols() != 0)  // before the filters, so masked pixels give them nothing
       for (int32 y = 0; y < rows; ++y)
         for (int32 x = 0; x < cols; ++x)
           if (!m_lmask(x, y)) res.disparity(x, y).invalidate();
-    { PhaseTimer t{"median"}; if (m_o.median) res.disparity = median3(res.disparity, one_d); }
-    { PhaseTimer t{"speckle"}; if (m_o.speckle_size > 0) speckle(res.disparity); }
+    { if (m_o.median) res.disparity = median3(res.disparity, one_d); }
+    // A coarser level only guides the finer ranges, which the speckles barely widen.
+    { if (m_o.speckle_size > 0 && !m_coarse) speckle(res.disparity); }
     // The masks, last, on the final values: a masked left pixel, or a match that (rounded)
     // lands on a masked right pixel, is invalid.
     if (m_lmask.cols() != 0 || m_rmask.cols() != 0)
@@ -263,13 +258,16 @@ private:
           if ((m_lmask.cols() != 0 && !m_lmask(x, y)) || (m_rmask.cols() != 0 && (!inside || !m_rmask(xr, yr))))
             d.invalidate();
         }
-    for (int32 y = 0; y < rows; ++y)
-      for (int32 x = 0; x < cols; ++x) {
-        PixelMask<Vector2f> const& d = res.disparity(x, y);
-        if (d.valid())
-          res.guide[std::size_t(y) * cols + x] =
-              Vector2i(int32(std::lround(d.child().x())), int32(std::lround(d.child().y())));
-      }
+    parallel_for(
+        std::size_t(rows),
+        [&](std::size_t y) {
+          for (int32 x = 0; x < cols; ++x) {
+            PixelMask<Vector2f> const& d = res.disparity(x, int32(y));
+            if (d.valid())
+              res.guide[y * cols + x] = Vector2i(int32(std::lround(d.child().x())), int32(std::lround(d.child().y())));
+          }
+        },
+        m_threads);
     return res;
   }
 
@@ -324,8 +322,9 @@ private:
   // threshold (in whole pixels).
   void lr_check(RaggedVolume const& v, uint16 const* sum, bool one_d, LevelResult& res) const {
     int32 const rc = m_right.cols(), rr = m_right.rows();
-    std::vector<uint16> best(std::size_t(rc) * rr, std::numeric_limits<uint16>::max());
-    std::vector<int32> back_x(std::size_t(rc) * rr), back_y(one_d ? 0 : std::size_t(rc) * rr);
+    detail::ZeroedBuffer<uint16> best(std::size_t(rc) * rr);
+    std::fill(best.begin(), best.end(), std::numeric_limits<uint16>::max());
+    detail::ZeroedBuffer<int32> back_x(std::size_t(rc) * rr), back_y(one_d ? 0 : std::size_t(rc) * rr);
     auto scan_row = [&](int32 y) {
       for (int32 x = 0; x < v.cols; ++x) {
         LabelBox const& b = v.at(x, y);
@@ -352,7 +351,8 @@ private:
       parallel_for(std::size_t(v.rows), [&](std::size_t y) { scan_row(int32(y)); }, m_threads);
     else
       for (int32 y = 0; y < v.rows; ++y) scan_row(y);
-    for (int32 y = 0; y < v.rows; ++y)
+    parallel_for(std::size_t(v.rows), [&](std::size_t yi) {
+      int32 const y = int32(yi);
       for (int32 x = 0; x < v.cols; ++x) {
         PixelMask<Vector2f>& d = res.disparity(x, y);
         if (!d.valid()) continue;
@@ -367,6 +367,7 @@ private:
         }
         if (!keep) d.invalidate();
       }
+    }, m_threads);
   }
 
   // The median of each valid pixel's valid 3x3 neighbours, per component (dy only for a
@@ -430,8 +431,8 @@ private:
   void speckle(Disparity& d) const {
     int32 const cols = d.cols(), rows = d.rows();
     std::size_t const n = std::size_t(cols) * rows;
-    std::vector<float> dx(n), dy(n);
-    std::vector<uint8> state(n);  // 0 invalid, 1 valid and unvisited, 2 visited
+    detail::ZeroedBuffer<float> dx(n), dy(n);
+    detail::ZeroedBuffer<uint8> state(n);  // 0 invalid, 1 valid and unvisited, 2 visited
     for (int32 y = 0; y < rows; ++y)
       for (int32 x = 0; x < cols; ++x) {
         std::size_t const k = std::size_t(y) * cols + x;
@@ -482,9 +483,10 @@ private:
 // The label boxes of a fine level from the coarser level's guide: per pixel the min..max of
 // the doubled guide over the 3x3 coarse pixels around it, ± margin, within the search.
 RaggedVolume ranges_from_coarse(int32 cols, int32 rows, LevelResult const& coarse, int32 ccols, int32 crows,
-                                BBox2i search, int32 margin) {
-  std::vector<Vector2i> lo(coarse.guide.size()), hi(coarse.guide.size());
-  for (int32 y = 0; y < crows; ++y)
+                                BBox2i search, int32 margin, int threads) {
+  detail::ZeroedBuffer<Vector2i> lo(coarse.guide.size()), hi(coarse.guide.size());
+  parallel_for(std::size_t(crows), [&](std::size_t yi) {
+    int32 const y = int32(yi);
     for (int32 x = 0; x < ccols; ++x) {
       Vector2i a(std::numeric_limits<int32>::max(), std::numeric_limits<int32>::max()), b(-a.x(), -a.y());
       for (int32 j = std::max(0, y - 1); j <= std::min(crows - 1, y + 1); ++j)
@@ -496,13 +498,15 @@ RaggedVolume ranges_from_coarse(int32 cols, int32 rows, LevelResult const& coars
       lo[std::size_t(y) * ccols + x] = a;
       hi[std::size_t(y) * ccols + x] = b;
     }
+  }, threads);
   RaggedVolume v;
   v.cols = cols;
   v.rows = rows;
-  v.box.resize(std::size_t(cols) * rows);
+  v.box = detail::ZeroedBuffer<LabelBox>(std::size_t(cols) * rows);
   int32 const sx0 = search.min().x(), sx1 = search.max().x(), sy0 = search.min().y(), sy1 = search.max().y();
   bool const one_d = sy0 == sy1;
-  for (int32 y = 0; y < rows; ++y)
+  parallel_for(std::size_t(rows), [&](std::size_t yi) {
+    int32 const y = int32(yi);
     for (int32 x = 0; x < cols; ++x) {
       std::size_t const k = std::size_t(std::min(y / 2, crows - 1)) * ccols + std::min(x / 2, ccols - 1);
       int32 const x0 = std::clamp(2 * lo[k].x() - margin, sx0, sx1), x1 = std::clamp(2 * hi[k].x() + margin, x0, sx1);
@@ -510,6 +514,7 @@ RaggedVolume ranges_from_coarse(int32 cols, int32 rows, LevelResult const& coars
       int32 const y1 = one_d ? sy0 : std::clamp(2 * hi[k].y() + margin, y0, sy1);
       v.box[std::size_t(y) * cols + x] = LabelBox{x0, y0, x1 - x0 + 1, y1 - y0 + 1};
     }
+  }, threads);
   v.finish();
   return v;
 }
@@ -521,8 +526,8 @@ LevelResult match_level(ImageView<float> left, ImageView<float> right, ImageView
   if (levels == 0) {
     v.cols = left.cols();
     v.rows = left.rows();
-    v.box.assign(std::size_t(v.cols) * v.rows,
-                 LabelBox{search.min().x(), search.min().y(), search.width() + 1, search.height() + 1});
+    v.box = detail::ZeroedBuffer<LabelBox>(std::size_t(v.cols) * v.rows);
+    for (LabelBox& b : v.box) b = LabelBox{search.min().x(), search.min().y(), search.width() + 1, search.height() + 1};
     v.finish();
   } else {
     // Make the right image's origin even, so that both halve onto one grid.
@@ -541,7 +546,8 @@ LevelResult match_level(ImageView<float> left, ImageView<float> right, ImageView
     LevelResult const coarse = match_level(cl, half(r), lmask.cols() ? half_mask(lmask) : ImageView<uint8>(),
                                            rm.cols() ? half_mask(rm) : ImageView<uint8>(), corigin, csearch,
                                            levels - 1, o, stats, true);
-    v = ranges_from_coarse(left.cols(), left.rows(), coarse, cl.cols(), cl.rows(), search, o.range_margin);
+    v = ranges_from_coarse(left.cols(), left.rows(), coarse, cl.cols(), cl.rows(), search, o.range_margin,
+                           thread_count(o));
     if (stats) stats->levels = levels;
   }
   SemiGlobalStats level_stats;
@@ -591,6 +597,9 @@ void check_semi_global_options(char const* what, SemiGlobalOptions const& o) {
     vw_throw(ArgumentErr() << what << ": block_size must be at least 16 and block_margin at least 0");
   if (!(o.max_memory_mb > 0)) vw_throw(ArgumentErr() << what << ": max_memory_mb must be positive");
   if (o.speckle_size < 0) vw_throw(ArgumentErr() << what << ": speckle_size must be >= 0");
+  // The census window, checked by the transforms themselves on a one-pixel image.
+  (void)(o.ternary_census ? ternary_census_transform(ImageView<float>(1, 1), o.census_window, o.ternary_epsilon)
+                          : census_transform(ImageView<float>(1, 1), o.census_window));
 }
 
 namespace detail {
@@ -599,9 +608,6 @@ ImageView<PixelMask<Vector2f>> semi_global_core(ImageView<float> const& left, Im
                                                 ImageView<uint8> const& right_mask, Vector2i right_origin,
                                                 BBox2i search, SemiGlobalOptions const& options,
                                                 SemiGlobalStats* stats) {
-  // Census windows are checked here (by the transforms) before any work.
-  (void)(options.ternary_census ? ternary_census_transform(ImageView<float>(1, 1), options.census_window, options.ternary_epsilon)
-                                : census_transform(ImageView<float>(1, 1), options.census_window));
   if (left.cols() == 0 || left.rows() == 0) return ImageView<PixelMask<Vector2f>>(left.cols(), left.rows());
   int const levels = options.pyramid_levels >= 0 ? options.pyramid_levels : auto_levels(search, left.cols(), left.rows());
   SemiGlobalStats local;
