@@ -1,6 +1,6 @@
 # Stereo benchmarks: one program per Bench*.cc, timed next to OpenCV's calib3d (StereoBM,
-# StereoSGBM), the peer; none is built without it.
-find_package(OpenCV QUIET COMPONENTS core imgproc imgcodecs calib3d)
+# StereoSGBM) and video (findTransformECC, the sub-pixel peer); none is built without it.
+find_package(OpenCV QUIET COMPONENTS core imgproc imgcodecs calib3d video)
 if(OpenCV_FOUND AND TARGET vwStereo)
   vw_add_opencv_benchmarks(bench_stereo LIBRARIES vwStereo)
 else()

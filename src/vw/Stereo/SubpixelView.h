@@ -22,7 +22,9 @@
 //      identity) become invalid.
 //   3  mode 2 with the residuals a mixture of Gaussian inliers and gamma-distributed
 //      outliers, whose EM down-weights the occluded or mismatched part of the window.
-// Invalid pixels stay invalid; on a disabled axis the input disparity stays as it is.
+// Invalid pixels stay invalid; on a disabled axis the input disparity stays as it is. A
+// valid pixel whose disparity is not finite, or sends its window wholly off the right image,
+// cannot be refined and becomes invalid (modes 1-3).
 //
 // The view is lazy and tiled: a tile reads its disparities, then only the crops of the left
 // and right images its pixels need (its box grown by the kernel, the tile's disparity range,
@@ -50,6 +52,7 @@
 #include <vw/Stereo/Correlate.h>
 #include <vw/Stereo/detail/SubpixelRefine.h>
 
+#include <algorithm>
 #include <atomic>
 #include <memory>
 #include <utility>
@@ -125,11 +128,12 @@ public:
     ImageView<pixel_type> out = vw::detail::scratch_image<pixel_type>(bbox.width(), bbox.height(), 1);
     m_disp.rasterize(out, bbox);
     detail::SubpixelPlan const plan = detail::plan_subpixel_tile(m_params, bbox, out);
+    std::vector<ImageView<float>> left, right;
     if (plan.levels > 0) {
-      std::vector<ImageView<float>> const left = levels(m_left, plan.left_raw, plan.levels);
-      std::vector<ImageView<float>> const right = levels(m_right, plan.right_raw, plan.levels);
-      detail::refine_subpixel_tile(m_params, plan, bbox, left, right, out);
+      left = levels(m_left, plan.left_raw, plan.levels);
+      right = levels(m_right, plan.right_raw, plan.levels);
     }
+    detail::refine_subpixel_tile(m_params, plan, bbox, left, right, out);
     report(bbox);
     return prerasterize_type(std::move(out), bbox.min().x(), bbox.min().y(), cols(), rows());
   }

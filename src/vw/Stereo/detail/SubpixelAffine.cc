@@ -30,7 +30,6 @@ constexpr int32 kLanes = 8;
 constexpr double kPriorSigma = 0.1;  // prior std of each entry of A - I
 // Coarse levels only seed the next one: a few iterations do.
 constexpr int32 kMaxIterations[kSubpixelLevels] = {20, 5, 5};
-constexpr int32 kRobustMinIterations = 5;
 constexpr double kSeedReach = 1.0;  // full-resolution pixels
 constexpr double kShiftTolerance = 1e-3;  // converged: the step moves the centre less (level px)...
 constexpr double kWarpTolerance = 1e-2;   // ...and the window's edge less than this relative to it
@@ -325,15 +324,14 @@ bool AffineRefiner::solve_level(Level const& lv, int32 level, LevelBuffer const&
                            float(1e-6 * std::sqrt(mix.var)), g);
       // The mixture's parameters from these probabilities (weighted by the window).
       double const win = dot(w, g, n), wout = wsum - win;
-      if (win > 1e-6 * wsum) mix.var = std::max(dot3(w, g, ee, n) / win, var_floor);
+      double const wgee = dot3(w, g, ee, n);
+      if (win > 1e-6 * wsum) mix.var = std::max(wgee / win, var_floor);
       mix.share = std::clamp(win / wsum, 0.3, 0.999);
       if (wout > 1e-6 * wsum) {
-        double sa = 0, saa = 0;
-        for (int32 i = 0; i < n; ++i) {
-          double const a = std::abs(e[i]), wo = w[i] * (1 - g[i]);
-          sa += wo * a;
-          saa += wo * a * a;
-        }
+        // The outliers' moments of |e|, as the whole window's less the inliers' share.
+        float* ae = m_tap.data();
+        for (int32 i = 0; i < n; ++i) ae[i] = std::abs(e[i]);
+        double const sa = dot(w, ae, n) - dot3(w, g, ae, n), saa = wee - wgee;
         double const mean = sa / wout, spread = std::max(saa / wout - mean * mean, 1e-12 * mean * mean + 1e-30);
         mix.k = std::clamp(mean * mean / spread, 1.0, 50.0);
         mix.theta = std::max(mean / mix.k, 1e-12);
@@ -384,7 +382,7 @@ bool AffineRefiner::solve_level(Level const& lv, int32 level, LevelBuffer const&
       return false;
     double const reach = std::max(lv.win.n_x, lv.win.n_y) / 2.0;
     double const warp = reach * (std::abs(r[0]) + std::abs(r[1]) + std::abs(r[3]) + std::abs(r[4]));
-    if (std::abs(step_x) + std::abs(step_y) < kShiftTolerance && warp < kWarpTolerance && (!robust || it >= kRobustMinIterations)) break;
+    if (std::abs(step_x) + std::abs(step_y) < kShiftTolerance && warp < kWarpTolerance) break;
   }
   return true;
 }

@@ -91,22 +91,28 @@ LevelWindow subpixel_window(SubpixelParams const& p, int32 level) {
   return {-hx, -hy, 2 * hx + 1, 2 * hy + 1};
 }
 
+bool subpixel_refinable(SubpixelParams const& p, int32 x, int32 y, Vector2f d) {
+  if (!std::isfinite(d.x()) || !std::isfinite(d.y())) return false;
+  double const mx = x + double(d.x()), my = y + double(d.y());
+  return mx > -p.kern_w && mx < p.cols + p.kern_w && my > -p.kern_h && my < p.rows + p.kern_h;
+}
+
 SubpixelPlan plan_subpixel_tile(SubpixelParams const& p, BBox2i const& bbox,
                                 ImageView<PixelMask<Vector2f>> const& disparity) {
   SubpixelPlan plan;
-  if (p.mode == 0 || bbox.empty()) return plan;
+  if (p.mode == 0 || (!p.do_h && !p.do_v) || bbox.empty()) return plan;
   double lo[2] = {HUGE_VAL, HUGE_VAL}, hi[2] = {-HUGE_VAL, -HUGE_VAL};
   for (int32 y = 0; y < disparity.rows(); ++y)
     for (int32 x = 0; x < disparity.cols(); ++x) {
       PixelMask<Vector2f> const& d = disparity(x, y);
-      if (!d.valid()) continue;
+      if (!d.valid() || !subpixel_refinable(p, bbox.min().x() + x, bbox.min().y() + y, d.child())) continue;
       for (int k = 0; k < 2; ++k) {
         double const v = p.mode == 1 ? std::round(double(d.child()[k])) : double(d.child()[k]);
         lo[k] = std::min(lo[k], v);
         hi[k] = std::max(hi[k], v);
       }
     }
-  if (!(lo[0] <= hi[0]) || !std::isfinite(lo[0] + hi[0] + lo[1] + hi[1])) return plan;
+  if (!(lo[0] <= hi[0])) return plan;
 
   int64 const bx0 = bbox.min().x(), by0 = bbox.min().y(), bx1 = bbox.max().x() - 1, by1 = bbox.max().y() - 1;
   if (p.mode == 1) {
@@ -212,7 +218,13 @@ Vector2f refine_parabola(SubpixelParams const& p, int32 x, int32 y, Vector2f d, 
 void refine_subpixel_tile(SubpixelParams const& p, SubpixelPlan const& plan, BBox2i const& bbox,
                           std::vector<ImageView<float>> const& left, std::vector<ImageView<float>> const& right,
                           ImageView<PixelMask<Vector2f>>& disparity) {
-  if (plan.levels == 0 || (!p.do_h && !p.do_v)) return;
+  if (p.mode == 0 || (!p.do_h && !p.do_v)) return;
+  for (int32 y = 0; y < bbox.height(); ++y)
+    for (int32 x = 0; x < bbox.width(); ++x) {
+      PixelMask<Vector2f>& d = disparity(x, y);
+      if (d.valid() && !subpixel_refinable(p, bbox.min().x() + x, bbox.min().y() + y, d.child())) d.invalidate();
+    }
+  if (plan.levels == 0) return;
   if (int32(left.size()) < plan.levels || int32(right.size()) < plan.levels)
     vw_throw(LogicErr() << "SubpixelView: " << plan.levels << " pyramid levels expected");
   LevelBuffer lbuf[kSubpixelLevels], rbuf[kSubpixelLevels];

@@ -49,6 +49,10 @@ struct SubpixelPlan {
   std::array<BBox2i, kSubpixelLevels> left_read{}, right_read{};
 };
 
+/// Whether modes 1-3 can refine d at (x, y): d finite, and the window around its match at
+/// least partly on the right image (else the pixel becomes invalid).
+bool subpixel_refinable(SubpixelParams const& p, int32 x, int32 y, Vector2f d);
+
 /// The crops a tile at bbox needs, from its (bbox-sized) disparities.
 SubpixelPlan plan_subpixel_tile(SubpixelParams const& p, BBox2i const& bbox,
                                 ImageView<PixelMask<Vector2f>> const& disparity);

@@ -190,6 +190,31 @@ TEST(SubpixelView, InvalidPixelsStayInvalid) {
   }
 }
 
+TEST(SubpixelView, UnrefinablePixelsBecomeInvalidAndSpareTheirNeighbours) {
+  // A NaN disparity and one far off the right image: invalid, and the other pixels of their
+  // tile come out as they do without them.
+  Pair const p = make_pair(2.3, 0, 0.6, 0, 48);
+  Disparity const clean = integer_input(p);
+  Disparity odd = copy(clean);
+  odd(20, 20).child().x() = std::numeric_limits<float>::quiet_NaN();
+  odd(30, 25).child() = Vector2f(1e8f, -3e7f);
+  for (int mode = 1; mode <= 3; ++mode) {
+    SCOPED_TRACE(testing::Message() << "mode " << mode);
+    Disparity const a = refine(clean, p, mode);
+    Disparity b = refine(odd, p, mode);
+    EXPECT_FALSE(b(20, 20).valid());
+    EXPECT_FALSE(b(30, 25).valid());
+    b(20, 20) = a(20, 20);
+    b(30, 25) = a(30, 25);
+    EXPECT_TRUE(same(a, b));
+  }
+  // Both axes disabled: nothing changes, like mode 0.
+  Disparity const off = refine(odd, p, 2, false, false);
+  EXPECT_TRUE(off(30, 25).valid());
+  EXPECT_EQ(off(30, 25).child(), odd(30, 25).child());
+  EXPECT_TRUE(same(refine(clean, p, 3, false, false), clean));
+}
+
 TEST(SubpixelView, DisabledAxesKeepTheInput) {
   Pair const p = make_pair(2.35, 0, -1.3, 0, 64);
   Disparity in = integer_input(p);
