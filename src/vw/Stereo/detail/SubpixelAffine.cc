@@ -13,8 +13,13 @@
 //           parameters (inlier share, sigma², gamma shape and scale by moments);
 //   M-step  the MAP step under a Gaussian prior on A - I (std kPriorSigma): the data term is
 //           weighted by 1 / sigma² (and by the inlier probabilities in mode 3).
+// Mode 3 starts each level's mixture robustly (sigma from the median absolute residual). The
+// coarse levels (windows of half, then a quarter of the kernel) only seed the next one: a
+// coarse level that fails or strays more than kSeedReach from the input is dropped.
 // The loops over the window run on arrays (structure of arrays, sized once per tile), the
-// sums in kLanes independent partial sums, so the compiler vectorizes them.
+// sums in kLanes independent partial sums, so the compiler vectorizes them (the gather of
+// the bilinear taps stays scalar); the hot ones are compiled for AVX2 too (VW_TARGET_CLONES).
+// A pixel's arithmetic never depends on the tile: positions are relative to the pixel.
 #include <vw/Stereo/detail/SubpixelKernels.h>
 
 #include <vw/Core/detail/TargetClones.h>
@@ -30,7 +35,7 @@ constexpr int32 kLanes = 8;
 constexpr double kPriorSigma = 0.1;  // prior std of each entry of A - I
 // Coarse levels only seed the next one: a few iterations do.
 constexpr int32 kMaxIterations[kSubpixelLevels] = {20, 5, 5};
-constexpr double kSeedReach = 1.0;  // full-resolution pixels
+constexpr double kSeedReach = 1.0;  // full-resolution pixels: a correct integer disparity is closer
 constexpr double kShiftTolerance = 1e-3;  // converged: the step moves the centre less (level px)...
 constexpr double kWarpTolerance = 1e-2;   // ...and the window's edge less than this relative to it
 
