@@ -12,7 +12,7 @@
 // the best candidate more than one pixel away from it by the factor score_thr (≤ 1: off),
 // and where the right-to-left pass does not map back within xcorr_thr (< 0: off). Costs:
 // Correlate.h; the exact-integer definition they share with the reference:
-// detail/BlockMatch.h. Census costs use 3×3 codes unless set_census_window says otherwise.
+// BlockMatch.h. Census costs use 3×3 codes unless set_census_window says otherwise.
 //
 // When the preprocessed images hold only 0 and 1 (SlogStereoPreprocessingFilter) and the
 // cost is ABS_DIFF, the bit-image correlator runs: XOR and popcount of packed bits, the same
@@ -25,7 +25,7 @@
 #include <vw/Math/BBox.h>
 #include <vw/Math/Vector.h>
 #include <vw/Stereo/Correlate.h>
-#include <vw/Stereo/detail/BlockMatch.h>
+#include <vw/Stereo/BlockMatch.h>
 
 namespace vw::stereo {
 

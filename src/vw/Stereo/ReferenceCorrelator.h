@@ -1,6 +1,6 @@
 // The reference block correlator (guide §12.2): every window's cost summed afresh, for every
 // pixel and every disparity. Far too slow for real use; it is the oracle OptimizedCorrelator
-// is tested against, and computes the same function (detail/BlockMatch.h).
+// is tested against, and computes the same function (BlockMatch.h).
 //
 //   ReferenceCorrelator corr(-10, 10, -2, 2, 7, 7, false, 1.0, false, false, false);
 //   ImageView<PixelMask<Vector2f>> d = corr(left, right, LogStereoPreprocessingFilter());
@@ -17,7 +17,7 @@
 #include <vw/Math/BBox.h>
 #include <vw/Math/Vector.h>
 #include <vw/Stereo/Correlate.h>
-#include <vw/Stereo/detail/BlockMatch.h>
+#include <vw/Stereo/BlockMatch.h>
 
 namespace vw::stereo {
 

@@ -50,7 +50,7 @@
 #include <vw/Image/ViewTraits.h>
 #include <vw/Math/Vector.h>
 #include <vw/Stereo/Correlate.h>
-#include <vw/Stereo/detail/SubpixelRefine.h>
+#include <vw/Stereo/SubpixelRefine.h>
 
 #include <algorithm>
 #include <atomic>

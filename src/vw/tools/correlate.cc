@@ -24,7 +24,6 @@
 #include <vw/Stereo/Correlate.h>
 #include <vw/Stereo/CorrelatorView.h>
 #include <vw/Stereo/DisparityMap.h>
-#include <vw/Stereo/ReferenceCorrelator.h>
 #include <vw/Stereo/SemiGlobalMatcher.h>
 #include <vw/Stereo/SubpixelView.h>
 
@@ -110,16 +109,11 @@ ImageViewRef<Disparity> disparity_view(CorrelateSettings const& s, ImageViewRef<
   return with_filter(s, [&](auto filter) -> ImageViewRef<Disparity> {
     using Filter = decltype(filter);
     ImageViewRef<Disparity> integer;
-    if (s.reference) {  // the oracle: the whole image in memory, no tiles
-      BBox2i const r = s.search();
-      stereo::ReferenceCorrelator correlator(r.min().x(), r.max().x(), r.min().y(), r.max().y(), s.xkernel, s.ykernel,
-                                             false, s.lrthresh, false, false, false);
-      correlator.set_correlator_options(s.cost_blur, CorrelatorType(s.correlator_type));
-      correlator.set_corr_score_threshold(float(s.csthresh));
-      integer = correlator(ImageView<Gray>(left), ImageView<Gray>(right), ImageView<uint8>(lmask),
-                           ImageView<uint8>(rmask), filter);
-    } else if (s.algorithm == "block") {
-      stereo::CorrelatorView<Gray, uint8, Filter> view(left, right, lmask, rmask, filter, s.pyramid);
+    if (s.algorithm == "block") {
+      stereo::CorrelatorView<Gray, uint8, Filter> view(left, right, lmask, rmask, filter);
+      view.set_algorithm(s.reference ? stereo::CorrelatorAlgorithm::REFERENCE
+                         : s.pyramid ? stereo::CorrelatorAlgorithm::PYRAMID
+                                     : stereo::CorrelatorAlgorithm::OPTIMIZED);
       view.set_search_range(s.search());
       view.set_kernel_size(Vector2i(s.xkernel, s.ykernel));
       view.set_correlator_options(s.cost_blur, CorrelatorType(s.correlator_type));

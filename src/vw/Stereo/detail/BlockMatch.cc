@@ -14,7 +14,7 @@
 //
 // Bands of rows run in parallel (vw::parallel_for); each band owns its buffers and writes its
 // rows only, so the output is the same for any thread count.
-#include <vw/Stereo/detail/BlockMatch.h>
+#include <vw/Stereo/BlockMatch.h>
 
 #include <vw/Core/Exception.h>
 #include <vw/Core/ThreadPool.h>

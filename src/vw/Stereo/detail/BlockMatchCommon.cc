@@ -1,5 +1,5 @@
 // The definitions both block matchers share (BlockMatch.h), and the brute-force reference.
-#include <vw/Stereo/detail/BlockMatch.h>
+#include <vw/Stereo/BlockMatch.h>
 
 #include <vw/Core/Exception.h>
 #include <vw/Stereo/Census.h>

@@ -3,7 +3,7 @@
 #ifndef VW_STEREO_DETAIL_SUBPIXELKERNELS_H
 #define VW_STEREO_DETAIL_SUBPIXELKERNELS_H
 
-#include <vw/Stereo/detail/SubpixelRefine.h>
+#include <vw/Stereo/SubpixelRefine.h>
 
 #include <vector>
 

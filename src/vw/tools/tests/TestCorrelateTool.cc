@@ -107,6 +107,16 @@ TEST_F(CorrelateToolTest, BlockMatchingFindsAKnownShift) {
   EXPECT_TRUE(fs::exists(dir / "disparity-y_disparity.png"));
 }
 
+TEST_F(CorrelateToolTest, EveryBlockCorrelatorFindsTheSameShift) {
+  write_pair(-2, 1);
+  for (char const* choice : {"--reference", "--pyramid", "--bitimage", "--nonbitimage", "--log 1.5 --correlator-type 1",
+                             "--slog 0 --correlator-type 2", "--correlator-type 3"}) {
+    ToolRun const r = correlate(std::string("-q left.png right.png --xrange 4 --yrange 2 --xkernel 9 --ykernel 9 ") + choice);
+    ASSERT_EQ(r.status, 0) << choice << ": " << r.err;
+    EXPECT_GT(share_matching("disparity-D.tif", -2, 1, 0), 0.95) << choice;
+  }
+}
+
 TEST_F(CorrelateToolTest, PositionalInputsAndPrefixAndParabolaSubpixel) {
   write_pair(-4, 0);
   ToolRun const r = correlate("-q left.png right.png -o out/run --xrange 6 --yrange 1 --xkernel 9 --ykernel 9 "

@@ -14,8 +14,8 @@
 // window lies inside the left image, and a disparity is a candidate only where the window
 // shifted by it lies inside the right image. Scan order is dy, then dx, ascending; the first
 // minimum wins ties.
-#ifndef VW_STEREO_DETAIL_BLOCKMATCH_H
-#define VW_STEREO_DETAIL_BLOCKMATCH_H
+#ifndef VW_STEREO_BLOCKMATCH_H
+#define VW_STEREO_BLOCKMATCH_H
 
 #include <vw/Core/Exception.h>
 #include <vw/Image/ImageView.h>
@@ -147,4 +147,4 @@ template <ImageViewConcept V> ImageView<uint8> mask_uint8(V const& view) {
 
 }  // namespace vw::stereo::detail
 
-#endif  // VW_STEREO_DETAIL_BLOCKMATCH_H
+#endif  // VW_STEREO_BLOCKMATCH_H

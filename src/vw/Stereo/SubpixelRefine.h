@@ -10,8 +10,8 @@
 // tile: the crops are wide enough that no filter or pyramid edge effect reaches what a pixel
 // reads, reads past the image border are clamped to it as if the whole image were there,
 // and the pyramid crops start at multiples of 4 so their levels fall on the image's grid.
-#ifndef VW_STEREO_DETAIL_SUBPIXELREFINE_H
-#define VW_STEREO_DETAIL_SUBPIXELREFINE_H
+#ifndef VW_STEREO_SUBPIXELREFINE_H
+#define VW_STEREO_SUBPIXELREFINE_H
 
 #include <vw/Image/ImageView.h>
 #include <vw/Image/PixelMask.h>
@@ -69,4 +69,4 @@ void refine_subpixel_tile(SubpixelParams const& p, SubpixelPlan const& plan, BBo
 
 }  // namespace vw::stereo::detail
 
-#endif  // VW_STEREO_DETAIL_SUBPIXELREFINE_H
+#endif  // VW_STEREO_SUBPIXELREFINE_H
