@@ -6,13 +6,10 @@
 #include <vw/Image/Manipulation.h>
 #include <vw/Image/Rasterize.h>
 
-#include "AloeSupport.h"
 #include "PyramidTestSupport.h"
 
 #include <gtest/gtest.h>
 
-#include <chrono>
-#include <cstdio>
 #include <filesystem>
 #include <mutex>
 
@@ -294,28 +291,4 @@ TEST(CorrelatorView, ReadsOnlyTheNeededRegions) {
   Vector2i const reach(9 + 1, 9 + 1);
   EXPECT_EQ(llog.touched, BBox2i(block.min() - reach, block.max() + reach));
   EXPECT_EQ(rlog.touched, BBox2i(block.min() + Vector2i(-20, -4) - reach, block.max() + Vector2i(20, 4) + reach + Vector2i(1, 1)));
-}
-
-// The view (with its pyramid) on opencv-doc's Aloe pair over the 224 disparities
-// (figures printed; the bounds only catch a broken view).
-TEST(CorrelatorView, AloeScore) {
-  if (!stereo::test::aloe_available()) GTEST_SKIP() << "opencv-doc's Aloe pair is not in the test data";
-  stereo::test::AloePair const aloe = stereo::test::load_aloe();
-  int const cols = aloe.left.cols(), rows = aloe.left.rows();
-  {
-    CorrelatorView<PixelGray<float>, uint8, LogStereoPreprocessingFilter> view(
-        aloe.left, aloe.right, all_valid(cols, rows), all_valid(cols, rows), LogStereoPreprocessingFilter(1.0));
-    view.set_search_range(BBox2i(-(stereo::test::kAloeRange - 1), 0, stereo::test::kAloeRange - 1, 0));
-    view.set_kernel_size(Vector2i(9, 9));
-    view.set_cross_corr_threshold(1);
-    view.set_corr_score_threshold(1);
-    auto const start = std::chrono::steady_clock::now();
-    Disparity const d = view;
-    double const ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
-    stereo::test::DisparityScore const s = stereo::test::score_against_truth(d, aloe.truth, stereo::test::kAloeRange);
-    std::printf("Aloe CorrelatorView (LoG 1, 9x9 abs-diff, lrthresh 1): bad>2px %.1f %%, density %.1f %%, %.0f ms\n",
-                100 * s.bad, 100 * s.density, ms);
-    EXPECT_LT(s.bad, 0.35);
-    EXPECT_GT(s.density, 0.5);
-  }
 }

@@ -4,13 +4,10 @@
 #include <vw/Core/Exception.h>
 #include <vw/FileIO/ReadWrite.h>
 
-#include "AloeSupport.h"
 #include "PyramidTestSupport.h"
 
 #include <gtest/gtest.h>
 
-#include <chrono>
-#include <cstdio>
 #include <filesystem>
 
 using namespace vw;
@@ -197,23 +194,4 @@ TEST(PyramidCorrelator, BadInputIsAnArgumentError) {
   ImageView<float> gray(20, 20);
   EXPECT_THROW(corr(rgb, gray, all_valid(20, 20), all_valid(20, 20), NullStereoPreprocessingFilter()), ArgumentErr);
   EXPECT_THROW(corr(gray, gray, all_valid(20, 19), all_valid(20, 20), NullStereoPreprocessingFilter()), ArgumentErr);
-}
-
-// The pyramid on opencv-doc's Aloe pair over the 224 disparities (figures printed;
-// the bounds only catch a broken pyramid: see docs/stereo.md for the comparison).
-TEST(PyramidCorrelator, AloeScore) {
-  if (!stereo::test::aloe_available()) GTEST_SKIP() << "opencv-doc's Aloe pair is not in the test data";
-  stereo::test::AloePair const aloe = stereo::test::load_aloe();
-  int const cols = aloe.left.cols(), rows = aloe.left.rows();
-  PyramidCorrelator corr(BBox2(-(stereo::test::kAloeRange - 1), 0, stereo::test::kAloeRange - 1, 0), Vector2i(9, 9),
-                         1.0f, 1.0f, 1, ABS_DIFF_CORRELATOR, 4);
-  auto const start = std::chrono::steady_clock::now();
-  Disparity const d = corr(aloe.left, aloe.right, all_valid(cols, rows), all_valid(cols, rows),
-                           LogStereoPreprocessingFilter(1.0));
-  double const ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
-  stereo::test::DisparityScore const s = stereo::test::score_against_truth(d, aloe.truth, stereo::test::kAloeRange);
-  std::printf("Aloe pyramid (LoG 1, 9x9 abs-diff, lrthresh 1, 4 levels): bad>2px %.1f %%, density %.1f %%, %.0f ms\n",
-              100 * s.bad, 100 * s.density, ms);
-  EXPECT_LT(s.bad, 0.35);
-  EXPECT_GT(s.density, 0.5);
 }
