@@ -9,6 +9,7 @@
 #include <vw/Math.h>
 #include <vw/Math/Geometry.h>
 #include <vw/Math/RANSAC.h>
+#include <vw/Stereo.h>
 
 #include <algorithm>
 #include <chrono>
@@ -355,6 +356,50 @@ void demo_interest_points(std::string const& data_dir) {
                << sum / n << " px\n";
 }
 
+// A disparity map of opencv-doc's Aloe pair by semi-global matching, scored against its
+// ground truth (aloeGT.png: the left image's disparity in pixels, 0 unknown), with a
+// coloured preview: blue far, red near, black where no match was kept.
+void demo_stereo(std::string const& data_dir) {
+  std::string const dir = data_dir + "/opencv/";
+  if (!std::filesystem::exists(dir + "aloeL.jpg") || !std::filesystem::exists(dir + "aloeGT.png")) {
+    vw::vw_out() << "Stereo: skipped, no Aloe pair in " << dir << "\n";
+    return;
+  }
+  vw::ImageView<vw::PixelGray<float>> left, right;
+  vw::ImageView<vw::uint8> truth;
+  vw::read_image(left, dir + "aloeL.jpg");
+  vw::read_image(right, dir + "aloeR.jpg");
+  vw::read_image(truth, dir + "aloeGT.png");
+  int const range = 224;  // dx in [-223, 0]: the right image sees each point further left
+  auto start = Clock::now();
+  vw::ImageView<vw::PixelMask<vw::Vector2f>> const disparity = vw::stereo::semi_global_matching(
+      vw::pixel_cast<float>(left), vw::pixel_cast<float>(right), vw::BBox2i(-(range - 1), 0, range - 1, 0));
+  double const ms = ms_since(start);
+
+  long scored = 0, valid = 0, bad = 0;
+  vw::ImageView<vw::PixelRGB<vw::uint8>> preview(disparity.cols(), disparity.rows());
+  for (vw::int32 y = 0; y < disparity.rows(); ++y)
+    for (vw::int32 x = 0; x < disparity.cols(); ++x) {
+      vw::PixelMask<vw::Vector2f> const d = disparity(x, y);
+      if (d.valid()) {
+        double const t = std::clamp(-d.child().x() / double(range - 1), 0.0, 1.0);
+        preview(x, y) = vw::PixelRGB<vw::uint8>(vw::uint8(255 * t), vw::uint8(255 * (1 - std::abs(2 * t - 1))),
+                                                vw::uint8(255 * (1 - t)));
+      }
+      if (x < range || truth(x, y) == 0) continue;  // scored where the whole range is in view
+      ++scored;
+      if (!d.valid()) continue;
+      ++valid;
+      if (std::abs(-d.child().x() - truth(x, y)) > 2) ++bad;
+    }
+  vw::write_image("vw_demo_aloe_disparity.png", preview);
+  vw::vw_out() << "Stereo: Aloe " << disparity.cols() << "x" << disparity.rows() << ", " << range
+               << " disparities, semi-global matching in " << std::fixed << std::setprecision(0) << ms << " ms\n"
+               << "  against the ground truth: " << std::setprecision(1) << 100.0 * bad / std::max(valid, 1L)
+               << " % of the matches off by more than 2 px, " << 100.0 * valid / std::max(scored, 1L)
+               << " % of the pixels matched (vw_demo_aloe_disparity.png)\n";
+}
+
 } // namespace
 
 int main(int argc, char** argv) {
@@ -369,6 +414,7 @@ int main(int argc, char** argv) {
     demo_files(data_dir);
     demo_camera(data_dir);
     demo_interest_points(data_dir);
+    demo_stereo(data_dir);
     vw::vw_out() << "Done in " << std::fixed << std::setprecision(1) << ms_since(start)
                  << " ms\n";
   } catch (vw::Exception const& e) {
