@@ -69,6 +69,14 @@ inline double share_equal(ImageView<PixelMask<Vector2f>> const& d, BBox2i const&
   return double(good) / double(box.area());
 }
 
+/// A uint8 mask of cols × rows with every pixel valid (255).
+inline ImageView<uint8> all_valid(int cols, int rows) {
+  ImageView<uint8> m(cols, rows);
+  for (int y = 0; y < rows; ++y)
+    for (int x = 0; x < cols; ++x) m(x, y) = 255;
+  return m;
+}
+
 }  // namespace vw::stereo::test
 
 #endif  // VW_STEREO_TESTS_PYRAMID_TEST_SUPPORT_H

@@ -10,6 +10,7 @@
 #include <vw/Stereo/SemiGlobalMatcher.h>
 
 #include "AloeSupport.h"
+#include "PyramidTestSupport.h"
 
 #include <gtest/gtest.h>
 #include <opencv2/calib3d.hpp>
@@ -88,11 +89,6 @@ Row timed_peer(std::string name, ImageView<uint8> const& truth, cv::Ptr<cv::Ster
   return Row{std::move(name), score_peer_against_truth(peer, truth, kAloeRange), ms};
 }
 
-ImageView<uint8> all_valid(int cols, int rows) {
-  ImageView<uint8> m(cols, rows);
-  fill(m, uint8(255));
-  return m;
-}
 }  // namespace
 
 TEST(AloeOpenCV, EveryAlgorithmNextToStereoBMAndStereoSGBM) {

@@ -15,6 +15,7 @@
 
 using namespace vw;
 using namespace vw::stereo;
+using vw::stereo::test::all_valid;
 using vw::stereo::test::share_equal;
 using vw::stereo::test::shifted_pair;
 using vw::stereo::test::texture;
@@ -22,12 +23,6 @@ using vw::stereo::test::texture;
 namespace {
 using Disparity = ImageView<PixelMask<Vector2f>>;
 
-ImageView<uint8> all_valid(int cols, int rows) {
-  ImageView<uint8> m(cols, rows);
-  for (int y = 0; y < rows; ++y)
-    for (int x = 0; x < cols; ++x) m(x, y) = 255;
-  return m;
-}
 
 bool identical(Disparity const& a, Disparity const& b) {
   if (a.cols() != b.cols() || a.rows() != b.rows()) return false;

@@ -12,18 +12,13 @@
 
 using namespace vw;
 using namespace vw::stereo;
+using vw::stereo::test::all_valid;
 using vw::stereo::test::share_equal;
 using vw::stereo::test::shifted_pair;
 
 namespace {
 using Disparity = ImageView<PixelMask<Vector2f>>;
 
-ImageView<uint8> all_valid(int cols, int rows) {
-  ImageView<uint8> m(cols, rows);
-  for (int y = 0; y < rows; ++y)
-    for (int x = 0; x < cols; ++x) m(x, y) = 255;
-  return m;
-}
 
 Disparity constant(int cols, int rows, float dx, float dy) {
   Disparity d(cols, rows);
