@@ -145,6 +145,35 @@ template <ImageViewConcept V> ImageView<uint8> mask_uint8(V const& view) {
   return out;
 }
 
+/// The calls ReferenceCorrelator and OptimizedCorrelator share: check the inputs, run the
+/// preprocessing filter, hand the result to Derived's compiled correlate(). Derived names
+/// itself for messages with `static constexpr char const* kName`.
+template <class Derived> class BlockCorrelatorCalls {
+ public:
+  /// Correlates two equal-size single-channel images after `preproc` (a Correlate.h filter).
+  template <ImageViewConcept L, ImageViewConcept R, class PreprocT>
+  ImageView<PixelMask<Vector2f>> operator()(L const& left, R const& right, PreprocT const& preproc) const {
+    check_inputs(left, right);
+    return self().correlate(preproc(left), preproc(right), nullptr, nullptr);
+  }
+  /// The same with masks (non-zero = valid): a disparity is invalid where the left mask is 0 or
+  /// the matched right pixel's mask is 0. Masks must have the images' size.
+  template <ImageViewConcept L, ImageViewConcept R, ImageViewConcept LM, ImageViewConcept RM, class PreprocT>
+  ImageView<PixelMask<Vector2f>> operator()(L const& left, R const& right, LM const& left_mask, RM const& right_mask,
+                                            PreprocT const& preproc) const {
+    check_inputs(left, right);
+    ImageView<uint8> const lm = mask_uint8(left_mask), rm = mask_uint8(right_mask);
+    return self().correlate(preproc(left), preproc(right), &lm, &rm);
+  }
+
+ private:
+  Derived const& self() const { return static_cast<Derived const&>(*this); }
+  template <class L, class R> static void check_inputs(L const& left, R const& right) {
+    check_single_channel<L, R>(Derived::kName);
+    check_pair(Derived::kName, left.cols(), left.rows(), right.cols(), right.rows());
+  }
+};
+
 }  // namespace vw::stereo::detail
 
 #endif  // VW_STEREO_BLOCKMATCH_H

@@ -31,8 +31,10 @@ namespace vw::stereo {
 
 using detail::BitImageMode;
 
-class OptimizedCorrelator {
+class OptimizedCorrelator : public detail::BlockCorrelatorCalls<OptimizedCorrelator> {
  public:
+  static constexpr char const* kName = "OptimizedCorrelator";
+
   OptimizedCorrelator(BBox2i search, Vector2i kernel, float xcorr_thr, float score_thr, int cost_blur = 1,
                       CorrelatorType type = ABS_DIFF_CORRELATOR);
   /// A square kernel × kernel.
@@ -52,31 +54,11 @@ class OptimizedCorrelator {
   float cross_corr_threshold() const { return m_xcorr_thr; }
   detail::BlockMatchParams const& params() const { return m_params; }
 
-  /// Correlates two equal-size single-channel images after `preproc` (a Correlate.h filter).
-  template <ImageViewConcept L, ImageViewConcept R, class PreprocT>
-  ImageView<PixelMask<Vector2f>> operator()(L const& left, R const& right, PreprocT const& preproc) const {
-    check_inputs(left, right);
-    return correlate(preproc(left), preproc(right), nullptr, nullptr);
-  }
-  /// The same with masks (non-zero = valid): a disparity is invalid where the left mask is 0 or
-  /// the matched right pixel's mask is 0. Masks must have the images' size.
-  template <ImageViewConcept L, ImageViewConcept R, ImageViewConcept LM, ImageViewConcept RM, class PreprocT>
-  ImageView<PixelMask<Vector2f>> operator()(L const& left, R const& right, LM const& left_mask, RM const& right_mask,
-                                            PreprocT const& preproc) const {
-    check_inputs(left, right);
-    ImageView<uint8> const lm = detail::mask_uint8(left_mask), rm = detail::mask_uint8(right_mask);
-    return correlate(preproc(left), preproc(right), &lm, &rm);
-  }
-
   /// The compiled core, on preprocessed images; masks may be null.
   ImageView<PixelMask<Vector2f>> correlate(ImageView<float> const& left, ImageView<float> const& right,
                                            ImageView<uint8> const* left_mask, ImageView<uint8> const* right_mask) const;
 
  private:
-  template <class L, class R> static void check_inputs(L const& left, R const& right) {
-    detail::check_single_channel<L, R>("OptimizedCorrelator");
-    detail::check_pair("OptimizedCorrelator", left.cols(), left.rows(), right.cols(), right.rows());
-  }
   detail::BlockMatchParams m_params;
   float m_xcorr_thr;
 };

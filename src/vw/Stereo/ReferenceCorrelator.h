@@ -21,8 +21,10 @@
 
 namespace vw::stereo {
 
-class ReferenceCorrelator {
+class ReferenceCorrelator : public detail::BlockCorrelatorCalls<ReferenceCorrelator> {
  public:
+  static constexpr char const* kName = "ReferenceCorrelator";
+
   ReferenceCorrelator(int min_h, int max_h, int min_v, int max_v, int kern_width, int kern_height, bool verbose,
                       double xcorr_thr, bool h_subpixel, bool v_subpixel, bool affine_subpixel);
 
@@ -36,29 +38,11 @@ class ReferenceCorrelator {
   bool do_affine_subpixel() const { return m_affine_subpixel; }
   detail::BlockMatchParams const& params() const { return m_params; }
 
-  template <ImageViewConcept L, ImageViewConcept R, class PreprocT>
-  ImageView<PixelMask<Vector2f>> operator()(L const& left, R const& right, PreprocT const& preproc) const {
-    check_inputs(left, right);
-    return correlate(preproc(left), preproc(right), nullptr, nullptr);
-  }
-  /// With masks (non-zero = valid), as OptimizedCorrelator's.
-  template <ImageViewConcept L, ImageViewConcept R, ImageViewConcept LM, ImageViewConcept RM, class PreprocT>
-  ImageView<PixelMask<Vector2f>> operator()(L const& left, R const& right, LM const& left_mask, RM const& right_mask,
-                                            PreprocT const& preproc) const {
-    check_inputs(left, right);
-    ImageView<uint8> const lm = detail::mask_uint8(left_mask), rm = detail::mask_uint8(right_mask);
-    return correlate(preproc(left), preproc(right), &lm, &rm);
-  }
-
   /// The compiled core, on preprocessed images; masks may be null.
   ImageView<PixelMask<Vector2f>> correlate(ImageView<float> const& left, ImageView<float> const& right,
                                            ImageView<uint8> const* left_mask, ImageView<uint8> const* right_mask) const;
 
  private:
-  template <class L, class R> static void check_inputs(L const& left, R const& right) {
-    detail::check_single_channel<L, R>("ReferenceCorrelator");
-    detail::check_pair("ReferenceCorrelator", left.cols(), left.rows(), right.cols(), right.rows());
-  }
   detail::BlockMatchParams m_params;
   double m_xcorr_thr;
   bool m_verbose, m_h_subpixel, m_v_subpixel, m_affine_subpixel;
