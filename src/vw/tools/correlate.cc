@@ -131,7 +131,12 @@ ImageViewRef<Disparity> disparity_view(CorrelateSettings const& s, ImageViewRef<
     int const mode = s.subpixel();
     if (mode == 0) return integer;
     bool const h = mode != 1 || s.hsubpix || !s.vsubpix, v = mode != 1 || s.vsubpix || !s.hsubpix;
-    return stereo::SubpixelView<Filter>(integer, left, right, s.xkernel, s.ykernel, h, v, mode, filter);
+    // SLoG's 0/1 images have no sub-pixel slope to fit: refine on the LoG of the same sigma.
+    if constexpr (Filter::is_binary)
+      return stereo::SubpixelView<stereo::LogStereoPreprocessingFilter>(integer, left, right, s.xkernel, s.ykernel, h,
+                                                                        v, mode, stereo::LogStereoPreprocessingFilter(filter.sigma));
+    else
+      return stereo::SubpixelView<Filter>(integer, left, right, s.xkernel, s.ykernel, h, v, mode, filter);
   });
 }
 

@@ -135,6 +135,30 @@ TEST_F(CorrelateToolTest, SemiGlobalMatchingFindsAKnownShift) {
   }
 }
 
+/// A texture whose right image is the left one shifted by a fractional dx (bilinear), for
+/// the sub-pixel modes.
+TEST_F(CorrelateToolTest, SubpixelModesRecoverAFractionalShift) {
+  ImageView<PixelGray<uint8>> const base = texture(120, 90, 0, 0);
+  ImageView<PixelGray<float>> left(120, 90), right(120, 90);
+  float const dx = 2.4f;
+  for (int y = 0; y < 90; ++y)
+    for (int x = 0; x < 120; ++x) {
+      left(x, y) = PixelGray<float>(base(x, y).v() / 255.0f);
+      float const sx = std::clamp(x - dx, 0.0f, 118.999f);  // right(x) = left(x - dx)
+      int const x0 = int(sx);
+      float const t = sx - x0;
+      right(x, y) = PixelGray<float>(((1 - t) * base(x0, y).v() + t * base(x0 + 1, y).v()) / 255.0f);
+    }
+  write_image(path("left.tif"), left);
+  write_image(path("right.tif"), right);
+  for (char const* mode : {"1", "2"}) {
+    ToolRun const r = correlate(std::string("-q left.tif right.tif --xrange 4 --yrange 1 --xkernel 15 --ykernel 15 "
+                                            "--subpixel-mode ") + mode);
+    ASSERT_EQ(r.status, 0) << mode << ": " << r.err;
+    EXPECT_GT(share_matching("disparity-D.tif", dx, 0, 0.1f, 16), 0.9) << "mode " << mode;
+  }
+}
+
 TEST_F(CorrelateToolTest, MatchFilePreAlignsAndTheDisparityRefersToTheOriginalRight) {
   write_pair(9, 4);
   // A match file of exact correspondences left (x, y) <-> right (x + 9, y + 4).
