@@ -63,13 +63,6 @@ void validate(IpFindSettings const& s) {
   if (!(s.harris_threshold >= 0)) vw_throw(ArgumentErr() << "--harris-threshold must not be negative");
 }
 
-std::string path_stem(std::string const& path) {
-  std::filesystem::path p(path);
-  return (p.parent_path() / p.stem()).string();
-}
-
-std::string file_stem(std::string const& path) { return std::filesystem::path(path).stem().string(); }
-
 namespace {
 
 using MaskedGray = PixelMask<PixelGray<float>>;

@@ -38,11 +38,6 @@ void validate(IpFindSettings const& settings);
 std::vector<ip::InterestPoint> find_interest_points(std::string const& image_file, IpFindSettings const& settings,
                                                     ProgressCallback const& progress);
 
-/// "dir/name.ext" -> "dir/name"; "dir/name" stays.
-std::string path_stem(std::string const& path);
-/// "dir/name.ext" -> "name".
-std::string file_stem(std::string const& path);
-
 /// Writes the points drawn as circles of their scale (red: bright blobs, cyan: dark ones)
 /// on the image, reduced by a whole factor to at most 4096 pixels a side.
 void write_points_image(std::string const& output, std::string const& image_file,

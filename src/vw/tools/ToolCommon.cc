@@ -4,6 +4,7 @@
 #include <vw/Core/Log.h>
 
 #include <exception>
+#include <filesystem>
 #include <iostream>
 
 namespace po = boost::program_options;
@@ -38,6 +39,13 @@ bool parse_options(ToolOptions& tool, int argc, char** argv, po::variables_map& 
   rules.add_rule(tool.quiet ? int(ErrorMessage) : tool.verbose ? int(DebugMessage) : int(InfoMessage), "*");
   return true;
 }
+
+std::string path_stem(std::string const& path) {
+  std::filesystem::path p(path);
+  return (p.parent_path() / p.stem()).string();
+}
+
+std::string file_stem(std::string const& path) { return std::filesystem::path(path).stem().string(); }
 
 int run_tool(std::string const& tool_name, std::function<int()> const& body) {
   try {

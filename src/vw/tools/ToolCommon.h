@@ -26,6 +26,11 @@ struct ToolOptions {
 /// bad options throw vw::ArgumentErr. Sets the console log level from --quiet/--verbose.
 bool parse_options(ToolOptions& tool, int argc, char** argv, boost::program_options::variables_map& vm);
 
+/// "dir/name.ext" -> "dir/name"; "dir/name" stays.
+std::string path_stem(std::string const& path);
+/// "dir/name.ext" -> "name".
+std::string file_stem(std::string const& path);
+
 /// Runs body, turning any exception into "<tool>: error: <message>" on stderr and exit
 /// status 1 (2 for bad arguments); returns body's status otherwise.
 int run_tool(std::string const& tool_name, std::function<int()> const& body);

@@ -83,12 +83,6 @@ void validate(CorrelateSettings const& s) {
   if (s.max_memory_mb < 0) vw_throw(ArgumentErr() << "--max-memory-mb must be at least 0, not " << s.max_memory_mb);
 }
 
-/// "dir/name.ext" -> "dir/name".
-std::string path_stem(std::string const& path) {
-  std::filesystem::path p(path);
-  return (p.parent_path() / p.stem()).string();
-}
-
 /// A uint8 mask (255 valid) of where the image holds data: edge_mask's validity.
 template <class V> auto valid_mask(V const& view) {
   return per_pixel_filter(edge_mask(view), [](auto const& p) { return uint8(p.valid() ? 255 : 0); });
@@ -240,7 +234,7 @@ int correlate(int argc, char** argv) {
   if (!out_dir.empty()) std::filesystem::create_directories(out_dir);
   ImageViewRef<Gray> right = right_file;
   std::optional<Matrix3x3> alignment;
-  std::string const match_file = path_stem(s.left) + "__" + std::filesystem::path(s.right).stem().string() + ".match";
+  std::string const match_file = tools::path_stem(s.left) + "__" + tools::file_stem(s.right) + ".match";
   if (std::filesystem::exists(match_file)) {
     alignment = alignment_from_matches(match_file);
     std::string const aligned = s.prefix + "-aligned_right.tif";
